@@ -1,0 +1,38 @@
+#pragma once
+// The digital controller interface: one update per sample period maps the sampled position (and
+// the reference with its derivatives) to a valve command. No Simbody here, so the same object can
+// run on a real rig; model/ControllerEventHandler adapts it to a Simbody PeriodicEventHandler.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hydrosim {
+
+// The reference x1d and its time derivatives at one sample.
+struct ReferenceSample {
+    double x_m = 0;          // x1d
+    double v_m_per_s = 0;    // x1d'
+    double a_m_per_s2 = 0;   // x1d''
+    double j_m_per_s3 = 0;   // x1d'''
+};
+
+struct ControllerInput {
+    double t_s = 0;              // sample instant
+    double y_m = 0;              // sampled (measured) position
+    ReferenceSample ref;
+    double uApplied_V = 0;       // command actually held over the previous period (after saturation)
+};
+
+class Controller {
+public:
+    virtual ~Controller() = default;
+    virtual std::string name() const = 0;
+    // Back to the state at t = 0 (integrators, observers, estimates).
+    virtual void reset() = 0;
+    // One sample: returns the unsaturated command [V]; the caller saturates and holds it.
+    virtual double update(const ControllerInput& in) = 0;
+    // Named internal signals worth logging (estimates, observer states), SI units in the names.
+    virtual std::vector<std::pair<std::string, double>> signals() const { return {}; }
+};
+
+} // namespace hydrosim

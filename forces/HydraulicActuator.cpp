@@ -1,0 +1,267 @@
+#include "forces/HydraulicActuator.h"
+
+#include "forces/OrificeFlow.h"
+
+#include <stdexcept>
+#include <string>
+
+using namespace SimTK;
+
+namespace hydrosim {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("HydraulicActuator: " + what);
+}
+
+void validate(const ActuatorParameters& p, double midLength) {
+    require(p.area_m2 > 0, "area must be > 0 m^2");
+    require(p.stroke_m > 0, "stroke must be > 0 m");
+    require(p.totalVolume_m3 > p.area_m2 * p.stroke_m,
+            "total volume must exceed the swept volume area*stroke (a chamber would empty)");
+    require(p.bulkModulus_Pa > 0, "bulk modulus must be > 0 Pa");
+    require(p.supplyPressure_Pa > p.returnPressure_Pa, "supply pressure must exceed return pressure");
+    require(p.internalLeakage_m3_per_s_Pa >= 0 && p.externalLeakage_m3_per_s_Pa >= 0,
+            "leakage coefficients must be >= 0");
+    const ValveParameters& v = p.valve;
+    require(v.order >= 0 && v.order <= 2, "valve order must be 0, 1 or 2");
+    require(v.ratedFlow_m3_per_s > 0 && v.ratedDrop_Pa > 0 && v.ratedInput_V > 0 && v.maxInput_V > 0,
+            "valve rating (flow, drop, input, max input) must be > 0");
+    require(v.order == 0 || v.naturalFrequency_rad_per_s > 0, "valve natural frequency must be > 0");
+    require(v.order < 2 || v.dampingRatio > 0, "valve damping ratio must be > 0");
+    require(v.laminarDrop_Pa > 0, "laminar pressure drop must be > 0 Pa");
+    if (p.friction == FrictionModel::LuGre) {
+        const LuGreParameters& f = p.lugre;
+        require(f.fc_N > 0 && f.fs_N >= f.fc_N, "LuGre needs fs >= fc > 0");
+        require(f.b1_s_per_m >= f.b2_s_per_m && f.b2_s_per_m >= 0 && f.b3_s_per_m > 0,
+                "LuGre needs b1 >= b2 >= 0 and b3 > 0");
+        require(f.sigma0_N_per_m > 0 && f.sigma1_Ns_per_m >= 0, "LuGre needs sigma0 > 0, sigma1 >= 0");
+        require(p.bristleRateCap_per_s > 0, "bristle rate cap must be > 0 1/s (infinity for exact LuGre)");
+    }
+    require(p.lugre.sigma2_Ns_per_m >= 0, "viscous coefficient sigma2 must be >= 0");
+    require(!p.endStops.enabled || (p.endStops.stiffness_N_per_m > 0 && p.endStops.damping_s_per_m >= 0),
+            "end stop stiffness must be > 0 and damping >= 0");
+    require(midLength > 0.5 * p.stroke_m, "mid-stroke station distance must exceed half the stroke");
+}
+
+} // namespace
+
+class HydraulicActuatorImpl : public Force::Custom::Implementation {
+public:
+    HydraulicActuatorImpl(GeneralForceSubsystem& forces, const MobilizedBody& barrel, const Vec3& barrelStation,
+                          const MobilizedBody& rod, const Vec3& rodStation, double midLength,
+                          const ActuatorParameters& p, HydraulicActuator::ExternalLoad load)
+        : forces_(forces), barrel_(barrel), rod_(rod), barrelStation_(barrelStation), rodStation_(rodStation),
+          midLength_(midLength), p_(p), friction_(p.lugre), load_(std::move(load)),
+          kq_(p.valve.flowGainPerLand()), frictionScale_(p.lugre.fc_N / p.lugre.sigma0_N_per_m) {
+        int n = 0;
+        if (p_.hydraulics == HydraulicsModel::TwoChamber) { iP1_ = n++; iP2_ = n++; }
+        else iPL_ = n++;
+        if (p_.friction == FrictionModel::LuGre) iZ_ = n++;
+        if (p_.valve.order >= 1) iXv_ = n++;
+        if (p_.valve.order == 2) iXvRate_ = n++;
+        nz_ = n;
+    }
+
+    const ActuatorParameters& params() const { return p_; }
+
+    void realizeTopology(State& s) const override {
+        // The default state is the PLANT.md initial state: at rest, P1 = P2 = (Ps+Pr)/2, z = 0,
+        // spool centred, command 0.
+        Vector z0(nz_, 0.0);
+        if (iP1_ >= 0) z0[iP1_] = z0[iP2_] = 0.5 * (p_.supplyPressure_Pa + p_.returnPressure_Pa) / p_.supplyPressure_Pa;
+        z0Index_ = forces_.allocateZ(s, z0);
+        commandIndex_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Real>(0.0));
+    }
+
+    // Initial-state writers (the state's Z is live from Stage::Model).
+    void setRest(State& s) const {
+        setPressures(s, 0.5 * (p_.supplyPressure_Pa + p_.returnPressure_Pa),
+                     0.5 * (p_.supplyPressure_Pa + p_.returnPressure_Pa));
+        if (iZ_ >= 0) setBristle(s, 0.0);
+        if (iXv_ >= 0) setSpool(s, 0.0, 0.0);
+        setCommand(s, 0.0);
+    }
+    void setPressures(State& s, double P1, double P2) const {
+        Vector& z = forces_.updZ(s);
+        if (iP1_ >= 0) { z[z0Index_ + iP1_] = P1 / p_.supplyPressure_Pa; z[z0Index_ + iP2_] = P2 / p_.supplyPressure_Pa; }
+        else z[z0Index_ + iPL_] = (P1 - P2) / p_.supplyPressure_Pa;
+    }
+    void setBristle(State& s, double zm) const {
+        if (iZ_ < 0) throw std::logic_error("HydraulicActuator::setBristle: friction model has no bristle state");
+        forces_.updZ(s)[z0Index_ + iZ_] = zm / frictionScale_;
+    }
+    void setSpool(State& s, double xv, double xvRate) const {
+        if (iXv_ < 0) throw std::logic_error("HydraulicActuator::setSpool: an order-0 valve has no spool state");
+        Vector& z = forces_.updZ(s);
+        z[z0Index_ + iXv_] = xv;
+        if (iXvRate_ >= 0) z[z0Index_ + iXvRate_] = xvRate / p_.valve.naturalFrequency_rad_per_s;
+    }
+    void setCommand(State& s, double u) const {
+        Value<Real>::updDowncast(forces_.updDiscreteVariable(s, commandIndex_)) = u;
+    }
+    double command(const State& s) const {
+        return Value<Real>::downcast(forces_.getDiscreteVariable(s, commandIndex_));
+    }
+
+    double stroke(const State& s) const {
+        const Vec3 d = rod_.findStationLocationInGround(s, rodStation_) -
+                       barrel_.findStationLocationInGround(s, barrelStation_);
+        return d.norm() - midLength_;
+    }
+
+    // The whole model at one state. Writes the Z derivatives when zdot is given.
+    void evaluate(const State& s, ActuatorReadout& r, Vec3* lineUnit, double* zdot) const {
+        const Vec3 d = rod_.findStationLocationInGround(s, rodStation_) -
+                       barrel_.findStationLocationInGround(s, barrelStation_);
+        const double L = d.norm();
+        if (!(L > 0)) throw std::runtime_error("HydraulicActuator: the two stations coincide");
+        const Vec3 e = d / L;
+        const Vec3 relVel = rod_.findStationVelocityInGround(s, rodStation_) -
+                            barrel_.findStationVelocityInGround(s, barrelStation_);
+        const double x = L - midLength_, v = dot(relVel, e);
+        r.stroke_m = x;
+        r.strokeRate_m_per_s = v;
+        if (lineUnit) *lineUnit = e;
+
+        const Vector& zs = forces_.getZ(s);
+        const double* z = &zs[z0Index_];
+        const double Ps = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa, A = p_.area_m2;
+        const double be = p_.bulkModulus_Pa, Ci = p_.internalLeakage_m3_per_s_Pa, Ce = p_.externalLeakage_m3_per_s_Pa;
+        const ValveParameters& vp = p_.valve;
+        const double dpl = vp.laminarDrop_Pa;
+
+        r.command_V = command(s);
+        const double spoolTarget = r.command_V / vp.ratedInput_V;
+        const double xv = iXv_ >= 0 ? z[iXv_] : spoolTarget;
+        r.spool = xv;
+
+        if (iP1_ >= 0) {
+            const double P1 = Ps * z[iP1_], P2 = Ps * z[iP2_];
+            double Q1, Q2;
+            if (xv >= 0) { Q1 = kq_ * xv * signedRoot(Ps - P1, dpl); Q2 = kq_ * xv * signedRoot(P2 - Pr, dpl); }
+            else         { Q1 = kq_ * xv * signedRoot(P1 - Pr, dpl); Q2 = kq_ * xv * signedRoot(Ps - P2, dpl); }
+            r.P1_Pa = P1; r.P2_Pa = P2; r.loadPressure_Pa = P1 - P2;
+            r.Q1_m3_per_s = Q1; r.Q2_m3_per_s = Q2; r.loadFlow_m3_per_s = 0.5 * (Q1 + Q2);
+            if (zdot) {
+                // A floor keeps a non-physical state (rod through the cap) from dividing by zero;
+                // the simulation's range check reports such a state.
+                const double Vmin = 1e-3 * p_.midVolume_m3();
+                const double V1 = std::max(p_.midVolume_m3() + A * x, Vmin);
+                const double V2 = std::max(p_.midVolume_m3() - A * x, Vmin);
+                const double leak = Ci * (P1 - P2);
+                zdot[iP1_] = be / V1 * (Q1 - A * v - leak - Ce * P1) / Ps;
+                zdot[iP2_] = be / V2 * (-Q2 + A * v + leak - Ce * P2) / Ps;
+            }
+        } else {
+            // Reduced plant: P1 + P2 = Ps + Pr, each land sees half of Ps - Pr -+ PL.
+            const double PL = Ps * z[iPL_];
+            const double landDrop = 0.5 * (Ps - Pr - (xv >= 0 ? PL : -PL));
+            const double QL = kq_ * xv * signedRoot(landDrop, dpl);
+            r.P1_Pa = 0.5 * (Ps + Pr + PL); r.P2_Pa = 0.5 * (Ps + Pr - PL); r.loadPressure_Pa = PL;
+            r.Q1_m3_per_s = r.Q2_m3_per_s = r.loadFlow_m3_per_s = QL;
+            if (zdot) {
+                const double Ct = Ci + 0.5 * Ce;
+                zdot[iPL_] = 4.0 * be / p_.totalVolume_m3 * (-A * v - Ct * PL + QL) / Ps;
+            }
+        }
+
+        switch (p_.friction) {
+        case FrictionModel::LuGre: {
+            const double zb = frictionScale_ * z[iZ_];
+            const double N = friction_.relaxationRate(v);
+            double zr = v - N * zb;
+            if (N > p_.bristleRateCap_per_s) zr *= p_.bristleRateCap_per_s / N;
+            r.bristle_m = zb;
+            r.bristleRate_m_per_s = zr;
+            r.frictionForce_N = friction_.force(v, zb, zr);
+            if (zdot) zdot[iZ_] = zr / frictionScale_;
+            break;
+        }
+        case FrictionModel::Viscous:
+            r.frictionForce_N = p_.lugre.sigma2_Ns_per_m * v;
+            break;
+        case FrictionModel::None:
+            break;
+        }
+
+        if (zdot && iXv_ >= 0) {
+            const double wv = vp.naturalFrequency_rad_per_s;
+            if (iXvRate_ >= 0) {
+                const double w = z[iXvRate_];
+                zdot[iXv_] = wv * w;
+                zdot[iXvRate_] = wv * (spoolTarget - xv) - 2.0 * vp.dampingRatio * wv * w;
+            } else {
+                zdot[iXv_] = wv * (spoolTarget - xv);
+            }
+        }
+
+        double Fstop = 0;  // positive pushes the rod back toward mid-stroke from the extended end
+        if (p_.endStops.enabled) {
+            const double h = p_.halfStroke_m(), k = p_.endStops.stiffness_N_per_m, c = p_.endStops.damping_s_per_m;
+            if (x > h) Fstop = std::max(0.0, k * (x - h) * (1.0 + c * v));
+            else if (x < -h) Fstop = -std::max(0.0, k * (-h - x) * (1.0 - c * v));
+        }
+        r.endStopForce_N = Fstop;
+        r.externalForce_N = load_ ? load_(s.getTime()) : 0.0;
+        r.actuatorForce_N = r.loadPressure_Pa * A - r.frictionForce_N - Fstop + r.externalForce_N;
+    }
+
+    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override {
+        ActuatorReadout r;
+        Vec3 e;
+        double zdot[kMaxZ];
+        evaluate(s, r, &e, zdot);
+        Vector& zd = forces_.updZDot(s);
+        for (int i = 0; i < nz_; ++i) zd[z0Index_ + i] = zdot[i];
+        const Vec3 f = r.actuatorForce_N * e;
+        rod_.applyForceToBodyPoint(s, rodStation_, f, bodyForces);
+        barrel_.applyForceToBodyPoint(s, barrelStation_, -f, bodyForces);
+    }
+
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+private:
+    GeneralForceSubsystem& forces_;  // a copy of the handle would copy the subsystem
+    MobilizedBody barrel_, rod_;
+    Vec3 barrelStation_, rodStation_;
+    double midLength_;
+    ActuatorParameters p_;
+    LuGreFriction friction_;
+    HydraulicActuator::ExternalLoad load_;
+    double kq_;             // per-land flow gain [m^3/(s sqrt(Pa))]
+    double frictionScale_;  // z [m] per unit of the stored bristle state
+    static constexpr int kMaxZ = 5;
+    int iP1_ = -1, iP2_ = -1, iPL_ = -1, iZ_ = -1, iXv_ = -1, iXvRate_ = -1, nz_ = 0;
+    mutable ZIndex z0Index_;
+    mutable DiscreteVariableIndex commandIndex_;
+};
+
+HydraulicActuator::HydraulicActuator(GeneralForceSubsystem& forces, const MobilizedBody& barrelBody,
+                                     const Vec3& barrelStation, const MobilizedBody& rodBody,
+                                     const Vec3& rodStation, double midLength_m, const ActuatorParameters& params,
+                                     ExternalLoad externalLoad)
+    : Force::Custom(forces, (validate(params, midLength_m),
+                             new HydraulicActuatorImpl(forces, barrelBody, barrelStation, rodBody, rodStation,
+                                                       midLength_m, params, std::move(externalLoad)))) {}
+
+const HydraulicActuatorImpl& HydraulicActuator::impl() const {
+    return static_cast<const HydraulicActuatorImpl&>(getImplementation());
+}
+const ActuatorParameters& HydraulicActuator::getParameters() const { return impl().params(); }
+void HydraulicActuator::setCommand(State& s, double u) const { impl().setCommand(s, u); }
+void HydraulicActuator::setChamberPressures(State& s, double P1, double P2) const { impl().setPressures(s, P1, P2); }
+void HydraulicActuator::setBristle(State& s, double z) const { impl().setBristle(s, z); }
+void HydraulicActuator::setSpool(State& s, double xv, double rate) const { impl().setSpool(s, xv, rate); }
+void HydraulicActuator::setRestState(State& s) const { impl().setRest(s); }
+double HydraulicActuator::getCommand(const State& s) const { return impl().command(s); }
+double HydraulicActuator::getStroke(const State& s) const { return impl().stroke(s); }
+double HydraulicActuator::getStrokeRate(const State& s) const { return getReadout(s).strokeRate_m_per_s; }
+ActuatorReadout HydraulicActuator::getReadout(const State& s) const {
+    ActuatorReadout r;
+    impl().evaluate(s, r, nullptr, nullptr);
+    return r;
+}
+
+} // namespace hydrosim

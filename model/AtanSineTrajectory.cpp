@@ -1,0 +1,73 @@
+#include "model/AtanSineTrajectory.h"
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hydrosim {
+
+namespace {
+
+using D1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+using D2 = Eigen::AutoDiffScalar<Eigen::Matrix<D1, 1, 1>>;
+using D3 = Eigen::AutoDiffScalar<Eigen::Matrix<D2, 1, 1>>;
+
+// t seeded at every nesting level with dt/dt = 1 (the constant 1 carries zero derivatives).
+D3 seedTime(double t) {
+    const D1 t1(t, Eigen::Matrix<double, 1, 1>::Constant(1.0));
+    const D2 t2(t1, Eigen::Matrix<D1, 1, 1>::Constant(D1(1.0)));
+    return D3(t2, Eigen::Matrix<D2, 1, 1>::Constant(D2(D1(1.0))));
+}
+
+} // namespace
+
+AtanSineTrajectory::AtanSineTrajectory(double amplitude_m, double w, double tau)
+    : amplitude_m_(amplitude_m), w_(w), tau_(tau) {
+    if (!(w > 0) || !(tau > 0)) throw std::invalid_argument("AtanSineTrajectory: frequency and ramp time constant must be > 0");
+}
+
+ReferenceSample AtanSineTrajectory::sample(double t) const {
+    using std::atan2; using std::exp; using std::sin;
+    const D3 T = seedTime(t);
+    // Nested AutoDiff mixes only with its own scalar type, so constants are lifted to D3.
+    auto K = [](double c) { return D3(D2(D1(c))); };
+    const D3 x = K(amplitude_m_ / (M_PI / 4.0)) * atan2(sin(K(w_) * T), K(1.0)) * (K(1.0) - exp(-T * K(1.0 / tau_)));
+    ReferenceSample r;
+    r.x_m = x.value().value().value();
+    r.v_m_per_s = x.derivatives()(0).value().value();
+    r.a_m_per_s2 = x.derivatives()(0).derivatives()(0).value();
+    r.j_m_per_s3 = x.derivatives()(0).derivatives()(0).derivatives()(0);
+    return r;
+}
+
+double AtanSineTrajectory::calcValue(const SimTK::Vector& x) const { return sample(x[0]).x_m; }
+
+double AtanSineTrajectory::calcDerivative(const SimTK::Array_<int>& c, const SimTK::Vector& x) const {
+    const ReferenceSample r = sample(x[0]);
+    switch (c.size()) {
+    case 0: return r.x_m;
+    case 1: return r.v_m_per_s;
+    case 2: return r.a_m_per_s2;
+    case 3: return r.j_m_per_s3;
+    default: return 0.0;  // higher orders are not offered (getMaxDerivativeOrder)
+    }
+}
+
+ReferenceSample sampleReference(const SimTK::Function& f, double t) {
+    if (const auto* a = dynamic_cast<const AtanSineTrajectory*>(&f)) return a->sample(t);
+    const SimTK::Vector x(1, t);
+    ReferenceSample r;
+    r.x_m = f.calcValue(x);
+    const int order = f.getMaxDerivativeOrder();
+    SimTK::Array_<int> c;
+    double* out[3] = {&r.v_m_per_s, &r.a_m_per_s2, &r.j_m_per_s3};
+    for (int k = 0; k < 3 && k < order; ++k) {
+        c.push_back(0);
+        *out[k] = f.calcDerivative(c, x);
+    }
+    return r;
+}
+
+} // namespace hydrosim

@@ -1,0 +1,32 @@
+#pragma once
+// The paper's reference trajectory (Sect. 4) as a SimTK::Function of time:
+//   x1d(t) = A atan(sin(w t)) (1 - exp(-t/tau)) / (pi/4)    [m]
+// normal motion w = 3.14 rad/s, slow motion w = 1.256 rad/s, A = 10 mm, tau = 1 s.
+// Derivatives up to third order (the adaptive controllers need x1d''') come from Eigen's
+// forward-mode AutoDiff nested three deep, so there are no hand-derived formulas to get wrong.
+#include "control/Controller.h"
+
+#include <Simbody.h>
+
+namespace hydrosim {
+
+class AtanSineTrajectory : public SimTK::Function {
+public:
+    AtanSineTrajectory(double amplitude_m, double frequency_rad_per_s, double rampTimeConstant_s);
+
+    // Value and derivatives 1..3 at t [s] from one evaluation.
+    ReferenceSample sample(double t_s) const;
+
+    double calcValue(const SimTK::Vector& x) const override;
+    double calcDerivative(const SimTK::Array_<int>& derivComponents, const SimTK::Vector& x) const override;
+    int getArgumentSize() const override { return 1; }
+    int getMaxDerivativeOrder() const override { return 3; }
+
+private:
+    double amplitude_m_, w_, tau_;
+};
+
+// Value and derivatives 1..3 of any one-argument SimTK::Function (e.g. a Constant or a Spline).
+ReferenceSample sampleReference(const SimTK::Function& f, double t_s);
+
+} // namespace hydrosim

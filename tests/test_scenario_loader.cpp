@@ -1,0 +1,536 @@
+// Scenario/plant XML loading: shipped files, units, every class of bad input, --set overrides.
+#include "model/ScenarioLoader.h"
+#include "model/Units.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+
+using namespace hydrosim;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSourceDir = HYDROSIM_SOURCE_DIR;
+const std::string kFile = "inline/t.xml";
+
+// A valid scenario with an inline plant. The tests name line numbers: keep one element per line.
+const std::string kScenario = R"xml(<scenario name="t">
+  <plant>
+    <mechanics mass="30 kg" initial_stroke="0 mm"/>
+    <cylinder model="two_chamber" area="904.78 mm2" stroke="88 mm" total_volume="1.2e-4 m3"/>
+    <fluid bulk_modulus="2e8 Pa"/>
+    <supply Ps="10 MPa" Pr="0 Pa"/>
+    <valve order="2" rated_flow="19 L/min" rated_drop="70 bar" natural_frequency="120 Hz"/>
+    <leakage internal="7e-12 m3/(s*Pa)" external="0 m3/(s*Pa)"/>
+    <friction model="lugre" fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m"/>
+    <end_stops enabled="true" stiffness="2e8 N/m" damping="5 s/m"/>
+  </plant>
+  <trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s"/>
+  <controller type="PI" Ts="0.5 ms">
+    <PI kp="1500 V/m" ki="500 V/(m*s)"/>
+  </controller>
+  <sensor quantization="5 nm"/>
+  <simulation duration="50 s" integrator="rk_merson" accuracy="1e-5" output_interval="1 ms" seed="1"/>
+</scenario>
+)xml";
+
+// kScenario with one unique piece of text replaced.
+std::string with(const std::string& from, const std::string& to) {
+    std::string s = kScenario;
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    EXPECT_EQ(s.find(from, at + 1), std::string::npos) << "not unique: " << from;
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+    return s;
+}
+
+// The InputError message of parsing xml, or "" when it parses.
+std::string errorOf(const std::string& xml, const std::vector<Override>& overrides = {}) {
+    try {
+        parseScenario(xml, kFile, overrides);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// The InputError message of loading a scenario file, or "" when it loads.
+std::string loadErrorOf(const fs::path& file, const std::vector<Override>& overrides = {}) {
+    try {
+        loadScenario(file.string(), overrides);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+void expectContains(const std::string& message, std::initializer_list<const char*> parts) {
+    EXPECT_FALSE(message.empty()) << "no error";
+    for (const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << "'" << p << "' not in: " << message;
+}
+
+// kScenario with <plant file="..."/> on line 2 instead of the inline plant; trajectory on line 3.
+std::string withPlantFile(const std::string& file) {
+    return "<scenario>\n  <plant file=\"" + file + "\"/>\n" + kScenario.substr(kScenario.find("  <trajectory"));
+}
+
+// A fresh directory under the test temp dir.
+fs::path scratchDir(const std::string& name) {
+    const fs::path d = fs::path(::testing::TempDir()) / ("hydrosim_loader_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+void writeFile(const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+}
+
+} // namespace
+
+// ---- shipped files ----------------------------------------------------------------------------
+
+TEST(ShippedScenarios, NormalPiGivesThePlantMdNumbersInSi) {
+    const ScenarioSpec s = loadScenario(kSourceDir + "/scenarios/normal_pi.xml");
+    const ActuatorParameters& a = s.plant.actuator;
+    EXPECT_EQ(s.name, "normal_pi");
+    EXPECT_EQ(s.plant.mass_kg, 30.0);
+    EXPECT_EQ(s.plant.initialStroke_m, 0.0);
+    EXPECT_EQ(a.hydraulics, HydraulicsModel::TwoChamber);
+    EXPECT_EQ(a.area_m2, 904.78e-6);
+    EXPECT_EQ(a.stroke_m, 0.088);
+    EXPECT_EQ(a.totalVolume_m3, 1.2e-4);
+    EXPECT_EQ(a.bulkModulus_Pa, 2e8);
+    EXPECT_EQ(a.supplyPressure_Pa, 1e7);
+    EXPECT_EQ(a.returnPressure_Pa, 0.0);
+    EXPECT_EQ(a.valve.order, 2);
+    EXPECT_EQ(a.valve.ratedFlow_m3_per_s, 19.0 / 60000.0);
+    EXPECT_EQ(a.valve.ratedDrop_Pa, 70e5);
+    EXPECT_EQ(a.valve.ratedInput_V, 10.0);
+    EXPECT_EQ(a.valve.maxInput_V, 10.0);
+    EXPECT_EQ(a.valve.naturalFrequency_rad_per_s, 2.0 * M_PI * 120.0);
+    EXPECT_EQ(a.valve.dampingRatio, 0.7);
+    EXPECT_EQ(a.valve.laminarDrop_Pa, 3e4);
+    EXPECT_EQ(a.internalLeakage_m3_per_s_Pa, 7e-12);
+    EXPECT_EQ(a.externalLeakage_m3_per_s_Pa, 0.0);
+    EXPECT_EQ(a.friction, FrictionModel::LuGre);
+    EXPECT_EQ(a.lugre.fs_N, 300.0);
+    EXPECT_EQ(a.lugre.fc_N, 100.0);
+    EXPECT_EQ(a.lugre.b1_s_per_m, 500.0);
+    EXPECT_EQ(a.lugre.b2_s_per_m, 80.0);
+    EXPECT_EQ(a.lugre.b3_s_per_m, 900.0);
+    EXPECT_EQ(a.lugre.sigma0_N_per_m, 2.4e8);
+    EXPECT_EQ(a.lugre.sigma1_Ns_per_m, 3.6e4);
+    EXPECT_EQ(a.lugre.sigma2_Ns_per_m, 4000.0);
+    EXPECT_TRUE(std::isinf(a.bristleRateCap_per_s));
+    EXPECT_TRUE(a.endStops.enabled);
+    EXPECT_EQ(a.endStops.stiffness_N_per_m, 2e8);
+    EXPECT_EQ(a.endStops.damping_s_per_m, 5.0);
+    EXPECT_EQ(s.plant.externalLoad.type, ExternalLoadType::None);
+    EXPECT_EQ(s.trajectory.type, TrajectoryType::AtanSine);
+    EXPECT_EQ(s.trajectory.amplitude_m, 0.01);
+    EXPECT_EQ(s.trajectory.frequency_rad_per_s, 3.14);
+    EXPECT_EQ(s.trajectory.rampTimeConstant_s, 1.0);
+    EXPECT_EQ(s.controller.type, ControllerType::PI);
+    EXPECT_EQ(s.controller.samplePeriod_s, 5e-4);
+    EXPECT_EQ(s.controller.pi.kp_V_per_m, 1500.0);
+    EXPECT_EQ(s.controller.pi.ki_V_per_m_s, 500.0);
+    EXPECT_EQ(s.sensor.quantization_m, 5e-9);
+    EXPECT_EQ(s.sensor.noiseStd_m, 0.0);
+    EXPECT_EQ(s.sensor.delaySamples, 0);
+    EXPECT_EQ(s.simulation.duration_s, 50.0);
+    EXPECT_EQ(s.simulation.integrator, IntegratorType::RungeKuttaMerson);
+    EXPECT_EQ(s.simulation.accuracy, 1e-5);
+    EXPECT_EQ(s.simulation.outputInterval_s, 1e-3);
+    EXPECT_EQ(s.simulation.seed, 1u);
+    EXPECT_EQ(fs::path(s.plant.sourceFile), fs::path(kSourceDir) / "scenarios/models/bench_default.xml");
+}
+
+TEST(ShippedScenarios, SlowPiDiffersOnlyInTheFrequency) {
+    const ScenarioSpec normal = loadScenario(kSourceDir + "/scenarios/normal_pi.xml");
+    const ScenarioSpec slow = loadScenario(kSourceDir + "/scenarios/slow_pi.xml");
+    EXPECT_EQ(slow.name, "slow_pi");
+    EXPECT_EQ(slow.trajectory.frequency_rad_per_s, 1.256);
+    EXPECT_EQ(slow.trajectory.amplitude_m, normal.trajectory.amplitude_m);
+    EXPECT_EQ(slow.plant.actuator.valve.ratedFlow_m3_per_s, normal.plant.actuator.valve.ratedFlow_m3_per_s);
+    EXPECT_EQ(slow.simulation.duration_s, normal.simulation.duration_s);
+}
+
+// The file and the struct defaults are both PLANT.md: they must agree to the last bit.
+TEST(ShippedScenarios, BenchDefaultPlantEqualsTheStructDefaults) {
+    const PlantSpec p = loadPlant(kSourceDir + "/scenarios/models/bench_default.xml");
+    const PlantSpec d;
+    const ActuatorParameters &a = p.actuator, &b = d.actuator;
+    EXPECT_EQ(p.mass_kg, d.mass_kg);
+    EXPECT_EQ(a.area_m2, b.area_m2);
+    EXPECT_EQ(a.totalVolume_m3, b.totalVolume_m3);
+    EXPECT_EQ(a.supplyPressure_Pa, b.supplyPressure_Pa);
+    EXPECT_EQ(a.valve.ratedFlow_m3_per_s, b.valve.ratedFlow_m3_per_s);
+    EXPECT_EQ(a.valve.naturalFrequency_rad_per_s, b.valve.naturalFrequency_rad_per_s);
+    EXPECT_EQ(a.valve.laminarDrop_Pa, b.valve.laminarDrop_Pa);
+    EXPECT_EQ(a.valve.paperFlowGain(), b.valve.paperFlowGain());
+    EXPECT_EQ(a.hydraulicNaturalFrequency(p.mass_kg), b.hydraulicNaturalFrequency(d.mass_kg));
+    EXPECT_EQ(a.bristleRateCap_per_s, b.bristleRateCap_per_s);
+    EXPECT_EQ(p.sourceFile, kSourceDir + "/scenarios/models/bench_default.xml");
+}
+
+// ---- units ------------------------------------------------------------------------------------
+
+TEST(Units, ConvertsToSiExactlyAsTheLiteralsWould) {
+    EXPECT_EQ(parseQuantity("70 bar", Dimension::Pressure), 70e5);
+    EXPECT_EQ(parseQuantity("10 MPa", Dimension::Pressure), 1e7);
+    EXPECT_EQ(parseQuantity("19 L/min", Dimension::Flow), 19e-3 / 60.0);
+    EXPECT_EQ(parseQuantity("120 Hz", Dimension::AngularFrequency), 2.0 * M_PI * 120.0);
+    EXPECT_EQ(parseQuantity("3.14 rad/s", Dimension::AngularFrequency), 3.14);
+    EXPECT_EQ(parseQuantity("88 mm", Dimension::Length), 0.088);
+    EXPECT_EQ(parseQuantity("  5 nm ", Dimension::Length), 5e-9);
+    EXPECT_EQ(parseQuantity("904.78 mm2", Dimension::Area), 904.78e-6);
+    EXPECT_EQ(parseQuantity("1.2e2 cm3", Dimension::Volume), 1.2e-4);
+    EXPECT_EQ(parseQuantity("0.5 ms", Dimension::Time), 0.5e-3);
+    EXPECT_EQ(parseQuantity("-2 kN", Dimension::Force), -2000.0);
+    EXPECT_EQ(parseQuantity("7e-12 m5/(N*s)", Dimension::Leakage), 7e-12);
+    EXPECT_EQ(parseQuantity("500 V/(m*s)", Dimension::IntegralGain), 500.0);
+}
+
+TEST(Units, ABareNumberIsSi) {
+    EXPECT_EQ(parseQuantity("0.088", Dimension::Length), 0.088);
+    EXPECT_EQ(parseQuantity("1e-5", Dimension::Dimensionless), 1e-5);
+    EXPECT_EQ(parseQuantity("30", Dimension::Mass), 30.0);
+}
+
+TEST(Units, AWrongUnitNamesTheDimensionAndItsUnits) {
+    try {
+        parseQuantity("30 mm", Dimension::Mass);
+        FAIL() << "accepted a length for a mass";
+    } catch (const QuantityError& e) {
+        EXPECT_STREQ(e.what(), "a mass in one of kg, g (a bare number is in kg)");
+    }
+    EXPECT_THROW(parseQuantity("1e-5 m", Dimension::Dimensionless), QuantityError);
+    EXPECT_THROW(parseQuantity("3 Hz", Dimension::Time), QuantityError);
+}
+
+TEST(Units, RejectsJunkNanAndUnwantedInfinity) {
+    for (const char* bad :
+         {"30kgx", "abc", "", "  ", "nan", "NaN kg", "inf", "-inf kg", "0x10", "1e999", "1e308 kN", "kg 30"})
+        EXPECT_THROW(parseQuantity(bad, Dimension::Mass), QuantityError) << bad;
+    EXPECT_TRUE(std::isinf(parseQuantity("inf", Dimension::Rate, /*allowInfinity=*/true)));
+    EXPECT_TRUE(std::isinf(parseQuantity("inf 1/s", Dimension::Rate, true)));
+    EXPECT_THROW(parseQuantity("nan", Dimension::Rate, true), QuantityError);
+}
+
+TEST(Units, IntegersAreWrittenAsIntegers) {
+    EXPECT_EQ(parseInteger(" 2 "), 2);
+    EXPECT_EQ(parseInteger("-1"), -1);
+    for (const char* bad : {"2.5", "2e0", "", "-", "2 x", "0x2", "99999999999999999999"})
+        EXPECT_THROW(parseInteger(bad), QuantityError) << bad;
+}
+
+TEST(Units, RangesDescribeThemselvesInSi) {
+    EXPECT_EQ(Range::positive().describe(Dimension::Mass), "> 0 kg");
+    EXPECT_EQ(Range::nonNegative().describe(Dimension::Damping), ">= 0 N*s/m");
+    EXPECT_EQ(Range::between(0, false, 0.1, true).describe(Dimension::Dimensionless), "in (0, 0.1]");
+    EXPECT_FALSE(Range::positive().contains(0.0));
+    EXPECT_TRUE(Range::positive().contains(INFINITY));
+}
+
+TEST(ScenarioSpec, PeriodAndNames) {
+    TrajectorySpec t;
+    t.frequency_rad_per_s = 2.0;
+    EXPECT_DOUBLE_EQ(t.period_s(), M_PI);
+    t.type = TrajectoryType::Constant;
+    EXPECT_EQ(t.period_s(), 1.0);
+    EXPECT_STREQ(toString(ControllerType::PI), "PI");
+    EXPECT_STREQ(toString(IntegratorType::CPodes), "cpodes");
+    EXPECT_STREQ(toString(IntegratorType::RungeKuttaMerson), "rk_merson");
+    EXPECT_STREQ(toString(TrajectoryType::AtanSine), "atan_sine");
+}
+
+// ---- inline scenarios: valid ------------------------------------------------------------------
+
+TEST(ScenarioLoader, InlinePlantLoadsWithDefaultsForWhatIsNotWritten) {
+    const ScenarioSpec s = parseScenario(kScenario, kFile);
+    EXPECT_EQ(s.name, "t");
+    EXPECT_EQ(s.sourceFile, kFile);
+    EXPECT_EQ(s.plant.sourceFile, kFile);
+    EXPECT_EQ(s.plant.actuator.valve.ratedFlow_m3_per_s, 19e-3 / 60.0);
+    EXPECT_EQ(s.plant.actuator.lugre.sigma0_N_per_m, 2.4e8);   // no attribute: default
+    EXPECT_EQ(s.trajectory.rampTimeConstant_s, 1.0);
+}
+
+TEST(ScenarioLoader, NameDefaultsToTheFileStem) {
+    const std::string xml = with(R"(<scenario name="t">)", "<scenario>");
+    EXPECT_EQ(parseScenario(xml, "some/dir/my_case.xml").name, "my_case");
+}
+
+// ---- inline scenarios: each class of bad input --------------------------------------------------
+
+TEST(ScenarioLoader, MalformedXmlReportsTinyxmlLineAndError) {
+    const std::string m = errorOf(with(R"(<fluid bulk_modulus="2e8 Pa"/>)", R"(<fluid bulk_modulus="2e8 Pa>)"));
+    expectContains(m, {"inline/t.xml:", "malformed XML", "XML_ERROR"});
+    EXPECT_EQ(m.rfind("inline/t.xml:5:", 0), 0u) << m;
+}
+
+TEST(ScenarioLoader, WrongRootElement) {
+    const std::string m = errorOf("<!-- c -->\n<plant/>\n");
+    expectContains(m, {"inline/t.xml:2:", "<scenario>", "<plant>"});
+    expectContains(errorOf(kScenario + "<sensor/>\n"),
+                   {"inline/t.xml:19:", "unexpected element <sensor> after the root"});
+}
+
+TEST(ScenarioLoader, UnknownAttributeListsTheExpectedOnes) {
+    const std::string m = errorOf(with("rated_flow=", "ratedflow="));
+    expectContains(m, {"inline/t.xml:7:", "unknown attribute 'ratedflow' on <valve>",
+                       "expected one of: order, rated_flow", "natural_frequency", "laminar_drop"});
+}
+
+TEST(ScenarioLoader, UnknownElementListsTheExpectedOnes) {
+    const std::string m = errorOf(with("<fluid ", "<fluids "));
+    expectContains(m, {"inline/t.xml:5:", "unknown element <fluids> in <plant>", "mechanics, cylinder, fluid, supply"});
+}
+
+TEST(ScenarioLoader, MissingRequiredElement) {
+    const std::string m = errorOf(
+        with(R"(<simulation duration="50 s" integrator="rk_merson" accuracy="1e-5" output_interval="1 ms" seed="1"/>)",
+             "<!-- no simulation -->"));
+    expectContains(m, {"inline/t.xml:1:", "missing required element <simulation> in <scenario>"});
+}
+
+TEST(ScenarioLoader, MissingRequiredAttribute) {
+    const std::string m = errorOf(with(R"(<trajectory type="atan_sine" )", "<trajectory "));
+    expectContains(m, {"inline/t.xml:12:", "<trajectory> attribute 'type'", "required", "atan_sine, constant"});
+}
+
+TEST(ScenarioLoader, DuplicateElement) {
+    const std::string m = errorOf(with(R"(<sensor quantization="5 nm"/>)", R"(<trajectory type="constant"/>)"));
+    expectContains(m, {"inline/t.xml:16:", "duplicate element <trajectory> in <scenario>", "inline/t.xml:12"});
+}
+
+TEST(ScenarioLoader, NotANumber) {
+    const std::string m = errorOf(with(R"(mass="30 kg")", R"(mass="heavy")"));
+    expectContains(m, {"inline/t.xml:3:", "<mechanics> attribute 'mass'", "expected a mass", "got 'heavy'"});
+}
+
+TEST(ScenarioLoader, WrongUnitNamesTheDimension) {
+    const std::string m = errorOf(with(R"(mass="30 kg")", R"(mass="30 mm")"));
+    EXPECT_EQ(m,
+              "inline/t.xml:3: <mechanics> attribute 'mass': expected a mass in one of kg, g (a bare number is in kg), "
+              "got '30 mm'");
+}
+
+TEST(ScenarioLoader, OutOfRangeSaysTheRange) {
+    const std::string m = errorOf(with(R"(mass="30 kg")", R"(mass="-3 kg")"));
+    EXPECT_EQ(m, "inline/t.xml:3: <mechanics> attribute 'mass': expected a mass > 0 kg, got '-3 kg'");
+    expectContains(errorOf(with(R"(Ts="0.5 ms")", R"(Ts="0 ms")")), {"inline/t.xml:13:", "'Ts'", "> 0 s"});
+    expectContains(errorOf(with("ki=\"500 V/(m*s)\"", "ki=\"-1\"")),
+                   {"inline/t.xml:14:", "<PI>", "'ki'", ">= 0 V/(m*s)"});
+}
+
+TEST(ScenarioLoader, ChamberThatWouldEmptyNamesAreaAndStroke) {
+    const std::string m = errorOf(with(R"(total_volume="1.2e-4 m3")", R"(total_volume="7e-5 m3")"));
+    expectContains(m, {"inline/t.xml:4:", "'total_volume'", "area*stroke", "chamber empties", "'area'", "'stroke'",
+                       "got '7e-5 m3'"});
+}
+
+TEST(ScenarioLoader, SupplyBelowReturnNamesBoth) {
+    const std::string m = errorOf(with(R"(Ps="10 MPa" Pr="0 Pa")", R"(Ps="1 bar" Pr="2 bar")"));
+    expectContains(m, {"inline/t.xml:6:", "<supply> attribute 'Ps'", "<supply> attribute 'Pr'", "got '1 bar'"});
+}
+
+TEST(ScenarioLoader, FrictionOrderingNamesBothFields) {
+    expectContains(errorOf(with(R"(fs="300 N")", R"(fs="50 N")")),
+                   {"inline/t.xml:9:", "'fs'", "'fc'", ">= fc = 100 N"});
+    expectContains(errorOf(with(R"(b2="80 s/m")", R"(b2="600 s/m")")), {"inline/t.xml:9:", "'b1'", "'b2'"});
+}
+
+TEST(ScenarioLoader, IntegersAreStrictAndRanged) {
+    expectContains(errorOf(with(R"(order="2")", R"(order="2.5")")),
+                   {"inline/t.xml:7:", "'order'", "an integer", "'2.5'"});
+    expectContains(errorOf(with(R"(order="2")", R"(order="3")")), {"inline/t.xml:7:", "from 0 to 2"});
+    expectContains(errorOf(with(R"(seed="1")", R"(seed="-1")")), {"inline/t.xml:17:", "'seed'", ">= 0"});
+}
+
+TEST(ScenarioLoader, InfinityOnlyForTheBristleRateCap) {
+    const ScenarioSpec s = parseScenario(with(R"(b2="80 s/m")", R"(b2="80 s/m" bristle_rate_cap="1e4 1/s")"), kFile);
+    EXPECT_EQ(s.plant.actuator.bristleRateCap_per_s, 1e4);
+    expectContains(errorOf(with(R"(b2="80 s/m")", R"(b2="80 s/m" sigma0="inf")")),
+                   {"inline/t.xml:9:", "'sigma0'", "finite"});
+    expectContains(errorOf(with(R"(b2="80 s/m")", R"(b2="80 s/m" bristle_rate_cap="0")")),
+                   {"'bristle_rate_cap'", "> 0 1/s"});
+}
+
+TEST(ScenarioLoader, BooleanIsTrueOrFalse) {
+    expectContains(errorOf(with(R"(enabled="true")", R"(enabled="yes")")),
+                   {"inline/t.xml:10:", "'enabled'", "true or false"});
+}
+
+TEST(ScenarioLoader, AccuracyAndIntegratorAreChecked) {
+    expectContains(errorOf(with(R"(accuracy="1e-5")", R"(accuracy="0.5")")),
+                   {"inline/t.xml:17:", "'accuracy'", "in (0, 0.1]"});
+    expectContains(errorOf(with(R"(integrator="rk_merson")", R"(integrator="euler")")),
+                   {"inline/t.xml:17:", "'integrator'", "rk_merson, rk3, rk2, cpodes, verlet", "'euler'"});
+}
+
+TEST(ScenarioLoader, OutputIntervalMustBeAMultipleOfTsAndNamesBoth) {
+    const std::string m = errorOf(with(R"(output_interval="1 ms")", R"(output_interval="0.7 ms")"));
+    expectContains(m, {"inline/t.xml:17:", "'output_interval'", "integer multiple of Ts",
+                       "<controller> attribute 'Ts' at inline/t.xml:13"});
+    EXPECT_NO_THROW(parseScenario(with(R"(output_interval="1 ms")", R"(output_interval="1.5 ms")"), kFile));
+}
+
+TEST(ScenarioLoader, InitialStrokeInsideTheStroke) {
+    expectContains(errorOf(with(R"(initial_stroke="0 mm")", R"(initial_stroke="44 mm")")),
+                   {"inline/t.xml:3:", "'initial_stroke'", "stroke/2 = 0.044 m",
+                    "<cylinder> attribute 'stroke' at inline/t.xml:4"});
+}
+
+TEST(ScenarioLoader, AttributeOnAContinuationLineReportsThatLine) {
+    const std::string m = errorOf(with(R"(rated_drop="70 bar")", "\n           rated_drop=\"-70 bar\""));
+    expectContains(m, {"inline/t.xml:8:", "<valve> attribute 'rated_drop'"});
+}
+
+TEST(ScenarioLoader, TextInsideAnElementIsAnError) {
+    expectContains(errorOf(with(R"(<sensor quantization="5 nm"/>)", R"(<sensor>5 nm</sensor>)")),
+                   {"inline/t.xml:16:", "unexpected text", "<sensor>"});
+}
+
+TEST(ScenarioLoader, PlantFileAndInlineChildrenContradict) {
+    const std::string m = errorOf(with("<plant>", R"(<plant file="models/bench_default.xml">)"));
+    // The referenced file does not exist next to inline/t.xml: the missing file is reported first.
+    expectContains(m, {"inline/t.xml:2:", "'file'", "inline/models/bench_default.xml"});
+
+    const std::string scenario = with("<plant>", R"(<plant file="models/bench_default.xml">)");
+    try {
+        parseScenario(scenario, kSourceDir + "/scenarios/x.xml");
+        FAIL() << "accepted both file= and inline children";
+    } catch (const InputError& e) {
+        expectContains(e.what(), {"x.xml:2:", "<plant> attribute 'file'", "not both", "<mechanics>"});
+    }
+}
+
+// ---- plant files --------------------------------------------------------------------------------
+
+TEST(PlantFiles, ResolvedRelativeToTheScenarioDirectory) {
+    const fs::path d = scratchDir("relative");
+    writeFile(d / "plants/heavy.xml", "<plant>\n  <mechanics mass=\"45 kg\"/>\n</plant>\n");
+    writeFile(d / "cases/run.xml", withPlantFile("../plants/heavy.xml"));
+    const ScenarioSpec s = loadScenario((d / "cases/run.xml").string());
+    EXPECT_EQ(s.plant.mass_kg, 45.0);
+    EXPECT_EQ(s.name, "run");
+    EXPECT_EQ(fs::path(s.plant.sourceFile), d / "plants/heavy.xml");
+}
+
+TEST(PlantFiles, AMissingPlantFileNamesIt) {
+    const fs::path d = scratchDir("missing");
+    writeFile(d / "s.xml", "<scenario>\n  <plant file=\"nowhere/p.xml\"/>\n</scenario>\n");
+    expectContains(loadErrorOf(d / "s.xml"), {"s.xml:2:", "<plant> attribute 'file'", "nowhere/p.xml", "No such file"});
+    expectContains(loadErrorOf(d / "absent.xml"), {"absent.xml: cannot read", "No such file"});
+}
+
+TEST(PlantFiles, ErrorsInsideThePlantFileNameThatFileAndTheStrokeContradictionNamesBoth) {
+    const fs::path d = scratchDir("two_files");
+    writeFile(d / "p.xml", "<plant>\n  <cylinder stroke=\"10 mm\" total_volume=\"1e-4 m3\"/>\n</plant>\n");
+    writeFile(d / "bad.xml", "<plant>\n\n  <fluid bulk_modulus=\"-1\"/>\n</plant>\n");
+    writeFile(d / "s.xml", withPlantFile("p.xml"));
+    expectContains(loadErrorOf(d / "s.xml"), {"s.xml:3: <trajectory> attribute 'amplitude'", "stroke/2 = 0.005 m",
+                                              "<cylinder> attribute 'stroke' at ", "p.xml:2"});
+    try {
+        loadPlant((d / "bad.xml").string());
+        FAIL();
+    } catch (const InputError& e) {
+        expectContains(e.what(), {"bad.xml:3: <fluid> attribute 'bulk_modulus'", "> 0 Pa"});
+    }
+}
+
+// ---- overrides ------------------------------------------------------------------------------------
+
+TEST(Overrides, ParseOverride) {
+    const Override o = parseOverride("controller.Ts=2e-4");
+    EXPECT_EQ(o.path, "controller.Ts");
+    EXPECT_EQ(o.value, "2e-4");
+    EXPECT_EQ(parseOverride("plant.valve.natural_frequency=100 Hz").value, "100 Hz");
+    for (const char* bad : {"controller.Ts", "=1", "controller.Ts=", "controller..Ts=1", ".Ts=1"}) {
+        try {
+            parseOverride(bad);
+            ADD_FAILURE() << "accepted " << bad;
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("--set ", 0), 0u) << e.what();
+        }
+    }
+    expectContains(errorOf(kScenario, {{"controller.", "1"}}), {"--set controller.=1:", "PATH=VALUE"});
+}
+
+TEST(Overrides, ChangeTheValuesOfAnInlineScenario) {
+    const ScenarioSpec s = parseScenario(kScenario, kFile,
+                                         {{"controller.Ts", "0.25 ms"},
+                                          {"controller.PI.kp", "2000"},
+                                          {"plant.valve.order", "1"},
+                                          {"plant.friction.sigma0", "1e8"},
+                                          {"sensor.noise_std", "2 nm"},
+                                          {"trajectory.amplitude", "5 mm"},
+                                          {"simulation.duration", "2 s"},
+                                          {"plant.end_stops.enabled", "false"},
+                                          {"name", "renamed"}});
+    EXPECT_EQ(s.controller.samplePeriod_s, 0.25e-3);
+    EXPECT_EQ(s.controller.pi.kp_V_per_m, 2000.0);
+    EXPECT_EQ(s.plant.actuator.valve.order, 1);
+    EXPECT_EQ(s.plant.actuator.lugre.sigma0_N_per_m, 1e8);
+    EXPECT_EQ(s.sensor.noiseStd_m, 2e-9);
+    EXPECT_EQ(s.trajectory.amplitude_m, 5e-3);
+    EXPECT_EQ(s.simulation.duration_s, 2.0);
+    EXPECT_FALSE(s.plant.actuator.endStops.enabled);
+    EXPECT_EQ(s.name, "renamed");
+}
+
+TEST(Overrides, CreateAnOptionalElement) {
+    const std::string noSensor = with(R"(<sensor quantization="5 nm"/>)", "");
+    const ScenarioSpec s = parseScenario(noSensor, kFile, {{"sensor.delay_samples", "2"}});
+    EXPECT_EQ(s.sensor.delaySamples, 2);
+    EXPECT_EQ(s.sensor.quantization_m, 5e-9);   // the rest keeps its default
+}
+
+TEST(Overrides, ReachIntoTheReferencedPlantFile) {
+    const ScenarioSpec s = loadScenario(
+        kSourceDir + "/scenarios/normal_pi.xml",
+        {{"plant.valve.order", "0"}, {"plant.supply.Ps", "200 bar"}, {"plant.file", "models/bench_default.xml"}});
+    EXPECT_EQ(s.plant.actuator.valve.order, 0);
+    EXPECT_EQ(s.plant.actuator.supplyPressure_Pa, 2e7);
+}
+
+TEST(Overrides, ABadValueNamesTheOverride) {
+    EXPECT_EQ(errorOf(kScenario, {{"controller.Ts", "-1"}}), "--set controller.Ts=-1: expected a time > 0 s, got '-1'");
+    expectContains(errorOf(kScenario, {{"plant.valve.order", "2.5"}}), {"--set plant.valve.order=2.5:", "an integer"});
+    expectContains(loadErrorOf(kSourceDir + "/scenarios/normal_pi.xml", {{"plant.mechanics.mass", "30 mm"}}),
+                   {"--set plant.mechanics.mass=30 mm: expected a mass in one of kg, g"});
+}
+
+TEST(Overrides, AnOverrideThatBreaksACrossCheckIsBlamed) {
+    const std::string m = errorOf(kScenario, {{"controller.Ts", "0.3 ms"}});
+    expectContains(m, {"--set controller.Ts=0.3 ms: <simulation> attribute 'output_interval' at inline/t.xml:17",
+                       "integer multiple of Ts"});
+    expectContains(
+        errorOf(kScenario, {{"plant.cylinder.stroke", "10 mm"}}),
+        {"--set plant.cylinder.stroke=10 mm: <trajectory> attribute 'amplitude' at inline/t.xml:12", "stroke/2"});
+    expectContains(errorOf(kScenario, {{"plant.cylinder.stroke", "200 mm"}}),
+                   {"--set plant.cylinder.stroke=200 mm: <cylinder> attribute 'total_volume' at inline/t.xml:4",
+                    "chamber empties"});
+}
+
+TEST(Overrides, UnknownAttributeOrElementNamesThePathAndWhatExists) {
+    expectContains(errorOf(kScenario, {{"controller.Tss", "1"}}),
+                   {"--set controller.Tss=1:", "unknown attribute 'Tss' on <controller>", "type, Ts"});
+    expectContains(errorOf(kScenario, {{"plant.valves.order", "1"}}),
+                   {"--set plant.valves.order=1:", "unknown element <valves> in <plant>", "valve"});
+}
+
+TEST(Overrides, CannotCreateARequiredElement) {
+    const std::string noTrajectory =
+        with(R"(<trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s"/>)", "");
+    expectContains(errorOf(noTrajectory, {{"trajectory.type", "constant"}}),
+                   {"--set trajectory.type=constant:", "no <trajectory>", "required"});
+}
