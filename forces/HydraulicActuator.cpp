@@ -2,6 +2,7 @@
 
 #include "forces/OrificeFlow.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -132,7 +133,8 @@ public:
         const ValveParameters& vp = p_.valve;
         const double dpl = vp.laminarDrop_Pa;
 
-        r.command_V = command(s);
+        // The servo amplifier saturates the command (PLANT.md), whoever wrote it.
+        r.command_V = std::clamp(command(s), -vp.maxInput_V, vp.maxInput_V);
         const double spoolTarget = r.command_V / vp.ratedInput_V;
         const double xv = iXv_ >= 0 ? z[iXv_] : spoolTarget;
         r.spool = xv;
