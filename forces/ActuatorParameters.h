@@ -55,8 +55,9 @@ struct ActuatorParameters {
     LuGreParameters lugre;
     // Numerical treatment of the bristle state: where N(v) exceeds this rate [1/s], z relaxes to
     // its steady state g_s(v)/sigma0 at this rate instead of N(v). The steady-state curve and all
-    // dynamics with N(v) <= cap (pre-sliding, reversals) are unchanged. Infinity = exact LuGre.
-    double bristleRateCap_per_s = INFINITY;
+    // dynamics with N(v) <= cap (pre-sliding, reversals, the Stribeck peak up to ~4.7 mm/s) are
+    // unchanged, while an explicit integrator can step over z at 2 kHz sampling. INFINITY = exact.
+    double bristleRateCap_per_s = 5000.0;
     EndStopParameters endStops;
 
     double halfStroke_m() const { return 0.5 * stroke_m; }

@@ -8,5 +8,5 @@
     <PI kp="1500 V/m" ki="500 V/(m*s)"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
-  <simulation duration="50 s" integrator="rk_merson" accuracy="1e-5" output_interval="1 ms" seed="1"/>
+  <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
 </scenario>

@@ -128,7 +128,7 @@ TEST(ShippedScenarios, NormalPiGivesThePlantMdNumbersInSi) {
     EXPECT_EQ(a.lugre.sigma0_N_per_m, 2.4e8);
     EXPECT_EQ(a.lugre.sigma1_Ns_per_m, 3.6e4);
     EXPECT_EQ(a.lugre.sigma2_Ns_per_m, 4000.0);
-    EXPECT_TRUE(std::isinf(a.bristleRateCap_per_s));
+    EXPECT_EQ(a.bristleRateCap_per_s, 5000.0);
     EXPECT_TRUE(a.endStops.enabled);
     EXPECT_EQ(a.endStops.stiffness_N_per_m, 2e8);
     EXPECT_EQ(a.endStops.damping_s_per_m, 5.0);
@@ -145,8 +145,8 @@ TEST(ShippedScenarios, NormalPiGivesThePlantMdNumbersInSi) {
     EXPECT_EQ(s.sensor.noiseStd_m, 0.0);
     EXPECT_EQ(s.sensor.delaySamples, 0);
     EXPECT_EQ(s.simulation.duration_s, 50.0);
-    EXPECT_EQ(s.simulation.integrator, IntegratorType::RungeKuttaMerson);
-    EXPECT_EQ(s.simulation.accuracy, 1e-5);
+    EXPECT_EQ(s.simulation.integrator, IntegratorType::RungeKutta3);
+    EXPECT_EQ(s.simulation.accuracy, 1e-3);
     EXPECT_EQ(s.simulation.outputInterval_s, 1e-3);
     EXPECT_EQ(s.simulation.seed, 1u);
     EXPECT_EQ(fs::path(s.plant.sourceFile), fs::path(kSourceDir) / "scenarios/models/bench_default.xml");

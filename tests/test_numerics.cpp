@@ -1,0 +1,29 @@
+// The default numerics (Runge-Kutta 3 at accuracy 1e-3 and the bristle rate cap) against the
+// exact LuGre plant integrated tightly: the tracking indexes must agree to the default accuracy.
+#include "model/ScenarioLoader.h"
+#include "model/Simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace hydrosim;
+
+TEST(Numerics, DefaultIntegrationAndBristleCapKeepTheIndexesOfTheExactPlant) {
+    ScenarioSpec fast = loadScenario(std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/normal_pi.xml");
+    // Two periods: the second one is taken, with the reference at full amplitude and reversals.
+    fast.simulation.duration_s = 4.1;
+    ASSERT_TRUE(std::isfinite(fast.plant.actuator.bristleRateCap_per_s));
+    ScenarioSpec exact = fast;
+    exact.plant.actuator.bristleRateCap_per_s = INFINITY;
+    exact.simulation.integrator = IntegratorType::RungeKuttaMerson;
+    exact.simulation.accuracy = 1e-7;
+
+    const TrackingIndexes a = runScenario(fast).indexes, b = runScenario(exact).indexes;
+    // Relative agreement to the default accuracy (1e-3); hydrosim-bench measures ~1e-4 over 50 s.
+    const double tol = fast.simulation.accuracy;
+    EXPECT_NEAR(a.Me_m, b.Me_m, tol * b.Me_m);
+    EXPECT_NEAR(a.mu_m, b.mu_m, tol * b.mu_m);
+    EXPECT_NEAR(a.sigma_m, b.sigma_m, tol * b.sigma_m);
+    EXPECT_NEAR(a.uMax_V, b.uMax_V, tol * b.uMax_V);
+}
