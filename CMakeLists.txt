@@ -56,6 +56,8 @@ add_library(hydrosim_model STATIC
   model/Simulation.cpp
   model/Metrics.cpp
   model/OutputFiles.cpp
+  model/Comparison.cpp
+  model/Plots.cpp
 )
 target_include_directories(hydrosim_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hydrosim_model PUBLIC hydrosim_forces hydrosim_control tinyxml2::tinyxml2
@@ -63,6 +65,8 @@ target_link_libraries(hydrosim_model PUBLIC hydrosim_forces hydrosim_control tin
 
 add_executable(hydrosim scenarios/hydrosim_main.cpp)
 target_link_libraries(hydrosim PRIVATE hydrosim_model CLI11::CLI11)
+# The default scenario folder of `hydrosim compare`.
+target_compile_definitions(hydrosim PRIVATE HYDROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(hydrosim-bench scenarios/bench_integrators.cpp)
 target_link_libraries(hydrosim-bench PRIVATE hydrosim_model)

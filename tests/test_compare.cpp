@@ -1,0 +1,257 @@
+// `hydrosim compare` and the plots: on four short PI scenarios with different gains standing in
+// for the four controllers' files (0.5 s each), never on the shipped 50 s scenarios.
+#include "model/PaperResults.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+struct Result {
+    int exitCode;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("hydrosim_compare_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+// env: assignments put before the command, e.g. "PATH=/nonexistent".
+Result runHydrosim(const std::string& args, const fs::path& dir, const std::string& env = "") {
+    const std::string cmd = env + " " + std::string(HYDROSIM_EXE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
+                            (dir / "stderr").string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
+}
+
+const std::string kPlant = HYDROSIM_SOURCE_DIR "/scenarios/models/bench_default.xml";
+
+// A 0.5 s PI scenario; plant: a <plant .../> element.
+std::string scenario(double kp_V_per_m, const std::string& plant = "<plant file=\"" + kPlant + "\"/>") {
+    return "<scenario>\n  " + plant +
+           "\n  <trajectory type=\"atan_sine\" amplitude=\"10 mm\" frequency=\"3.14 rad/s\" ramp_time_constant=\"1 s\"/>\n"
+           "  <controller type=\"PI\" Ts=\"0.5 ms\"><PI kp=\"" + std::to_string(kp_V_per_m) + " V/m\" ki=\"500 V/(m*s)\"/></controller>\n"
+           "  <simulation duration=\"0.5 s\"/>\n</scenario>\n";
+}
+
+const char* const kControllers[] = {"OFALuGre", "OFAC", "ESOC", "PI"};
+const char* const kStems[] = {"ofalugre", "ofac", "esoc", "pi"};
+
+// normal_<controller>.xml in dir; higher gains stand for the better controllers, so the ranking
+// in Me and mu is the paper's. divergent: the ESOC file without end stops under -20 kN, which
+// pushes the rod through the cap.
+void writeScenarios(const fs::path& dir, bool divergent = false) {
+    const double kp[] = {3000, 2500, 2000, 1500};
+    for (int i = 0; i < 4; ++i) {
+        const std::string plant = divergent && i == 2 ? "<plant><end_stops enabled=\"false\"/>"
+                                                        "<external_load type=\"constant\" force=\"-20e3 N\"/></plant>"
+                                                      : "<plant file=\"" + kPlant + "\"/>";
+        std::ofstream(dir / (std::string("normal_") + kStems[i] + ".xml")) << scenario(kp[i], plant);
+    }
+}
+
+void expectPng(const fs::path& p) {
+    ASSERT_TRUE(fs::exists(p)) << p;
+    const std::string bytes = slurp(p);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << p;
+    EXPECT_GT(bytes.size(), 10000u) << p;   // a drawn figure, not an empty canvas
+}
+
+std::vector<std::string> keys(const ordered_json& j) {
+    std::vector<std::string> k;
+    for (auto it = j.begin(); it != j.end(); ++it) k.push_back(it.key());
+    return k;
+}
+
+void expectNoTemporaries(const fs::path& dir) {
+    for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
+// One comparison of the four good files, shared by the tests that read it.
+class Compare : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = scratch("ok");
+        fs::create_directories(dir_ / "scenarios");
+        writeScenarios(dir_ / "scenarios");
+        result_ = runHydrosim("compare normal --scenarios " + (dir_ / "scenarios").string() + " --out " + out().string(), dir_);
+    }
+    static fs::path out() { return dir_ / "out"; }
+    static fs::path dir_;
+    static Result result_;
+};
+fs::path Compare::dir_;
+Result Compare::result_;
+
+} // namespace
+
+TEST_F(Compare, WritesCompareJsonShapedAsDocumented) {
+    ASSERT_EQ(result_.exitCode, 0) << result_.err;
+    const auto j = ordered_json::parse(slurp(out() / "compare.json"));
+    EXPECT_EQ(keys(j), (std::vector<std::string>{"trajectory", "controllers", "paper"}));
+    EXPECT_EQ(j["trajectory"], "normal");
+    const std::vector<std::string> names(std::begin(kControllers), std::end(kControllers));
+    EXPECT_EQ(keys(j["controllers"]), names);
+    EXPECT_EQ(keys(j["paper"]), names);
+    for (const char* name : kControllers) {
+        const ordered_json& c = j["controllers"][name];
+        EXPECT_EQ(keys(c), (std::vector<std::string>{"status", "Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"}));
+        EXPECT_EQ(c["status"], "ok");
+        EXPECT_EQ(keys(j["paper"][name]), (std::vector<std::string>{"Me_mm", "mu_mm", "sigma_mm"}));
+    }
+    for (const auto& p : hydrosim::kPaperNormal) {
+        EXPECT_EQ(j["paper"][p.controller]["Me_mm"].get<double>(), p.Me_mm);
+        EXPECT_EQ(j["paper"][p.controller]["mu_mm"].get<double>(), p.mu_mm);
+        EXPECT_EQ(j["paper"][p.controller]["sigma_mm"].get<double>(), p.sigma_mm);
+    }
+    EXPECT_EQ(j["paper"]["PI"]["Me_mm"].get<double>(), 0.2628);
+}
+
+TEST_F(Compare, NumbersAreThoseOfEachControllersSummary) {
+    ASSERT_EQ(result_.exitCode, 0) << result_.err;
+    const auto j = ordered_json::parse(slurp(out() / "compare.json"));
+    for (const char* name : kControllers) {
+        ASSERT_TRUE(fs::exists(out() / name / "timeseries.csv")) << name;
+        const auto s = ordered_json::parse(slurp(out() / name / "summary.json"));
+        for (const char* k : {"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"})
+            EXPECT_EQ(j["controllers"][name][k].get<double>(), s[k].get<double>()) << name << " " << k;
+        EXPECT_NEAR(s["sim_time_s"].get<double>(), 0.5, 1e-9);
+    }
+    expectNoTemporaries(out());
+}
+
+TEST_F(Compare, ParallelRunsGiveWhatALoneRunGives) {
+    ASSERT_EQ(result_.exitCode, 0) << result_.err;
+    const fs::path d = scratch("lone");
+    ASSERT_EQ(runHydrosim("run " + (dir_ / "scenarios/normal_ofac.xml").string() + " --out " + (d / "o").string(), d).exitCode, 0);
+    EXPECT_EQ(slurp(d / "o/timeseries.csv"), slurp(out() / "OFAC/timeseries.csv"));
+}
+
+TEST_F(Compare, PrintsThePaperBesideTheSimulationAndTheRanking) {
+    ASSERT_EQ(result_.exitCode, 0) << result_.err;
+    const std::string& t = result_.out;
+    for (const char* s : {"OFALuGre", "OFAC", "ESOC", "PI", "0.0664", "0.2628", "peak |u|", "saturated",
+                          "ranking OFALuGre < OFAC < ESOC < PI", "by Me: yes", "by mu: yes"})
+        EXPECT_NE(t.find(s), std::string::npos) << "missing '" << s << "' in:\n" << t;
+}
+
+TEST_F(Compare, DrawsThePlotsBesideTheirScripts) {
+    ASSERT_EQ(result_.exitCode, 0) << result_.err;
+    for (const char* stem : {"tracking", "errors", "inputs"}) {
+        expectPng(out() / (std::string(stem) + ".png"));
+        EXPECT_NE(slurp(out() / (std::string(stem) + ".gp")).find("OFALuGre/timeseries.csv"), std::string::npos) << stem;
+    }
+    // PI stand-ins log no parameter estimates.
+    EXPECT_FALSE(fs::exists(out() / "estimates.png"));
+    EXPECT_NE(result_.out.find("estimates.png skipped"), std::string::npos) << result_.out;
+}
+
+TEST(CompareDivergence, ADivergedRunIsReportedAndTheOthersAreWritten) {
+    const fs::path d = scratch("diverge");
+    fs::create_directories(d / "scenarios");
+    writeScenarios(d / "scenarios", /*divergent=*/true);
+    const Result r = runHydrosim("compare normal --jobs 2 --scenarios " + (d / "scenarios").string() + " --out " + (d / "o").string(), d);
+    EXPECT_EQ(r.exitCode, 3) << r.err;
+    const auto j = ordered_json::parse(slurp(d / "o/compare.json"));
+    const ordered_json& esoc = j["controllers"]["ESOC"];
+    EXPECT_EQ(keys(esoc), (std::vector<std::string>{"status", "failure", "failure_time_s"}));
+    EXPECT_EQ(esoc["status"], "diverged");
+    EXPECT_NE(esoc["failure"].get<std::string>().find("chamber"), std::string::npos) << esoc.dump();
+    EXPECT_GT(esoc["failure_time_s"].get<double>(), 0.0);
+    EXPECT_LT(esoc["failure_time_s"].get<double>(), 0.5);
+    EXPECT_FALSE(fs::exists(d / "o/ESOC/summary.json"));
+    for (const char* name : {"OFALuGre", "OFAC", "PI"}) {
+        EXPECT_EQ(j["controllers"][name]["status"], "ok") << name;
+        EXPECT_TRUE(fs::exists(d / "o" / name / "timeseries.csv")) << name;
+        EXPECT_TRUE(fs::exists(d / "o" / name / "summary.json")) << name;
+    }
+    EXPECT_NE(r.out.find("diverged at t = "), std::string::npos) << r.out;
+    expectPng(d / "o/errors.png");
+}
+
+TEST(CompareBadInput, ABadOverrideWritesNothing) {
+    const fs::path d = scratch("badset");
+    fs::create_directories(d / "scenarios");
+    writeScenarios(d / "scenarios");
+    const std::string base = "compare normal --scenarios " + (d / "scenarios").string() + " --out " + (d / "o").string();
+    for (const std::string set : {"controller.PI.kp=fast", "controller.Tz=1e-3"}) {
+        const Result r = runHydrosim(base + " --set " + set, d);
+        EXPECT_EQ(r.exitCode, 2) << r.err;
+        EXPECT_NE(r.err.find("--set " + set), std::string::npos) << r.err;
+        // The message says which file the override failed on.
+        EXPECT_NE(r.err.find("normal_ofalugre.xml"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(fs::exists(d / "o"));
+    }
+}
+
+TEST(CompareBadInput, MissingFilesAndBadArgumentsWriteNothing) {
+    const fs::path d = scratch("badargs");
+    fs::create_directories(d / "scenarios");
+    writeScenarios(d / "scenarios");
+    const std::string where = " --scenarios " + (d / "scenarios").string() + " --out " + (d / "o").string();
+    const Result slow = runHydrosim("compare slow" + where, d);   // no slow_*.xml there
+    EXPECT_EQ(slow.exitCode, 2) << slow.err;
+    EXPECT_NE(slow.err.find("slow_ofalugre.xml"), std::string::npos) << slow.err;
+    EXPECT_EQ(runHydrosim("compare fast" + where, d).exitCode, 2);
+    EXPECT_EQ(runHydrosim("compare normal --jobs 0" + where, d).exitCode, 2);
+    EXPECT_FALSE(fs::exists(d / "o"));
+}
+
+TEST(RunPlot, RunDrawsErrorAndCommand) {
+    const fs::path d = scratch("runplot");
+    std::ofstream(d / "s.xml") << scenario(1500);
+    const Result r = runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectPng(d / "o/run.png");
+    const std::string script = slurp(d / "o/run.gp");
+    EXPECT_NE(script.find("column(\"e\")"), std::string::npos);
+    EXPECT_NE(script.find("column(\"u\")"), std::string::npos);
+    expectNoTemporaries(d / "o");
+}
+
+TEST(RunPlot, WithoutGnuplotTheDataAreWrittenAndTheExitCodeIs1) {
+    const fs::path d = scratch("nognuplot");
+    std::ofstream(d / "s.xml") << scenario(1500);
+    const Result r = runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d, "PATH=/nonexistent");
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("gnuplot"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("run.png"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(d / "o/timeseries.csv"));
+    EXPECT_TRUE(fs::exists(d / "o/summary.json"));
+    EXPECT_FALSE(fs::exists(d / "o/run.png"));
+    expectNoTemporaries(d / "o");
+
+    fs::create_directories(d / "scenarios");
+    writeScenarios(d / "scenarios");
+    const Result c = runHydrosim("compare normal --scenarios " + (d / "scenarios").string() + " --out " + (d / "c").string(), d,
+                              "PATH=/nonexistent");
+    EXPECT_EQ(c.exitCode, 1) << c.err;
+    EXPECT_NE(c.err.find("gnuplot"), std::string::npos) << c.err;
+    EXPECT_TRUE(fs::exists(d / "c/compare.json"));
+    EXPECT_TRUE(fs::exists(d / "c/PI/summary.json"));
+    EXPECT_FALSE(fs::exists(d / "c/tracking.png"));
+}
