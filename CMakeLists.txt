@@ -33,6 +33,12 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_library(hydrosim_control STATIC
   control/PIController.cpp
   control/Sensor.cpp
+  control/ExactDiscretization.cpp
+  control/ExtendedStateObserver.cpp
+  control/ESOController.cpp
+  control/VelocityObserver.cpp
+  control/DualFrictionObserver.cpp
+  control/OFALuGreController.cpp
 )
 target_include_directories(hydrosim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hydrosim_control PUBLIC Eigen3::Eigen)

@@ -47,7 +47,7 @@ public:
         // tanh(b v)/v = b - b^3 v^2/3 + 2 b^5 v^4/15 - ...; below 1e-6 m/s the dropped term is
         // under 1e-19 relative for b <= 1e3 s/m, and the direct quotient above it loses no digits.
         const double b1 = p_.b1_s_per_m, b2 = p_.b2_s_per_m, b3 = p_.b3_s_per_m;
-        auto series = [&v](double b) {
+        auto series = [&v](double b) -> T {  // T, not an expression template of temporaries
             const T bv2 = (b * v) * (b * v);
             return b * (1.0 - bv2 / 3.0 + 2.0 * bv2 * bv2 / 15.0);
         };

@@ -199,7 +199,56 @@ void readPIGains(ElementReader& e, ControllerSpec& c) {
     e.quantity("ki", D::IntegralGain, c.pi.ki_V_per_m_s, Range::nonNegative());
 }
 
+// OFALuGre and OFAC share their gains; the type decides the friction compensation.
+void readARCGains(ElementReader& e, ControllerSpec& c) {
+    OFALuGreParameters& a = c.arc;
+    const Range positive = Range::positive(), nonNegative = Range::nonNegative();
+    e.quantity("k1", D::Rate, a.k1_per_s, positive);
+    e.quantity("k2s", D::Rate, a.k2s_per_s, nonNegative);
+    e.quantity("k3s", D::VoltPerAcceleration, a.k3s_V_s2_per_m, nonNegative);
+    e.quantity("k4s", D::Rate, a.k4s_per_s, nonNegative);
+    e.quantity("omega0", D::Rate, a.omega0_per_s, Range::between(1.0, false, INFINITY, false));
+    e.quantity("omega1", D::Acceleration, a.omega1_m_per_s2, nonNegative);
+    e.quantity("r1", D::Dimensionless, a.observer.r1, nonNegative);
+    e.quantity("r2", D::Time, a.observer.r2_s, nonNegative);
+    const Field zMin = e.quantity("z_min", D::Length, a.observer.zMin_m, Range::between(-INFINITY, false, 0.0, true));
+    e.quantity("z_max", D::Length, a.observer.zMax_m, Range::between(0.0, false, INFINITY, false));
+    (void)zMin;
+    e.boolean("adaptation", a.adaptation);
+    e.choice("velocity_rate",
+             {{"measured", OFALuGreParameters::VelocityRate::Measured},
+              {"observer", OFALuGreParameters::VelocityRate::Observer}},
+             a.velocityRate);
+    e.quantity("friction_bandwidth", D::Rate, a.frictionBandwidth_rad_per_s, positive, /*allowInfinity=*/true);
+    e.choice("friction_velocity", {{"estimated", false}, {"reference", true}}, a.frictionFromReference);
+    const D thetaDims[3] = {D::RateSquared, D::Rate, D::Rate};
+    for (int i = 0; i < 3; ++i) {
+        const std::string name = "theta" + std::to_string(i + 1);
+        e.child(name.c_str(), [&](ElementReader& t) {
+            const Field lo = t.quantity("min", thetaDims[i], a.thetaMin[i]);
+            const Field hi = t.quantity("max", thetaDims[i], a.thetaMax[i]);
+            const Field initial = t.quantity("initial", thetaDims[i], a.theta0[i]);
+            t.quantity("gamma", D::Dimensionless, a.gamma[i], nonNegative);
+            if (!(a.thetaMin[i] <= a.theta0[i] && a.theta0[i] <= a.thetaMax[i]))
+                failContradiction(initial, {lo, hi}, "min <= initial <= max");
+        });
+    }
+    e.child("nominal_friction", [&](ElementReader& f) {
+        LuGreParameters& n = a.nominalFriction;
+        const Field fs = f.quantity("fs", D::Force, n.fs_N);
+        const Field fc = f.quantity("fc", D::Force, n.fc_N, positive);
+        const Field b1 = f.quantity("b1", D::InverseVelocity, n.b1_s_per_m);
+        const Field b2 = f.quantity("b2", D::InverseVelocity, n.b2_s_per_m, nonNegative);
+        f.quantity("b3", D::InverseVelocity, n.b3_s_per_m, positive);
+        f.quantity("sigma0", D::Stiffness, n.sigma0_N_per_m, positive);
+        if (!(n.fs_N >= n.fc_N)) failContradiction(fs, {fc}, "a force >= fc");
+        if (!(n.b1_s_per_m >= n.b2_s_per_m)) failContradiction(b1, {b2}, "an inverse velocity >= b2");
+    });
+}
+
 const ControllerKind kControllers[] = {
+    {ControllerType::OFALuGre, readARCGains},
+    {ControllerType::OFAC, readARCGains},
     {ControllerType::PI, readPIGains},
 };
 
@@ -210,6 +259,7 @@ Field readController(ElementReader& r, ControllerSpec& c) {
     const Field type = r.choiceIndex("type", names, index, /*required=*/true);
     const ControllerKind& chosen = kControllers[index];
     c.type = chosen.type;
+    c.arc.frictionCompensation = c.type != ControllerType::OFAC;
     const Field ts = r.quantity("Ts", D::Time, c.samplePeriod_s, Range::positive());
     for (const auto& k : kControllers) {
         const char* name = toString(k.type);

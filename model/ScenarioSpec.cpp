@@ -14,6 +14,9 @@ double TrajectorySpec::period_s() const {
 
 const char* toString(ControllerType t) {
     switch (t) {
+    case ControllerType::OFALuGre: return "OFALuGre";
+    case ControllerType::OFAC: return "OFAC";
+    case ControllerType::ESOC: return "ESOC";
     case ControllerType::PI: return "PI";
     }
     return "?";

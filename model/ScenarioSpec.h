@@ -1,6 +1,7 @@
 #pragma once
 // What a scenario file says, in SI units, after validation (model/ScenarioLoader). Defaults are
 // PLANT.md's and the paper's; the file format is described in README.md "Scenario files".
+#include "control/OFALuGreController.h"
 #include "control/PIController.h"
 #include "control/Sensor.h"
 #include "forces/ActuatorParameters.h"
@@ -40,12 +41,13 @@ struct TrajectorySpec {
     double period_s() const;
 };
 
-enum class ControllerType { PI };
+enum class ControllerType { OFALuGre, OFAC, ESOC, PI };
 
 struct ControllerSpec {
     ControllerType type = ControllerType::PI;
     double samplePeriod_s = 0.5e-3;   // Ts
     PIGains pi;
+    OFALuGreParameters arc;           // OFALuGre and OFAC (frictionCompensation follows the type)
 };
 
 enum class IntegratorType { RungeKuttaMerson, RungeKutta3, RungeKutta2, CPodes, Verlet };

@@ -10,9 +10,31 @@ using namespace SimTK;
 
 namespace hydrosim {
 
-std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
-    switch (spec.type) {
-    case ControllerType::PI: return std::make_unique<PIController>(spec.pi, spec.samplePeriod_s);
+HydraulicDesignModel designModelOf(const PlantSpec& plant) {
+    const ActuatorParameters& a = plant.actuator;
+    HydraulicDesignModel m;
+    m.mass_kg = plant.mass_kg;
+    m.area_m2 = a.area_m2;
+    m.bulkModulus_Pa = a.bulkModulus_Pa;
+    m.totalVolume_m3 = a.totalVolume_m3;
+    // The reduced model's Ct of a two-chamber plant with external leakage (forces/HydraulicActuator).
+    m.leakage_m3_per_s_Pa = a.internalLeakage_m3_per_s_Pa + 0.5 * a.externalLeakage_m3_per_s_Pa;
+    m.flowGain_m3_per_s_V_sqrtPa = a.valve.paperFlowGain();
+    m.supplyPressure_Pa = a.supplyPressure_Pa - a.returnPressure_Pa;
+    return m;
+}
+
+std::unique_ptr<Controller> makeController(const ScenarioSpec& s) {
+    const ControllerSpec& c = s.controller;
+    switch (c.type) {
+    case ControllerType::PI: return std::make_unique<PIController>(c.pi, c.samplePeriod_s);
+    case ControllerType::OFALuGre:
+    case ControllerType::OFAC: {
+        OFALuGreParameters p = c.arc;
+        p.frictionCompensation = c.type == ControllerType::OFALuGre;
+        return std::make_unique<OFALuGreController>(p, designModelOf(s.plant), c.samplePeriod_s);
+    }
+    case ControllerType::ESOC: break;
     }
     throw std::logic_error("makeController: unknown controller type");
 }
@@ -50,7 +72,7 @@ ScenarioSystem::ScenarioSystem(const ScenarioSpec& spec, SampleSink* sink)
       rod_(matter_.Ground(), Transform(Vec3(kBenchMidLength_m, 0, 0)), rodBody(spec.plant.mass_kg), Transform()),
       actuator_(forces_, matter_.Ground(), Vec3(0), rod_, Vec3(0), kBenchMidLength_m, spec.plant.actuator,
                 makeLoad(spec.plant.externalLoad)),
-      reference_(makeReference(spec.trajectory)), controller_(makeController(spec.controller)),
+      reference_(makeReference(spec.trajectory)), controller_(makeController(spec)),
       sensor_(std::make_unique<Sensor>(spec.sensor, spec.simulation.seed)) {
     system_.addEventHandler(new ControllerEventHandler(system_, actuator_, *reference_, *controller_, *sensor_,
                                                        spec.controller.samplePeriod_s, sink));

@@ -15,7 +15,9 @@
 
 namespace hydrosim {
 
-std::unique_ptr<Controller> makeController(const ControllerSpec& spec);
+// The controller of a scenario; its design model takes the plant's nominal ("known") parameters.
+std::unique_ptr<Controller> makeController(const ScenarioSpec& spec);
+HydraulicDesignModel designModelOf(const PlantSpec& plant);
 std::unique_ptr<SimTK::Function> makeReference(const TrajectorySpec& spec);
 
 class ScenarioSystem {

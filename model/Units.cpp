@@ -46,6 +46,9 @@ const std::vector<DimensionInfo>& table() {
         {Dimension::Rate, "rate", {{"1/s"}}},
         {Dimension::ProportionalGain, "proportional gain", {{"V/m"}}},
         {Dimension::IntegralGain, "integral gain", {{"V/(m*s)"}}},
+        {Dimension::Acceleration, "acceleration", {{"m/s2"}}},
+        {Dimension::RateSquared, "squared rate", {{"1/s2"}}},
+        {Dimension::VoltPerAcceleration, "command per acceleration", {{"V*s2/m"}}},
     };
     return t;
 }

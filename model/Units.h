@@ -27,6 +27,9 @@ enum class Dimension {
     Rate,               // 1/s
     ProportionalGain,   // V/m
     IntegralGain,       // V/(m*s)
+    Acceleration,       // m/s2
+    RateSquared,        // 1/s2
+    VoltPerAcceleration,  // V*s2/m: the paper's k3s
 };
 
 // A text that is not a quantity of the wanted dimension. what() is the "expected ..." phrase,

@@ -1,0 +1,34 @@
+#pragma once
+// The controllers' design model of the actuator (paper Eq. 6-8, CONTROLLERS.md "Notation"),
+// with x3 = PL A / M, the load pressure as an acceleration [m/s^2]:
+//   x3' = g(u, x3) u - c1 x2 - c2 x3 + d2
+//   c1 = 4 A^2 be / (M Vt)  [1/s^2],  c2 = 4 be Ct / Vt  [1/s]
+//   g(u, x3) = (4 A be kt / (M Vt)) sqrt(Ps - sign(u) x3 M / A)   [m/(s^3 V)]
+// These are the parameters the paper calls known; a controller gets its own copy (nominal values),
+// so a plant that differs from them exercises the controller's robustness.
+#include <algorithm>
+#include <cmath>
+
+namespace hydrosim {
+
+struct HydraulicDesignModel {
+    double mass_kg = 30.0;
+    double area_m2 = 904.78e-6;
+    double bulkModulus_Pa = 2e8;
+    double totalVolume_m3 = 1.2e-4;
+    double leakage_m3_per_s_Pa = 7e-12;        // Ct
+    double flowGain_m3_per_s_V_sqrtPa = 1.1969e-8;  // kt
+    double supplyPressure_Pa = 10e6;            // Ps (return at 0)
+
+    double c1() const { return 4.0 * area_m2 * area_m2 * bulkModulus_Pa / (mass_kg * totalVolume_m3); }
+    double c2() const { return 4.0 * bulkModulus_Pa * leakage_m3_per_s_Pa / totalVolume_m3; }
+    // g for a command of sign(u) at x3. The root's argument is kept above 1 % of Ps: the design
+    // model has no meaning beyond, and g must stay > 0 so that the control law can divide by it.
+    double g(double uSign, double x3_m_per_s2) const {
+        const double PL = x3_m_per_s2 * mass_kg / area_m2;
+        const double drop = std::max(supplyPressure_Pa - (uSign >= 0 ? PL : -PL), 0.01 * supplyPressure_Pa);
+        return 4.0 * area_m2 * bulkModulus_Pa * flowGain_m3_per_s_V_sqrtPa / (mass_kg * totalVolume_m3) * std::sqrt(drop);
+    }
+};
+
+} // namespace hydrosim
