@@ -1,4 +1,6 @@
 // The hydrosim executable: outputs, determinism, exit codes and error messages.
+#include "CliHarness.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -15,31 +17,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int exitCode;
-    std::string out, err;
-};
+using hydrosim::testing::Result;
+using hydrosim::testing::runHydrosim;
+using hydrosim::testing::slurp;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hydrosim_cli_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-Result hydrosim(const std::string& args, const fs::path& dir) {
-    const std::string cmd = std::string(HYDROSIM_EXE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
-                            (dir / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
-}
+fs::path scratch(const std::string& name) { return hydrosim::testing::scratch("cli", name); }
 
 const std::string kSource = HYDROSIM_SOURCE_DIR;
 const std::string kNormal = kSource + "/scenarios/normal_pi.xml";
@@ -71,7 +53,7 @@ void expectBadInput(const Result& r, const fs::path& outDir, const std::vector<s
 
 TEST(Cli, RunWritesTheTimeseriesAndSummary) {
     const fs::path d = scratch("run");
-    const Result r = hydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=1", d);
+    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=1", d);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string csv = slurp(d / "o/timeseries.csv");
     EXPECT_EQ(csv.substr(0, csv.find('\n')).rfind("t,x1d,y,y_meas,e,u,xv,P1,P2,z,Ff", 0), 0u);
@@ -91,9 +73,9 @@ TEST(Cli, RunWritesTheTimeseriesAndSummary) {
 TEST(Cli, IdenticalRunsGiveIdenticalFiles) {
     const fs::path d = scratch("determinism");
     const std::string args = " --set simulation.duration=0.5 --set sensor.noise_std=1e-6 --set simulation.seed=7";
-    ASSERT_EQ(hydrosim("run " + kNormal + " --out " + (d / "a").string() + args, d).exitCode, 0);
-    ASSERT_EQ(hydrosim("run " + kNormal + " --out " + (d / "b").string() + args, d).exitCode, 0);
-    ASSERT_EQ(hydrosim("run " + kNormal + " --out " + (d / "c").string() + args + " --set simulation.seed=8", d).exitCode, 0);
+    ASSERT_EQ(runHydrosim("run " + kNormal + " --out " + (d / "a").string() + args, d).exitCode, 0);
+    ASSERT_EQ(runHydrosim("run " + kNormal + " --out " + (d / "b").string() + args, d).exitCode, 0);
+    ASSERT_EQ(runHydrosim("run " + kNormal + " --out " + (d / "c").string() + args + " --set simulation.seed=8", d).exitCode, 0);
     EXPECT_EQ(slurp(d / "a/timeseries.csv"), slurp(d / "b/timeseries.csv"));
     EXPECT_NE(slurp(d / "a/timeseries.csv"), slurp(d / "c/timeseries.csv")) << "the seed must matter";
     auto a = nlohmann::json::parse(slurp(d / "a/summary.json")), b = nlohmann::json::parse(slurp(d / "b/summary.json"));
@@ -105,62 +87,62 @@ TEST(Cli, IdenticalRunsGiveIdenticalFiles) {
 TEST(Cli, MalformedXmlIsBadInput) {
     const fs::path d = scratch("malformed");
     write(d / "s.xml", "<scenario>\n  <plant>\n</scenario>\n");
-    expectBadInput(hydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o", {"s.xml"});
+    expectBadInput(runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o", {"s.xml"});
 }
 
 TEST(Cli, UnknownAttributeNamesFileLineAndField) {
     const fs::path d = scratch("unknown");
     write(d / "s.xml", scenarioWith("    <mechanics mass=\"30 kg\" colour=\"red\"/>\n"));
-    expectBadInput(hydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
+    expectBadInput(runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
                    {"s.xml:3", "mechanics", "colour"});
 }
 
 TEST(Cli, NegativeMassIsBadInput) {
     const fs::path d = scratch("mass");
     write(d / "s.xml", scenarioWith("    <mechanics mass=\"-3 kg\"/>\n"));
-    expectBadInput(hydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
+    expectBadInput(runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
                    {"s.xml:3", "mass", "-3 kg"});
 }
 
 TEST(Cli, WrongUnitIsBadInput) {
     const fs::path d = scratch("unit");
     write(d / "s.xml", scenarioWith("    <supply Ps=\"10 mm\"/>\n"));
-    expectBadInput(hydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
+    expectBadInput(runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
                    {"s.xml:3", "Ps", "mm"});
 }
 
 TEST(Cli, SupplyNotAboveReturnIsBadInput) {
     const fs::path d = scratch("ps");
     write(d / "s.xml", scenarioWith("    <supply Ps=\"1 MPa\" Pr=\"2 MPa\"/>\n"));
-    expectBadInput(hydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
+    expectBadInput(runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
                    {"s.xml:3", "Ps", "Pr"});
 }
 
 TEST(Cli, NotANumberIsBadInput) {
     const fs::path d = scratch("nan");
     write(d / "s.xml", scenarioWith("    <cylinder stroke=\"NaN\"/>\n"));
-    expectBadInput(hydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
+    expectBadInput(runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d), d / "o",
                    {"s.xml:3", "stroke"});
 }
 
 TEST(Cli, BadOverrideNamesTheOverride) {
     const fs::path d = scratch("set");
-    expectBadInput(hydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set controller.Ts=fast", d),
+    expectBadInput(runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set controller.Ts=fast", d),
                    d / "o", {"--set controller.Ts=fast"});
-    expectBadInput(hydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set controller.Tz=1e-3", d),
+    expectBadInput(runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set controller.Tz=1e-3", d),
                    d / "o", {"controller.Tz"});
 }
 
 TEST(Cli, MissingFileAndUnknownOptionAreBadInput) {
     const fs::path d = scratch("missing");
-    expectBadInput(hydrosim("run " + (d / "nope.xml").string() + " --out " + (d / "o").string(), d), d / "o", {"nope.xml"});
-    EXPECT_EQ(hydrosim("run " + kNormal + " --frobnicate", d).exitCode, 2);
+    expectBadInput(runHydrosim("run " + (d / "nope.xml").string() + " --out " + (d / "o").string(), d), d / "o", {"nope.xml"});
+    EXPECT_EQ(runHydrosim("run " + kNormal + " --frobnicate", d).exitCode, 2);
 }
 
 TEST(Cli, DivergenceStopsWithExitCode3AndNoOutputs) {
     // Without end stops a load above Ps*A (9 kN) pushes the rod through the cap.
     const fs::path d = scratch("diverge");
-    const Result r = hydrosim("run " + kNormal + " --out " + (d / "o").string() +
+    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() +
                                   " --set plant.end_stops.enabled=false --set plant.external_load.type=constant"
                                   " --set plant.external_load.force=-20e3 --set simulation.duration=2",
                               d);

@@ -2,6 +2,8 @@
 // for the four controllers' files (0.5 s each), never on the shipped 50 s scenarios.
 #include "model/PaperResults.h"
 
+#include "CliHarness.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -20,32 +22,11 @@ using nlohmann::ordered_json;
 
 namespace {
 
-struct Result {
-    int exitCode;
-    std::string out, err;
-};
+using hydrosim::testing::Result;
+using hydrosim::testing::runHydrosim;
+using hydrosim::testing::slurp;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hydrosim_compare_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-// env: assignments put before the command, e.g. "PATH=/nonexistent".
-Result runHydrosim(const std::string& args, const fs::path& dir, const std::string& env = "") {
-    const std::string cmd = env + " " + std::string(HYDROSIM_EXE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
-                            (dir / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
-}
+fs::path scratch(const std::string& name) { return hydrosim::testing::scratch("compare", name); }
 
 const std::string kPlant = HYDROSIM_SOURCE_DIR "/scenarios/models/bench_default.xml";
 

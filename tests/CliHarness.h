@@ -1,0 +1,42 @@
+#pragma once
+// Running the hydrosim executable from a test: its exit code and what it printed.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace hydrosim::testing {
+
+struct Result {
+    int exitCode;
+    std::string out, err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+// A fresh, empty directory of this process for one test.
+inline std::filesystem::path scratch(const std::string& suite, const std::string& name) {
+    const auto d = std::filesystem::temp_directory_path() /
+                   ("hydrosim_" + suite + "_" + name + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+// env: assignments put before the command, e.g. "PATH=/nonexistent". Output goes to dir.
+inline Result runHydrosim(const std::string& args, const std::filesystem::path& dir, const std::string& env = "") {
+    const std::string cmd = env + " " + std::string(HYDROSIM_EXE) + " " + args + " >" + (dir / "stdout").string() +
+                            " 2>" + (dir / "stderr").string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
+}
+
+} // namespace hydrosim::testing
