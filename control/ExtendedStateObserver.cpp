@@ -23,7 +23,17 @@ ExtendedStateObserver::ExtendedStateObserver(const ESOParameters& p, const Hydra
     B_.col(0) = H_;   // y
     B_(1, 1) = 1;     // -fc atan(bs x1d')/M
     B_(2, 2) = 1;     // g(u, xh3) u
-    d_ = ExactDiscretization(F_, B_, Ts);
+    // The exponential is taken in the scaled coordinates xs_i = xh_i / w0^(i-1) with inputs
+    // [y, phi2 / w0^2, gu / w0^3], where every entry of F and B is O(w0): unscaled, F spans w0^4
+    // (1.6e9) to 1 and Eigen's exp loses up to 3e-8 relative in the small entries of Phi.
+    const Eigen::Vector4d S(1.0, w, w * w, w * w * w);
+    const Eigen::Vector3d W(1.0, w * w, w * w * w);
+    const Matrix4 Fs = S.cwiseInverse().asDiagonal() * F_ * S.asDiagonal();
+    const Eigen::Matrix<double, 4, 3> Bs = S.cwiseInverse().asDiagonal() * B_ * W.asDiagonal();
+    const ExactDiscretization scaled(Fs, Bs, Ts);
+    d_.Phi = S.asDiagonal() * scaled.Phi * S.cwiseInverse().asDiagonal();
+    d_.Gamma0 = S.asDiagonal() * scaled.Gamma0 * W.cwiseInverse().asDiagonal();
+    d_.Gamma1 = S.asDiagonal() * scaled.Gamma1 * W.cwiseInverse().asDiagonal();
 }
 
 void ExtendedStateObserver::initialize(const Vector4& x0, double y0) {
