@@ -246,9 +246,22 @@ void readARCGains(ElementReader& e, ControllerSpec& c) {
     });
 }
 
+void readESOCGains(ElementReader& e, ControllerSpec& c) {
+    ESOCParameters& p = c.eso;
+    const Range positive = Range::positive(), nonNegative = Range::nonNegative();
+    e.quantity("v1", D::Rate, p.v1_per_s, positive);
+    e.quantity("v2", D::Rate, p.v2_per_s, nonNegative);
+    e.quantity("v3", D::Rate, p.v3_per_s, nonNegative);
+    e.quantity("omega0", D::AngularFrequency, p.omega0_rad_per_s, positive);
+    e.quantity("nominal_viscous", D::Damping, p.nominalViscous_Ns_per_m, nonNegative);
+    e.quantity("nominal_coulomb", D::Force, p.nominalCoulomb_N, nonNegative);
+    e.quantity("coulomb_shape", D::InverseVelocity, p.coulombShape_s_per_m, nonNegative);
+}
+
 const ControllerKind kControllers[] = {
     {ControllerType::OFALuGre, readARCGains},
     {ControllerType::OFAC, readARCGains},
+    {ControllerType::ESOC, readESOCGains},
     {ControllerType::PI, readPIGains},
 };
 

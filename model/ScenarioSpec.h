@@ -1,6 +1,7 @@
 #pragma once
 // What a scenario file says, in SI units, after validation (model/ScenarioLoader). Defaults are
 // PLANT.md's and the paper's; the file format is described in README.md "Scenario files".
+#include "control/ESOController.h"
 #include "control/OFALuGreController.h"
 #include "control/PIController.h"
 #include "control/Sensor.h"
@@ -48,6 +49,7 @@ struct ControllerSpec {
     double samplePeriod_s = 0.5e-3;   // Ts
     PIGains pi;
     OFALuGreParameters arc;           // OFALuGre and OFAC (frictionCompensation follows the type)
+    ESOCParameters eso;
 };
 
 enum class IntegratorType { RungeKuttaMerson, RungeKutta3, RungeKutta2, CPodes, Verlet };

@@ -1,5 +1,6 @@
 #include "model/ScenarioSystem.h"
 
+#include "control/ESOController.h"
 #include "control/PIController.h"
 #include "model/AtanSineTrajectory.h"
 
@@ -34,7 +35,7 @@ std::unique_ptr<Controller> makeController(const ScenarioSpec& s) {
         p.frictionCompensation = c.type == ControllerType::OFALuGre;
         return std::make_unique<OFALuGreController>(p, designModelOf(s.plant), c.samplePeriod_s);
     }
-    case ControllerType::ESOC: break;
+    case ControllerType::ESOC: return std::make_unique<ESOController>(c.eso, designModelOf(s.plant), c.samplePeriod_s);
     }
     throw std::logic_error("makeController: unknown controller type");
 }

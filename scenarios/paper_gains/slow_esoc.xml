@@ -1,0 +1,13 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The paper's slow trajectory (Sect. 4, x1d = 10 mm atan(sin(1.256 t))/(pi/4)) under ESOC with the paper's own gains
+     (Sect. 4) and the law as CONTROLLERS.md writes it: the baseline of `hydrosim compare slow --scenarios scenarios/paper_gains`. -->
+<scenario name="slow_esoc_paper_gains">
+  <plant file="../models/bench_default.xml"/>
+  <trajectory type="atan_sine" amplitude="10 mm" frequency="1.256 rad/s" ramp_time_constant="1 s"/>
+  <controller type="ESOC" Ts="0.5 ms">
+    <ESOC v1="500 1/s" v2="400 1/s" v3="200 1/s" omega0="200 rad/s"
+          nominal_viscous="4000 N*s/m" nominal_coulomb="100 N" coulomb_shape="900 s/m"/>
+  </controller>
+  <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
+  <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+</scenario>
