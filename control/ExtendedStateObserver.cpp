@@ -42,8 +42,12 @@ void ExtendedStateObserver::initialize(const Vector4& x0, double y0) {
 }
 
 void ExtendedStateObserver::advance(double yNext, double refVelocity, double u) {
+    advanceWithFriction(yNext, nominalFrictionPerMass(0.0, refVelocity), u);
+}
+
+void ExtendedStateObserver::advanceWithFriction(double yNext, double frictionPerMass, double u) {
     Eigen::Vector3d w;  // inputs at t_k
-    w << y_, -nominalFrictionPerMass(0.0, refVelocity), model_.g(u, x_(2)) * u;
+    w << y_, -frictionPerMass, model_.g(u, x_(2)) * u;
     const Eigen::Vector3d dw(yNext - y_, 0.0, 0.0);  // only y moves over the interval
     x_ = d_.Phi * x_ + d_.Gamma0 * w + d_.Gamma1 * dw;
     y_ = yNext;

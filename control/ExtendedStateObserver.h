@@ -62,6 +62,10 @@ public:
     // From t_k to t_k+1 = t_k + Ts: yNext is y_k+1, refVelocity x1d'(t_k), u the command held over
     // the interval [V].
     void advance(double yNext_m, double refVelocity_m_per_s, double u_V);
+    // The same with the friction per unit mass [m/s^2] held over the interval given by the caller
+    // (an adaptive friction estimate) in place of the nominal atan term; with nominalViscous = 0
+    // and nominalCoulomb = 0 it is the only friction the observer's model has.
+    void advanceWithFriction(double yNext_m, double frictionPerMass_m_per_s2, double u_V);
 
     const Vector4& state() const { return x_; }
     double lastMeasurement_m() const { return y_; }

@@ -23,7 +23,8 @@ void check(bool ok, const char* what) {
 
 OFALuGreController::OFALuGreController(const OFALuGreParameters& p, const HydraulicDesignModel& model, double Ts)
     : p_(p), model_(model), Ts_(Ts), c1_(model.c1()), c2_(model.c2()), nominal_(p.nominalFriction),
-      obs_(p.omega0_per_s, p.omega1_m_per_s2, Ts), friction_(nominal_, p.observer) {
+      obs_(p.omega0_per_s, p.omega1_m_per_s2, Ts), friction_(nominal_, p.observer),
+      eso_(ESOParameters{p.esoOmega0_rad_per_s, 0.0, 0.0, 0.0}, model, Ts) {
     check(Ts > 0, "sample period must be > 0 s");
     check(p.k1_per_s > 0 && p.k2s_per_s >= 0 && p.k3s_V_s2_per_m >= 0 && p.k4s_per_s >= 0, "gains must be >= 0 (k1 > 0)");
     for (int i = 0; i < 3; ++i) {
@@ -40,7 +41,7 @@ void OFALuGreController::reset() {
     theta_ = p_.theta0;
     thetaRate_ = {0, 0, 0};
     x3_ = F_ = 0;
-    x2_ = e2_ = a2_ = a2dot_ = frictionTarget_ = u_ = frictionVelocity_ = 0;
+    x2_ = x2rate_ = e2_ = a2_ = a2dot_ = frictionTarget_ = u_ = frictionVelocity_ = 0;
     started_ = false;
 }
 
@@ -64,22 +65,31 @@ void OFALuGreController::advance(double uApplied) {
     if (p_.frictionCompensation) friction_.advance(frictionVelocity_, e2_, Ts_);
     if (p_.adaptation)
         for (int i = 0; i < 3; ++i) theta_[i] = projectedStep(theta_[i], thetaRate_[i], Ts_, p_.thetaMin[i], p_.thetaMax[i]);
+    if (eso()) {
+        eso_.advanceWithFriction(yNext_, frictionTarget_, uApplied);
+        x3_ = eso_.state()(2);
+    }
     if (filtered()) {
         const double decay = std::exp(-p_.frictionBandwidth_rad_per_s * Ts_);
         F_ = frictionTarget_ + (F_ - frictionTarget_) * decay;
     }
+    if (eso()) return;
     // x^3' = -lambda x^3 + f with f held: exact over Ts.
-    const double lambda = c2_ + p_.k4s_per_s;
-    const double f = model_.g(uApplied, x3_) * uApplied - c1_ * x2_ + p_.k4s_per_s * a2_;
+    const double l3 = p_.pressureCorrection_per_s;
+    const double lambda = c2_ + p_.k4s_per_s + l3;
+    const double f = model_.g(uApplied, x3_) * uApplied - c1_ * x2_ + p_.k4s_per_s * a2_ +
+                     l3 * (x2rate_ + frictionTarget_);
     x3_ = lambda > 0 ? f / lambda + (x3_ - f / lambda) * std::exp(-lambda * Ts_) : x3_ + f * Ts_;
 }
 
 double OFALuGreController::update(const ControllerInput& in) {
+    yNext_ = in.y_m;
     if (started_) advance(in.uApplied_V);
+    else if (eso()) eso_.initialize(ExtendedStateObserver::Vector4(in.y_m, 0, 0, 0), in.y_m);
     started_ = true;
     obs_.update(in.y_m);
 
-    const double x1 = in.y_m, x2 = obs_.velocity();
+    const double x1 = in.y_m, x2 = eso() ? eso_.state()(1) : obs_.velocity();
     const ReferenceSample& r = in.ref;
     const double e1 = x1 - r.x_m, x2eq = r.v_m_per_s - p_.k1_per_s * e1, e2 = x2 - x2eq;
     const double z1 = p_.frictionCompensation ? friction_.z1() : 0.0;
@@ -95,8 +105,13 @@ double OFALuGreController::update(const ControllerInput& in) {
         thetaRate_[i] = p_.adaptation ? projectRate(theta_[i], -p_.gamma[i] * phi[i] * e2, p_.thetaMin[i], p_.thetaMax[i]) : 0.0;
 
     args_ = {x1, x2, theta_[0], theta_[1], theta_[2], z1, z2, r.x_m, r.v_m_per_s, r.a_m_per_s2, F_};
-    const double x2rate =
-        p_.velocityRate == OFALuGreParameters::VelocityRate::Observer ? obs_.pRate() : obs_.velocityRateMeasured();
+    double x2rate;
+    if (eso()) {
+        const double e = in.y_m - eso_.state()(0);  // the ESO's own x^2' with this friction model
+        x2rate = eso_.state()(2) - frictionTarget_ + eso_.gains()(1) * e;
+    } else {
+        x2rate = p_.velocityRate == OFALuGreParameters::VelocityRate::Observer ? obs_.pRate() : obs_.velocityRateMeasured();
+    }
     dir_ = {x2,
             x2rate,
             thetaRate_[0],
@@ -118,9 +133,10 @@ double OFALuGreController::update(const ControllerInput& in) {
     a2_ = a2.value();
     a2dot_ = a2.derivatives()(0);
 
-    const double v = c1_ * x2 + c2_ * x3_ + a2dot_;
+    const double v = c1_ * x2 + c2_ * x3_ + a2dot_ - (eso() ? eso_.state()(3) : 0.0);
     u_ = v / model_.g(v, x3_) - p_.k3s_V_s2_per_m * (x3_ - a2_);
     x2_ = x2;
+    x2rate_ = x2rate;
     e2_ = e2;
     frictionVelocity_ = fv;
     return u_;

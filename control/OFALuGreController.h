@@ -19,6 +19,7 @@
 // (its rates are slow); all with the command actually held over that sample.
 #include "control/Controller.h"
 #include "control/DualFrictionObserver.h"
+#include "control/ExtendedStateObserver.h"
 #include "control/HydraulicDesignModel.h"
 #include "control/VelocityObserver.h"
 #include "forces/LuGreFriction.h"
@@ -51,6 +52,15 @@ struct OFALuGreParameters {
     // the estimated bristle spring theta1 z^1 (8e6 1/s^2) back through x^2: any mismatch with the
     // plant's bristles is a stiffness fifty times the loop's own k1 k2s, of either sign.
     bool frictionFromReference = false;
+    // Gain [1/s] of a correction of x^3 toward the observed acceleration plus the friction
+    // estimate, l3 (x^2' + th^T phi1 - x^3); 0 = the paper's x^3, which has no measurement in it.
+    double pressureCorrection_per_s = 0;
+    // The state estimates: the paper's (velocity observer and the model-only x^3 above), or the
+    // ESOC's extended state observer (control/ExtendedStateObserver) at bandwidth esoOmega0 with
+    // this controller's friction estimate th^T phi1 as its friction model; then x^2, x^3 and the
+    // lumped disturbance x^4 come from it, x^2' is its own, and u gains -x^4/g as in the ESOC.
+    enum class StateObserver { Paper, ESO } stateObserver = StateObserver::Paper;
+    double esoOmega0_rad_per_s = 800;
 };
 
 class OFALuGreController : public Controller {
@@ -77,6 +87,7 @@ public:
 
 private:
     bool filtered() const { return std::isfinite(p_.frictionBandwidth_rad_per_s); }
+    bool eso() const { return p_.stateObserver == OFALuGreParameters::StateObserver::ESO; }
     void advance(double uApplied_V);
 
     OFALuGreParameters p_;
@@ -85,12 +96,13 @@ private:
     LuGreFriction nominal_;
     VelocityObserver obs_;
     DualFrictionObserver friction_;
+    ExtendedStateObserver eso_;
 
     bool started_ = false;
     std::array<double, 3> theta_{}, thetaRate_{};
     double x3_ = 0, F_ = 0;
     // Held from the last sample for the advance across the next one.
-    double x2_ = 0, e2_ = 0, a2_ = 0, a2dot_ = 0, frictionTarget_ = 0, u_ = 0, frictionVelocity_ = 0;
+    double yNext_ = 0, x2_ = 0, x2rate_ = 0, e2_ = 0, a2_ = 0, a2dot_ = 0, frictionTarget_ = 0, u_ = 0, frictionVelocity_ = 0;
     Alpha2Args<double> args_{}, dir_{};
 };
 

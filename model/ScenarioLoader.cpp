@@ -221,6 +221,11 @@ void readARCGains(ElementReader& e, ControllerSpec& c) {
              a.velocityRate);
     e.quantity("friction_bandwidth", D::Rate, a.frictionBandwidth_rad_per_s, positive, /*allowInfinity=*/true);
     e.choice("friction_velocity", {{"estimated", false}, {"reference", true}}, a.frictionFromReference);
+    e.quantity("pressure_correction", D::Rate, a.pressureCorrection_per_s, nonNegative);
+    e.choice("state_observer",
+             {{"paper", OFALuGreParameters::StateObserver::Paper}, {"eso", OFALuGreParameters::StateObserver::ESO}},
+             a.stateObserver);
+    e.quantity("eso_omega0", D::AngularFrequency, a.esoOmega0_rad_per_s, positive);
     const D thetaDims[3] = {D::RateSquared, D::Rate, D::Rate};
     for (int i = 0; i < 3; ++i) {
         const std::string name = "theta" + std::to_string(i + 1);

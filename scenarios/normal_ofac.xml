@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The paper's normal trajectory (Sect. 4) for `hydrosim compare normal`. -->
+<scenario name="normal_ofac">
+  <plant file="models/bench_default.xml"/>
+  <trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s" ramp_time_constant="1 s"/>
+  <!-- Retuned (README "Controllers"): the paper's law on the ESOC's extended state observer
+       (state_observer="eso"), the LuGre friction evaluated on the reference velocity and band-limited
+       to 600 rad/s, r1 = r2 = 0, k1 = k2s = 200 1/s, k3s = 0.0131 V*s2/m (100 rad/s through g).
+       The paper's gains and law: paper_gains/normal_ofac.xml. -->
+  <controller type="OFAC" Ts="0.5 ms">
+    <OFAC k1="200 1/s" k2s="200 1/s" k3s="0.0131 V*s2/m" k4s="400 1/s" omega0="300 1/s" omega1="0.01 m/s2"
+              r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m"
+              adaptation="true" velocity_rate="measured" friction_bandwidth="600 1/s"
+              friction_velocity="reference" state_observer="eso" eso_omega0="600 rad/s">
+      <theta1 min="-1e7 1/s2" max="1e7 1/s2" initial="8e6 1/s2" gamma="2e7"/>
+      <theta2 min="500 1/s" max="1500 1/s" initial="1200 1/s" gamma="4e8"/>
+      <theta3 min="100 1/s" max="200 1/s" initial="150 1/s" gamma="2e3"/>
+      <nominal_friction fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
+    </OFAC>
+  </controller>
+  <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
+  <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+</scenario>
