@@ -17,6 +17,9 @@
 // Across a sample: the observer and the friction estimates exactly (see their headers), x^3 by
 // the exact exponential of its linear part with its inputs held, th by one projected Euler step
 // (its rates are slow); all with the command actually held over that sample.
+// The paper's law with the paper's gains saturates the valve on the simulated plant; the options
+// below (the ESOC's extended state observer for x^2 and x^3, friction on the reference velocity,
+// a band limit on the friction feedforward) are the modifications README "Controllers" measures.
 #include "control/Controller.h"
 #include "control/DualFrictionObserver.h"
 #include "control/ExtendedStateObserver.h"
