@@ -65,6 +65,21 @@ std::unique_ptr<Document> parseDocument(const std::string& text, const std::stri
 
 // ---- plant ----------------------------------------------------------------------------------
 
+// The identified curve g_s and bristle stiffness: the plant's <friction> and a controller's
+// <nominal_friction> both carry it, with the same checks.
+void readStribeckCurve(ElementReader& e, LuGreParameters& f) {
+    const Range positive = Range::positive(), nonNegative = Range::nonNegative();
+    const Field fs = e.quantity("fs", D::Force, f.fs_N);
+    const Field fc = e.quantity("fc", D::Force, f.fc_N, positive);
+    const Field b1 = e.quantity("b1", D::InverseVelocity, f.b1_s_per_m);
+    const Field b2 = e.quantity("b2", D::InverseVelocity, f.b2_s_per_m, nonNegative);
+    e.quantity("b3", D::InverseVelocity, f.b3_s_per_m, positive);
+    e.quantity("sigma0", D::Stiffness, f.sigma0_N_per_m, positive);
+    if (!(f.fs_N >= f.fc_N)) failContradiction(fs, {fc}, "a force >= fc = " + formatQuantity(f.fc_N, D::Force));
+    if (!(f.b1_s_per_m >= f.b2_s_per_m))
+        failContradiction(b1, {b2}, "an inverse velocity >= b2 = " + formatQuantity(f.b2_s_per_m, D::InverseVelocity));
+}
+
 // Reads the children of a plant root (a plant file's <plant>, or the inline <plant> of a scenario).
 // stroke is returned for the scenario's check of the trajectory amplitude against it.
 PlantSpec readPlant(ElementReader& r, Field& stroke) {
@@ -79,9 +94,6 @@ PlantSpec readPlant(ElementReader& r, Field& stroke) {
     Field volume = absent("cylinder", "total_volume", a.totalVolume_m3, D::Volume);
     Field ps = absent("supply", "Ps", a.supplyPressure_Pa, D::Pressure);
     Field pr = absent("supply", "Pr", a.returnPressure_Pa, D::Pressure);
-    Field fs = absent("friction", "fs", f.fs_N, D::Force), fc = absent("friction", "fc", f.fc_N, D::Force);
-    Field b1 = absent("friction", "b1", f.b1_s_per_m, D::InverseVelocity);
-    Field b2 = absent("friction", "b2", f.b2_s_per_m, D::InverseVelocity);
     stroke = absent("cylinder", "stroke", a.stroke_m, D::Length);
     const Range positive = Range::positive(), nonNegative = Range::nonNegative();
 
@@ -123,12 +135,7 @@ PlantSpec readPlant(ElementReader& r, Field& stroke) {
         e.choice("model",
                  {{"lugre", FrictionModel::LuGre}, {"viscous", FrictionModel::Viscous}, {"none", FrictionModel::None}},
                  a.friction);
-        fs = e.quantity("fs", D::Force, f.fs_N);
-        fc = e.quantity("fc", D::Force, f.fc_N, positive);
-        b1 = e.quantity("b1", D::InverseVelocity, f.b1_s_per_m);
-        b2 = e.quantity("b2", D::InverseVelocity, f.b2_s_per_m, nonNegative);
-        e.quantity("b3", D::InverseVelocity, f.b3_s_per_m, positive);
-        e.quantity("sigma0", D::Stiffness, f.sigma0_N_per_m, positive);
+        readStribeckCurve(e, f);
         e.quantity("sigma1", D::Damping, f.sigma1_Ns_per_m, nonNegative);
         e.quantity("sigma2", D::Damping, f.sigma2_Ns_per_m, nonNegative);
         e.quantity("bristle_rate_cap", D::Rate, a.bristleRateCap_per_s, positive, /*allowInfinity=*/true);
@@ -157,9 +164,6 @@ PlantSpec readPlant(ElementReader& r, Field& stroke) {
                               ", else a chamber empties at an end of the stroke");
     if (!(a.supplyPressure_Pa > a.returnPressure_Pa))
         failContradiction(ps, {pr}, "a pressure > Pr = " + formatQuantity(a.returnPressure_Pa, D::Pressure));
-    if (!(f.fs_N >= f.fc_N)) failContradiction(fs, {fc}, "a force >= fc = " + formatQuantity(f.fc_N, D::Force));
-    if (!(f.b1_s_per_m >= f.b2_s_per_m))
-        failContradiction(b1, {b2}, "an inverse velocity >= b2 = " + formatQuantity(f.b2_s_per_m, D::InverseVelocity));
     if (!(std::abs(p.initialStroke_m) < a.halfStroke_m()))
         failContradiction(initialStroke, {stroke},
                           "|initial_stroke| < stroke/2 = " + formatQuantity(a.halfStroke_m(), D::Length));
@@ -211,9 +215,8 @@ void readARCGains(ElementReader& e, ControllerSpec& c) {
     e.quantity("omega1", D::Acceleration, a.omega1_m_per_s2, nonNegative);
     e.quantity("r1", D::Dimensionless, a.observer.r1, nonNegative);
     e.quantity("r2", D::Time, a.observer.r2_s, nonNegative);
-    const Field zMin = e.quantity("z_min", D::Length, a.observer.zMin_m, Range::between(-INFINITY, false, 0.0, true));
+    e.quantity("z_min", D::Length, a.observer.zMin_m, Range::between(-INFINITY, false, 0.0, true));
     e.quantity("z_max", D::Length, a.observer.zMax_m, Range::between(0.0, false, INFINITY, false));
-    (void)zMin;
     e.boolean("adaptation", a.adaptation);
     e.choice("velocity_rate",
              {{"measured", OFALuGreParameters::VelocityRate::Measured},
@@ -238,17 +241,7 @@ void readARCGains(ElementReader& e, ControllerSpec& c) {
                 failContradiction(initial, {lo, hi}, "min <= initial <= max");
         });
     }
-    e.child("nominal_friction", [&](ElementReader& f) {
-        LuGreParameters& n = a.nominalFriction;
-        const Field fs = f.quantity("fs", D::Force, n.fs_N);
-        const Field fc = f.quantity("fc", D::Force, n.fc_N, positive);
-        const Field b1 = f.quantity("b1", D::InverseVelocity, n.b1_s_per_m);
-        const Field b2 = f.quantity("b2", D::InverseVelocity, n.b2_s_per_m, nonNegative);
-        f.quantity("b3", D::InverseVelocity, n.b3_s_per_m, positive);
-        f.quantity("sigma0", D::Stiffness, n.sigma0_N_per_m, positive);
-        if (!(n.fs_N >= n.fc_N)) failContradiction(fs, {fc}, "a force >= fc");
-        if (!(n.b1_s_per_m >= n.b2_s_per_m)) failContradiction(b1, {b2}, "an inverse velocity >= b2");
-    });
+    e.child("nominal_friction", [&](ElementReader& f) { readStribeckCurve(f, a.nominalFriction); });
 }
 
 void readESOCGains(ElementReader& e, ControllerSpec& c) {
