@@ -41,7 +41,7 @@ void OFALuGreController::reset() {
     theta_ = p_.theta0;
     thetaRate_ = {0, 0, 0};
     x3_ = F_ = 0;
-    x2_ = x2rate_ = e2_ = a2_ = a2dot_ = frictionTarget_ = u_ = frictionVelocity_ = 0;
+    x2_ = e2_ = a2_ = a2dot_ = frictionTarget_ = u_ = frictionVelocity_ = 0;
     started_ = false;
 }
 
@@ -75,10 +75,8 @@ void OFALuGreController::advance(double uApplied) {
     }
     if (eso()) return;
     // x^3' = -lambda x^3 + f with f held: exact over Ts.
-    const double l3 = p_.pressureCorrection_per_s;
-    const double lambda = c2_ + p_.k4s_per_s + l3;
-    const double f = model_.g(uApplied, x3_) * uApplied - c1_ * x2_ + p_.k4s_per_s * a2_ +
-                     l3 * (x2rate_ + frictionTarget_);
+    const double lambda = c2_ + p_.k4s_per_s;
+    const double f = model_.g(uApplied, x3_) * uApplied - c1_ * x2_ + p_.k4s_per_s * a2_;
     x3_ = lambda > 0 ? f / lambda + (x3_ - f / lambda) * std::exp(-lambda * Ts_) : x3_ + f * Ts_;
 }
 
@@ -87,7 +85,7 @@ double OFALuGreController::update(const ControllerInput& in) {
     if (started_) advance(in.uApplied_V);
     else if (eso()) eso_.initialize(ExtendedStateObserver::Vector4(in.y_m, 0, 0, 0), in.y_m);
     started_ = true;
-    obs_.update(in.y_m);
+    if (!eso()) obs_.update(in.y_m);  // with the ESO the velocity observer has no use
 
     const double x1 = in.y_m, x2 = eso() ? eso_.state()(1) : obs_.velocity();
     const ReferenceSample& r = in.ref;
@@ -136,7 +134,6 @@ double OFALuGreController::update(const ControllerInput& in) {
     const double v = c1_ * x2 + c2_ * x3_ + a2dot_ - (eso() ? eso_.state()(3) : 0.0);
     u_ = v / model_.g(v, x3_) - p_.k3s_V_s2_per_m * (x3_ - a2_);
     x2_ = x2;
-    x2rate_ = x2rate;
     e2_ = e2;
     frictionVelocity_ = fv;
     return u_;

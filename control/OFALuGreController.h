@@ -55,9 +55,6 @@ struct OFALuGreParameters {
     // the estimated bristle spring theta1 z^1 (8e6 1/s^2) back through x^2: any mismatch with the
     // plant's bristles is a stiffness fifty times the loop's own k1 k2s, of either sign.
     bool frictionFromReference = false;
-    // Gain [1/s] of a correction of x^3 toward the observed acceleration plus the friction
-    // estimate, l3 (x^2' + th^T phi1 - x^3); 0 = the paper's x^3, which has no measurement in it.
-    double pressureCorrection_per_s = 0;
     // The state estimates: the paper's (velocity observer and the model-only x^3 above), or the
     // ESOC's extended state observer (control/ExtendedStateObserver) at bandwidth esoOmega0 with
     // this controller's friction estimate th^T phi1 as its friction model; then x^2, x^3 and the
@@ -105,7 +102,7 @@ private:
     std::array<double, 3> theta_{}, thetaRate_{};
     double x3_ = 0, F_ = 0;
     // Held from the last sample for the advance across the next one.
-    double yNext_ = 0, x2_ = 0, x2rate_ = 0, e2_ = 0, a2_ = 0, a2dot_ = 0, frictionTarget_ = 0, u_ = 0, frictionVelocity_ = 0;
+    double yNext_ = 0, x2_ = 0, e2_ = 0, a2_ = 0, a2dot_ = 0, frictionTarget_ = 0, u_ = 0, frictionVelocity_ = 0;
     Alpha2Args<double> args_{}, dir_{};
 };
 

@@ -224,7 +224,6 @@ void readARCGains(ElementReader& e, ControllerSpec& c) {
              a.velocityRate);
     e.quantity("friction_bandwidth", D::Rate, a.frictionBandwidth_rad_per_s, positive, /*allowInfinity=*/true);
     e.choice("friction_velocity", {{"estimated", false}, {"reference", true}}, a.frictionFromReference);
-    e.quantity("pressure_correction", D::Rate, a.pressureCorrection_per_s, nonNegative);
     e.choice("state_observer",
              {{"paper", OFALuGreParameters::StateObserver::Paper}, {"eso", OFALuGreParameters::StateObserver::ESO}},
              a.stateObserver);
