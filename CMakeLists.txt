@@ -1,82 +1,121 @@
 cmake_minimum_required(VERSION 3.25)
-project(hydrosim VERSION 0.1.0 LANGUAGES CXX)
+project(hydrosim VERSION 0.2.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# As a subproject (add_subdirectory, FetchContent) hydrosim builds only the libraries that are
+# linked, finds only their dependencies, and sets none of the parent's cache variables or flags.
+option(HYDROSIM_BUILD_APPS "Build the hydrosim and hydrosim-bench executables" ${PROJECT_IS_TOP_LEVEL})
+option(HYDROSIM_BUILD_TESTS "Build hydrosim's tests (needs the executables)" ${PROJECT_IS_TOP_LEVEL})
+option(HYDROSIM_INSTALL "Generate hydrosim's install rules and package config" ${PROJECT_IS_TOP_LEVEL})
+set(HYDROSIM_SIMBODY_ROOT "" CACHE PATH
+    "Install prefix of the Simbody to build against (tools/bootstrap's Release build); empty: the system's")
 
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-# Debian's Simbody is built without NDEBUG and SimTKcommon's StateImpl.h changes a class layout
-# under NDEBUG: CMake's default Release flags (-O3 -DNDEBUG) crash inside realizeTopology().
-set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (never -DNDEBUG with Simbody)" FORCE)
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "RelWithDebInfo flags (never -DNDEBUG)" FORCE)
-foreach(flags IN ITEMS CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO)
-  if(${flags} MATCHES "NDEBUG")
-    message(FATAL_ERROR "${flags} contains NDEBUG; Simbody from Debian must not be compiled with it")
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
   endif()
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
+
+include(cmake/hydrosimSimbody.cmake)
+include(GNUInstallDirs)
+
+# A missing dependency stops a top-level configure; in a subproject it only removes the layers
+# that need it (a parent that links hydrosim::control needs Eigen and nothing else).
+macro(hydrosim_find package)
+  if(PROJECT_IS_TOP_LEVEL)
+    find_package(${package} ${ARGN} REQUIRED)
+  else()
+    find_package(${package} ${ARGN} QUIET)
+  endif()
+endmacro()
+
+hydrosim_find(Eigen3 3.3 NO_MODULE)
+if(HYDROSIM_SIMBODY_ROOT)
+  find_package(Simbody 3.7 CONFIG REQUIRED PATHS "${HYDROSIM_SIMBODY_ROOT}" NO_DEFAULT_PATH)
+else()
+  hydrosim_find(Simbody 3.7 CONFIG)
+endif()
+hydrosim_find(tinyxml2)
+hydrosim_find(nlohmann_json 3)
+
+# Headers are included as <hydrosim/LAYER/NAME.h> inside the project as outside it: the build
+# tree's include folder holds hydrosim/LAYER as links to the source folders, and config.h.
+set(HYDROSIM_BUILD_INCLUDE_DIR "${PROJECT_BINARY_DIR}/include")
+set(HYDROSIM_LAYERS physics control forces model spec run report)
+file(MAKE_DIRECTORY "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim")
+foreach(layer IN LISTS HYDROSIM_LAYERS)
+  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${layer}" "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/${layer}" SYMBOLIC)
 endforeach()
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/hydrosim.h" "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/hydrosim.h" SYMBOLIC)
 
-find_package(Simbody 3.7 REQUIRED CONFIG)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(tinyxml2 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(GTest REQUIRED)
-
+# Warnings for hydrosim's own code only (a directory property: the parent's is untouched).
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# control/: controllers and sensor model, no Simbody. The LuGre curve it shares with the plant is
-# the header-only, Simbody-free forces/LuGreFriction.h.
-add_library(hydrosim_control STATIC
-  control/PIController.cpp
-  control/Sensor.cpp
-  control/ExactDiscretization.cpp
-  control/ExtendedStateObserver.cpp
-  control/ESOController.cpp
-  control/VelocityObserver.cpp
-  control/DualFrictionObserver.cpp
-  control/OFALuGreController.cpp
-)
-target_include_directories(hydrosim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hydrosim_control PUBLIC Eigen3::Eigen)
+# One target per layer; each links only the layers below it (README "Architecture").
+function(hydrosim_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC" ${ARGN})
+  if(L_SOURCES)
+    add_library(hydrosim_${name} STATIC ${L_SOURCES})
+    set(scope PUBLIC)
+  else()
+    add_library(hydrosim_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  add_library(hydrosim::${name} ALIAS hydrosim_${name})
+  set_target_properties(hydrosim_${name} PROPERTIES EXPORT_NAME ${name})
+  if(L_SOURCES AND NOT PROJECT_IS_TOP_LEVEL)
+    set_target_properties(hydrosim_${name} PROPERTIES EXCLUDE_FROM_ALL ON)  # built when linked
+  endif()
+  target_include_directories(hydrosim_${name} ${scope}
+    $<BUILD_INTERFACE:${HYDROSIM_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(hydrosim_${name} ${scope} cxx_std_17)
+  target_link_libraries(hydrosim_${name} ${scope} ${L_PUBLIC})
+  set_property(GLOBAL APPEND PROPERTY HYDROSIM_TARGETS hydrosim_${name})
+endfunction()
 
-# forces/: the Simbody force element.
-add_library(hydrosim_forces STATIC
-  forces/HydraulicActuator.cpp
-)
-target_include_directories(hydrosim_forces PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hydrosim_forces PUBLIC SimTKsimbody)
+add_subdirectory(physics)
+if(TARGET Eigen3::Eigen)
+  add_subdirectory(control)
+endif()
+if(TARGET SimTKsimbody)
+  hydrosim_simbody_ndebug(HYDROSIM_SIMBODY_NDEBUG)
+  add_subdirectory(forces)
+  if(TARGET hydrosim_control)
+    add_subdirectory(model)
+  endif()
+endif()
+set(HYDROSIM_SIMBODY_NDEBUG_VALUE 0)
+if(HYDROSIM_SIMBODY_NDEBUG)
+  set(HYDROSIM_SIMBODY_NDEBUG_VALUE 1)
+endif()
+configure_file(cmake/config.h.in "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/config.h" @ONLY)
+if(TARGET hydrosim_control AND TARGET tinyxml2::tinyxml2)
+  add_subdirectory(spec)
+endif()
+if(TARGET hydrosim_model AND TARGET hydrosim_spec)
+  add_subdirectory(run)
+  if(TARGET nlohmann_json::nlohmann_json)
+    add_subdirectory(report)
+    # Everything a consumer needs: the force element, controllers, the Simbody adapter, scenario
+    # loading, running and outputs.
+    hydrosim_layer(hydrosim PUBLIC hydrosim::report hydrosim::run hydrosim::spec hydrosim::model
+                   hydrosim::forces hydrosim::control hydrosim::physics)
+  endif()
+endif()
+if(NOT TARGET hydrosim_hydrosim)
+  message(STATUS "hydrosim: dependencies missing (Eigen3, Simbody, tinyxml2, nlohmann_json); "
+                 "only some layers are available")
+endif()
 
-# model/: parameters, files, assembly, running, outputs.
-add_library(hydrosim_model STATIC
-  model/ScenarioSpec.cpp
-  model/Units.cpp
-  model/XmlSchema.cpp
-  model/ScenarioLoader.cpp
-  model/AtanSineTrajectory.cpp
-  model/ControllerEventHandler.cpp
-  model/ScenarioSystem.cpp
-  model/Simulation.cpp
-  model/Metrics.cpp
-  model/OutputFiles.cpp
-  model/Comparison.cpp
-  model/Plots.cpp
-)
-target_include_directories(hydrosim_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hydrosim_model PUBLIC hydrosim_forces hydrosim_control tinyxml2::tinyxml2
-  nlohmann_json::nlohmann_json)
+if(HYDROSIM_BUILD_APPS AND TARGET hydrosim_hydrosim)
+  add_subdirectory(apps)
+endif()
 
-add_executable(hydrosim scenarios/hydrosim_main.cpp)
-target_link_libraries(hydrosim PRIVATE hydrosim_model CLI11::CLI11)
-# The default scenario folder of `hydrosim compare`.
-target_compile_definitions(hydrosim PRIVATE HYDROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(HYDROSIM_BUILD_TESTS AND TARGET hydrosim_hydrosim AND TARGET hydrosim)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 
-add_executable(hydrosim-bench scenarios/bench_integrators.cpp)
-target_link_libraries(hydrosim-bench PRIVATE hydrosim_model)
-target_compile_definitions(hydrosim-bench PRIVATE HYDROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-enable_testing()
-add_subdirectory(tests)
+if(HYDROSIM_INSTALL)
+  include(cmake/hydrosimInstall.cmake)
+endif()

@@ -1,4 +1,4 @@
-#include "control/ESOController.h"
+#include <hydrosim/control/ESOController.h>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>

@@ -24,9 +24,9 @@
 // each update(in) first propagates the observer from the previous sample to in.t_s with
 // in.uApplied_V (the command actually held, after saturation), then computes the command.
 // Samples must come every Ts (std::logic_error otherwise).
-#include "control/Controller.h"
-#include "control/ExtendedStateObserver.h"
-#include "control/HydraulicDesignModel.h"
+#include <hydrosim/control/Controller.h>
+#include <hydrosim/control/estimators/ExtendedStateObserver.h>
+#include <hydrosim/control/HydraulicDesignModel.h>
 
 namespace hydrosim {
 

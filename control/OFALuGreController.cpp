@@ -1,6 +1,6 @@
-#include "control/OFALuGreController.h"
+#include <hydrosim/control/OFALuGreController.h>
 
-#include "control/Projection.h"
+#include <hydrosim/control/numerics/Projection.h>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>

@@ -20,12 +20,12 @@
 // The paper's law with the paper's gains saturates the valve on the simulated plant; the options
 // below (the ESOC's extended state observer for x^2 and x^3, friction on the reference velocity,
 // a band limit on the friction feedforward) are the modifications README "Controllers" measures.
-#include "control/Controller.h"
-#include "control/DualFrictionObserver.h"
-#include "control/ExtendedStateObserver.h"
-#include "control/HydraulicDesignModel.h"
-#include "control/VelocityObserver.h"
-#include "forces/LuGreFriction.h"
+#include <hydrosim/control/Controller.h>
+#include <hydrosim/control/estimators/DualFrictionObserver.h>
+#include <hydrosim/control/estimators/ExtendedStateObserver.h>
+#include <hydrosim/control/HydraulicDesignModel.h>
+#include <hydrosim/control/estimators/VelocityObserver.h>
+#include <hydrosim/physics/LuGreFriction.h>
 
 #include <array>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "control/PIController.h"
+#include <hydrosim/control/PIController.h>
 
 #include <stdexcept>
 

@@ -2,7 +2,7 @@
 // PI position controller (CONTROLLERS.md "PI"): u = kp e + ki \int e dt, e = x1d - y.
 // State: the error integral [m s], accumulated once per sample (backward rectangle rule at Ts), which is
 // what a digital PI on a rig computes.
-#include "control/Controller.h"
+#include <hydrosim/control/Controller.h>
 
 namespace hydrosim {
 

@@ -1,4 +1,4 @@
-#include "control/Sensor.h"
+#include <hydrosim/control/Sensor.h>
 
 #include <cmath>
 #include <stdexcept>

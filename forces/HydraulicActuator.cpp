@@ -1,6 +1,6 @@
-#include "forces/HydraulicActuator.h"
+#include <hydrosim/forces/HydraulicActuator.h>
 
-#include "forces/OrificeFlow.h"
+#include <hydrosim/physics/OrificeFlow.h>
 
 #include <algorithm>
 #include <stdexcept>

@@ -20,9 +20,9 @@
 //   xv                    valve order >= 1         [-]   (normalised spool position)
 //   xv'/wv                valve order 2            [-]
 // Discrete variable: the valve command u [V], held between writes (Stage::Dynamics).
-#include "forces/ActuatorParameters.h"
+#include <hydrosim/physics/ActuatorParameters.h>
 
-#include <Simbody.h>
+#include <hydrosim/forces/SimbodyAbi.h>
 
 #include <functional>
 

@@ -1,4 +1,4 @@
-#include "model/AtanSineTrajectory.h"
+#include <hydrosim/model/AtanSineTrajectory.h>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>

@@ -4,9 +4,9 @@
 // normal motion w = 3.14 rad/s, slow motion w = 1.256 rad/s, A = 10 mm, tau = 1 s.
 // Derivatives up to third order (the adaptive controllers need x1d''') come from Eigen's
 // forward-mode AutoDiff nested three deep, so there are no hand-derived formulas to get wrong.
-#include "control/Controller.h"
+#include <hydrosim/control/Controller.h>
 
-#include <Simbody.h>
+#include <hydrosim/forces/SimbodyAbi.h>
 
 namespace hydrosim {
 

@@ -1,6 +1,6 @@
-#include "model/ControllerEventHandler.h"
+#include <hydrosim/model/ControllerEventHandler.h>
 
-#include "model/AtanSineTrajectory.h"
+#include <hydrosim/model/AtanSineTrajectory.h>
 
 #include <algorithm>
 #include <cmath>

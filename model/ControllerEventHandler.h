@@ -4,11 +4,11 @@
 // its derivatives, saturates the command at the valve's +-maxInput and writes it to the
 // actuator's command variable, where it is held until the next sample (zero-order hold).
 // Each sample goes to a SampleSink, which may stop the run (e.g. on divergence).
-#include "control/Controller.h"
-#include "control/Sensor.h"
-#include "forces/HydraulicActuator.h"
+#include <hydrosim/control/Controller.h>
+#include <hydrosim/control/Sensor.h>
+#include <hydrosim/forces/HydraulicActuator.h>
 
-#include <Simbody.h>
+#include <hydrosim/forces/SimbodyAbi.h>
 
 namespace hydrosim {
 

@@ -1,8 +1,9 @@
+find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB HYDROSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(hydrosim_tests ${HYDROSIM_TEST_SOURCES})
-target_link_libraries(hydrosim_tests PRIVATE hydrosim_model GTest::gtest GTest::gtest_main)
+target_link_libraries(hydrosim_tests PRIVATE hydrosim::hydrosim GTest::gtest GTest::gtest_main)
 target_compile_definitions(hydrosim_tests PRIVATE
   HYDROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYDROSIM_EXE="$<TARGET_FILE:hydrosim>")

@@ -2,9 +2,9 @@
 // Shared scaffolding of the physics tests (tests/test_physics_*.cpp): a bench built exactly as a
 // user embedding the actuator would build it, and a precise integration helper. Nothing here
 // computes an expected number: every test derives its own from PLANT.md's formulas.
-#include "forces/HydraulicActuator.h"
+#include <hydrosim/forces/HydraulicActuator.h>
 
-#include <Simbody.h>
+#include <hydrosim/forces/SimbodyAbi.h>
 
 #include <cmath>
 #include <memory>

@@ -23,8 +23,8 @@
 // 3-10 s), so the time constant is k2s / (Gamma3 mean(phi3^2)) = 185 s at Gamma3 = 2e3 and 1.9 s at
 // 2e5; with theta^ frozen the measured mean(phi3 e^2) = 1.36e-4 m^2/s^2 is within 8 % of the
 // predicted 46.7 * 5.4e-4 / 200 = 1.26e-4.
-#include "control/OFALuGreController.h"
-#include "model/AtanSineTrajectory.h"
+#include <hydrosim/control/OFALuGreController.h>
+#include <hydrosim/model/AtanSineTrajectory.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // `hydrosim compare` and the plots: on four short PI scenarios with different gains standing in
 // for the four controllers' files (0.5 s each), never on the shipped 50 s scenarios.
-#include "model/PaperResults.h"
+#include <hydrosim/report/PaperResults.h>
 
 #include "CliHarness.h"
 

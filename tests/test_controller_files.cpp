@@ -1,5 +1,5 @@
 // The paper-gains scenario set loads with the paper's Sect. 4 gains for each controller type.
-#include "model/ScenarioLoader.h"
+#include <hydrosim/spec/ScenarioLoader.h>
 
 #include <gtest/gtest.h>
 

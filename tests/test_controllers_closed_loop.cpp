@@ -1,7 +1,7 @@
 // The shipped tuned controllers on the default plant and the paper's normal trajectory: each
 // tracks, none saturates, and friction compensation is what separates OFALuGre from OFAC.
-#include "model/ScenarioLoader.h"
-#include "model/Simulation.h"
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>
 

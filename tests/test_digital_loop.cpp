@@ -1,11 +1,11 @@
 // The digital loop: zero-order hold at the sample instants, the PI law, the sensor, the
 // reference's derivatives, the tracking indexes.
-#include "control/PIController.h"
-#include "control/Sensor.h"
-#include "model/AtanSineTrajectory.h"
-#include "model/Metrics.h"
-#include "model/ScenarioSystem.h"
-#include "model/Simulation.h"
+#include <hydrosim/control/PIController.h>
+#include <hydrosim/control/Sensor.h>
+#include <hydrosim/model/AtanSineTrajectory.h>
+#include <hydrosim/run/Metrics.h>
+#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>
 

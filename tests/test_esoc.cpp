@@ -1,19 +1,19 @@
 // ESOC (CONTROLLERS.md "ESOC", Yao, Jiao, Ma, IEEE TIE 2014): the extended state observer alone
 // (exact discretisation, convergence at the rate its poles give), the AutoDiff derivative of the
 // virtual control, the control law, and the closed loop on the default Simbody plant.
-#include "control/ESOController.h"
-#include "control/ExtendedStateObserver.h"
-#include "control/HydraulicDesignModel.h"
-#include "control/Sensor.h"
-#include "forces/HydraulicActuator.h"
-#include "model/AtanSineTrajectory.h"
-#include "model/ControllerEventHandler.h"
-#include "model/Metrics.h"
-#include "model/ScenarioSpec.h"
-#include "model/ScenarioSystem.h"
+#include <hydrosim/control/ESOController.h>
+#include <hydrosim/control/estimators/ExtendedStateObserver.h>
+#include <hydrosim/control/HydraulicDesignModel.h>
+#include <hydrosim/control/Sensor.h>
+#include <hydrosim/forces/HydraulicActuator.h>
+#include <hydrosim/model/AtanSineTrajectory.h>
+#include <hydrosim/model/ControllerEventHandler.h>
+#include <hydrosim/run/Metrics.h>
+#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/run/ScenarioSystem.h>
 
 #include <Eigen/Eigenvalues>
-#include <Simbody.h>
+#include <hydrosim/forces/SimbodyAbi.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // The default numerics (Runge-Kutta 3 at accuracy 1e-3 and the bristle rate cap) against the
 // exact LuGre plant integrated tightly: the tracking indexes must agree to the default accuracy.
-#include "model/ScenarioLoader.h"
-#include "model/Simulation.h"
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>
 

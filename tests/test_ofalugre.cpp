@@ -1,11 +1,11 @@
 // OFALuGre / OFAC building blocks: the AD rate of a2, projection, the velocity observer's
 // frequency response, the friction observer against the plant's bristle, OFAC = OFALuGre with
 // the observers forced to zero.
-#include "control/DualFrictionObserver.h"
-#include "control/OFALuGreController.h"
-#include "control/Projection.h"
-#include "control/VelocityObserver.h"
-#include "model/AtanSineTrajectory.h"
+#include <hydrosim/control/estimators/DualFrictionObserver.h>
+#include <hydrosim/control/OFALuGreController.h>
+#include <hydrosim/control/numerics/Projection.h>
+#include <hydrosim/control/estimators/VelocityObserver.h>
+#include <hydrosim/model/AtanSineTrajectory.h>
 
 #include <gtest/gtest.h>
 

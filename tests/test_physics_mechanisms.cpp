@@ -7,9 +7,9 @@
 //     of the geometry; a different mounting point changes the pressure as statics predicts.
 #include "physics_bench.h"
 
-#include "control/PIController.h"
-#include "control/Sensor.h"
-#include "model/ControllerEventHandler.h"
+#include <hydrosim/control/PIController.h>
+#include <hydrosim/control/Sensor.h>
+#include <hydrosim/model/ControllerEventHandler.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Scenario/plant XML loading: shipped files, units, every class of bad input, --set overrides.
-#include "model/ScenarioLoader.h"
-#include "model/Units.h"
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/spec/Units.h>
 
 #include <gtest/gtest.h>
 

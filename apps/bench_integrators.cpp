@@ -1,0 +1,110 @@
+// hydrosim-bench: speed and accuracy of each supported integrator on one scenario (default: the
+// 50 s normal-motion PI scenario), so that both are seen together. Not a test: it prints figures.
+//
+//   hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference]
+//
+// Each row runs the scenario with one integrator, accuracy and bristle treatment, and prints
+// wall time, real-time factor, steps, realizations per controller sample and the tracking indexes
+// over the last period, with their difference from a reference run (exact LuGre, Runge-Kutta-
+// Merson at accuracy 1e-8) so that integration error is read next to tracking error.
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/run/Simulation.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace hydrosim;
+
+namespace {
+
+struct Config {
+    IntegratorType integrator;
+    double accuracy;
+    double cap_per_s;  // INFINITY = exact LuGre
+};
+
+std::string capText(double cap) { return std::isfinite(cap) ? std::to_string(int(cap)) : "exact"; }
+
+void printRow(const Config& c, const RunResult& r, const RunResult* ref) {
+    const double samples = r.simTime_s / r.spec.controller.samplePeriod_s;
+    const TrackingIndexes& m = r.indexes;
+    std::printf("| %-9s | %-7g | %-6s | %7.2f | %6.1fx | %8lld | %5.2f | %8.3f | %8.3f | %8.3f |",
+                toString(c.integrator), c.accuracy, capText(c.cap_per_s).c_str(), r.stats.wallTime_s,
+                r.simTime_s / r.stats.wallTime_s, r.stats.steps, r.stats.realizations / samples, m.Me_m * 1e6,
+                m.mu_m * 1e6, m.sigma_m * 1e6);
+    if (ref) {
+        const TrackingIndexes& q = ref->indexes;
+        std::printf(" %+8.4f | %+8.4f | %+8.4f |\n", (m.Me_m - q.Me_m) * 1e6, (m.mu_m - q.mu_m) * 1e6,
+                    (m.sigma_m - q.sigma_m) * 1e6);
+    } else {
+        std::printf(" %8s | %8s | %8s |\n", "ref", "ref", "ref");
+    }
+    std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::string file = std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/normal_pi.xml";
+    double duration = 0;
+    bool skipReference = false;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--scenario") && i + 1 < argc) file = argv[++i];
+        else if (!std::strcmp(argv[i], "--duration") && i + 1 < argc) duration = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--skip-reference")) skipReference = true;
+        else {
+            std::fprintf(stderr, "usage: hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference]\n");
+            return 2;
+        }
+    }
+    try {
+        ScenarioSpec base = loadScenario(file);
+        if (duration > 0) base.simulation.duration_s = duration;
+        const double defaultCap = base.plant.actuator.bristleRateCap_per_s;
+        std::printf("scenario %s, %.1f s, Ts = %g ms; default: %s, accuracy %g, bristle rate cap %s 1/s\n",
+                    file.c_str(), base.simulation.duration_s, base.controller.samplePeriod_s * 1e3,
+                    toString(base.simulation.integrator), base.simulation.accuracy, capText(defaultCap).c_str());
+        std::printf("indexes over the last period in um; d* = difference from the reference run\n\n");
+        std::printf("| integrator | accuracy | bristle | wall s | x real | steps | real./sample | Me um | mu um | sigma um | dMe um | dmu um | dsigma um |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+
+        auto run = [&base](const Config& c) {
+            ScenarioSpec s = base;
+            s.simulation.integrator = c.integrator;
+            s.simulation.accuracy = c.accuracy;
+            s.plant.actuator.bristleRateCap_per_s = c.cap_per_s;
+            return runScenario(s);
+        };
+        RunResult ref;
+        const Config refConfig{IntegratorType::RungeKuttaMerson, 1e-8, INFINITY};
+        if (!skipReference) {
+            ref = run(refConfig);
+            printRow(refConfig, ref, nullptr);
+        }
+        const double cap = std::isfinite(defaultCap) ? defaultCap : 5000.0;
+        const std::vector<Config> configs = {
+            {IntegratorType::RungeKuttaMerson, 1e-3, cap}, {IntegratorType::RungeKuttaMerson, 1e-4, cap},
+            {IntegratorType::RungeKuttaMerson, 1e-5, cap}, {IntegratorType::RungeKutta3, 1e-3, cap},
+            {IntegratorType::RungeKutta3, 1e-4, cap},      {IntegratorType::RungeKutta2, 1e-3, cap},
+            {IntegratorType::Verlet, 1e-3, cap},           {IntegratorType::CPodes, 1e-4, cap},
+            {IntegratorType::RungeKuttaMerson, 1e-4, INFINITY}, {IntegratorType::CPodes, 1e-4, INFINITY},
+        };
+        for (const Config& c : configs) {
+            try {
+                const RunResult r = run(c);
+                printRow(c, r, skipReference ? nullptr : &ref);
+            } catch (const SimulationFailure& e) {
+                std::printf("| %-9s | %-7g | %-6s | failed: %s |\n", toString(c.integrator), c.accuracy,
+                            capText(c.cap_per_s).c_str(), e.what());
+            }
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "hydrosim-bench: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,139 @@
+// hydrosim: runs scenario files.
+//   hydrosim run SCENARIO.xml [--out DIR] [--set PATH=VALUE ...]
+//   hydrosim compare normal|slow [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
+// Exit codes: 0 success, 1 other failure (e.g. gnuplot; the data files are written), 2 bad input
+// (nothing written), 3 simulation failure (compare: after writing everything else).
+#include <hydrosim/report/Comparison.h>
+#include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/Plots.h>
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/run/Simulation.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+#include <unistd.h>
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitSimulationFailure = 3;
+
+std::vector<hydrosim::Override> parseOverrides(const std::vector<std::string>& sets) {
+    std::vector<hydrosim::Override> overrides;
+    for (const auto& s : sets) overrides.push_back(hydrosim::parseOverride(s));
+    return overrides;
+}
+
+int runCommand(const std::string& scenarioFile, std::string outDir, const std::vector<std::string>& sets) {
+    using namespace hydrosim;
+    const ScenarioSpec spec = loadScenario(scenarioFile, parseOverrides(sets));
+    if (outDir.empty()) outDir = "out/" + spec.name;
+
+    RunOptions options;
+    options.showProgress = ::isatty(STDERR_FILENO);
+    std::printf("hydrosim: running %s (%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(), spec.simulation.duration_s);
+    std::fflush(stdout);
+    RunResult result;
+    try {
+        result = runScenario(spec, options);
+    } catch (const SimulationFailure&) {
+        // Nothing in DIR may look like this run's result.
+        std::error_code ec;
+        for (const char* f : {"timeseries.csv", "summary.json"}) std::filesystem::remove(std::filesystem::path(outDir) / f, ec);
+        removePlot(outDir, "run");
+        throw;
+    }
+    writeRunOutputs(outDir, result);
+    std::printf("%s  outputs       %s/{timeseries.csv,summary.json}\n", summaryTable(result).c_str(), outDir.c_str());
+    std::fflush(stdout);
+    renderPlot(outDir, "run", runPlotScript(spec.name + ": tracking error and command", {spec.name, "timeseries.csv"}));
+    std::printf("  plot          %s/run.png\n", outDir.c_str());
+    return 0;
+}
+
+int compareCommand(const std::string& trajectory, std::string outDir, const std::vector<std::string>& sets,
+                   const std::string& scenariosDir, unsigned jobs) {
+    using namespace hydrosim;
+    // Every file is loaded and checked before anything runs, so bad input writes nothing.
+    Comparison comparison(trajectory, scenariosDir, parseOverrides(sets));
+    if (outDir.empty()) outDir = "out/compare_" + trajectory;
+    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+
+    std::printf("hydrosim: comparing %s (%s/%s_*.xml, %.1f s) with %u parallel run%s\n", trajectory.c_str(),
+                scenariosDir.c_str(), trajectory.c_str(), comparison.runs().front().spec.simulation.duration_s, jobs,
+                jobs == 1 ? "" : "s");
+    std::fflush(stdout);
+    const bool progress = ::isatty(STDERR_FILENO);
+    comparison.run(jobs, [progress](const ComparedRun& r) {
+        if (!progress) return;
+        if (r.result) std::fprintf(stderr, "  %s done (%.2f s wall)\n", r.controller.c_str(), r.result->stats.wallTime_s);
+        else std::fprintf(stderr, "  %s diverged\n", r.controller.c_str());
+    });
+    comparison.writeData(outDir);
+    std::printf("%s", comparison.table().c_str());
+    std::printf("outputs: %s/compare.json, %s/<controller>/{timeseries.csv,summary.json}\n", outDir.c_str(), outDir.c_str());
+    std::fflush(stdout);
+
+    const std::size_t diverged = comparison.divergedControllers().size();
+    if (diverged) std::fprintf(stderr, "hydrosim: %zu of %zu runs diverged (see the table)\n", diverged, comparison.runs().size());
+    const Comparison::PlotsWritten plots = comparison.writePlots(outDir);
+    for (const auto& f : plots.files) std::printf("plot: %s/%s\n", outDir.c_str(), f.c_str());
+    for (const auto& note : plots.notes) std::printf("note: %s\n", note.c_str());
+    return diverged ? kExitSimulationFailure : 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"hydrosim: electro-hydraulic servo actuator simulations on Simbody"};
+    app.require_subcommand(1);
+
+    std::string scenarioFile, outDir;
+    std::vector<std::string> sets;
+    CLI::App* run = app.add_subcommand("run", "run one scenario file; writes DIR/timeseries.csv, DIR/summary.json, DIR/run.png");
+    run->add_option("scenario", scenarioFile, "scenario XML file")->required();
+    run->add_option("--out", outDir, "output directory (default out/<scenario name>)");
+    run->add_option("--set", sets, "override a scenario field by its XML path, e.g. controller.Ts=2e-4")
+        ->type_name("PATH=VALUE");
+
+    std::string trajectory, scenariosDir = HYDROSIM_SOURCE_DIR "/scenarios";
+    unsigned jobs = 0;
+    CLI::App* compare = app.add_subcommand(
+        "compare", "run the four controllers' scenario files of one trajectory and compare them with the paper");
+    compare->add_option("trajectory", trajectory, "normal or slow")->required()->check(CLI::IsMember({"normal", "slow"}));
+    compare->add_option("--out", outDir, "output directory (default out/compare_<trajectory>)");
+    compare->add_option("--set", sets, "override a field in all four scenario files, e.g. controller.Ts=2e-4")
+        ->type_name("PATH=VALUE");
+    compare->add_option("--scenarios", scenariosDir, "folder of <trajectory>_<controller>.xml")->capture_default_str();
+    compare->add_option("--jobs", jobs, "parallel runs (default: the number of cores, at most 4)")
+        ->check(CLI::Range(1u, 1000u));
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : kExitBadInput;
+    }
+
+    try {
+        if (*run) return runCommand(scenarioFile, outDir, sets);
+        if (*compare) return compareCommand(trajectory, outDir, sets, scenariosDir, jobs);
+    } catch (const hydrosim::InputError& e) {
+        std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const hydrosim::SimulationFailure& e) {
+        std::fprintf(stderr, "hydrosim: %s\n", e.what());
+        return kExitSimulationFailure;
+    } catch (const hydrosim::PlotError& e) {
+        std::fprintf(stderr, "hydrosim: error: %s (the data files are written)\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,29 @@
+#pragma once
+// hydrosim: electro-hydraulic servo actuators in Simbody multibody models, with the digital
+// controllers that drive them. One include for everything a consumer of hydrosim::hydrosim needs;
+// each header can also be included alone as <hydrosim/LAYER/NAME.h>.
+#include <hydrosim/config.h>
+
+#include <hydrosim/physics/ActuatorParameters.h>
+#include <hydrosim/physics/LuGreFriction.h>
+#include <hydrosim/physics/OrificeFlow.h>
+
+#include <hydrosim/control/Controller.h>
+#include <hydrosim/control/ESOController.h>
+#include <hydrosim/control/HydraulicDesignModel.h>
+#include <hydrosim/control/OFALuGreController.h>
+#include <hydrosim/control/PIController.h>
+#include <hydrosim/control/Sensor.h>
+
+#include <hydrosim/forces/HydraulicActuator.h>
+
+#include <hydrosim/model/AtanSineTrajectory.h>
+#include <hydrosim/model/ControllerEventHandler.h>
+
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/spec/ScenarioSpec.h>
+
+#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/run/Simulation.h>
+
+#include <hydrosim/report/OutputFiles.h>

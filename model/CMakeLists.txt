@@ -1,0 +1,6 @@
+# Simbody assembly: references, the controller adapter.
+hydrosim_layer(model
+  SOURCES
+    AtanSineTrajectory.cpp
+    ControllerEventHandler.cpp
+  PUBLIC hydrosim::forces hydrosim::control)

@@ -1,0 +1,2 @@
+# Simbody-free physics shared by the plant and the controllers: parameters, LuGre, orifice flow.
+hydrosim_layer(physics)

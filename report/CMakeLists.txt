@@ -1,0 +1,7 @@
+# Outputs of runs: files, plots, the four-controller comparison and the paper's tables.
+hydrosim_layer(report
+  SOURCES
+    OutputFiles.cpp
+    Plots.cpp
+    Comparison.cpp
+  PUBLIC hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json)

@@ -1,0 +1,71 @@
+#pragma once
+// `hydrosim compare`: the paper's four controllers on one trajectory, each from its own scenario
+// file SCENARIOS/<trajectory>_<controller in lower case>.xml, run in parallel (each run is its own
+// Simbody system) and reported beside the paper's experimental indexes (model/PaperResults.h).
+// A run that diverges is part of the result, not an error: the others are still reported.
+//
+// Outputs in DIR:
+//   compare.json                         trajectory, each controller's indexes or its failure, the paper's
+//   <Controller>/timeseries.csv, summary.json   as `hydrosim run` writes them (finished runs only)
+//   tracking.png, errors.png, inputs.png, estimates.png   with their .gp scripts (model/Plots.h)
+#include <hydrosim/report/PaperResults.h>
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/run/Simulation.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hydrosim {
+
+struct ComparedRun {
+    std::string controller;            // display name: OFALuGre, OFAC, ESOC, PI
+    ScenarioSpec spec;
+    std::optional<RunResult> result;   // empty until run, and for a run that diverged
+    std::string failure;               // why it diverged, without the time
+    double failureTime_s = 0;
+    bool diverged() const { return !failure.empty(); }
+};
+
+class Comparison {
+public:
+    // trajectory: "normal" or "slow". Loads and validates all four files (each with all the
+    // overrides) before anything runs or is written; throws InputError naming the file.
+    Comparison(const std::string& trajectory, const std::filesystem::path& scenariosDir,
+               const std::vector<Override>& overrides);
+
+    // Runs the four on up to `jobs` threads (at least 1). A SimulationFailure is recorded in its
+    // run; any other exception is rethrown here after all threads have finished. onFinished is
+    // called (serialised, in completion order) after each run.
+    void run(unsigned jobs, const std::function<void(const ComparedRun&)>& onFinished = {});
+
+    const std::string& trajectory() const { return trajectory_; }
+    const std::vector<ComparedRun>& runs() const { return runs_; }
+    const PaperTable& paper() const { return *paper_; }
+    std::vector<std::string> divergedControllers() const;
+
+    nlohmann::ordered_json json() const;
+    // The readable table: paper beside simulation, then whether the ranking holds.
+    std::string table() const;
+
+    // DIR/<Controller>/{timeseries.csv,summary.json} of each finished run (a diverged run's
+    // directory loses any earlier run's files), then DIR/compare.json.
+    void writeData(const std::filesystem::path& dir) const;
+    // The PNGs of the finished runs; throws PlotError.
+    struct PlotsWritten {
+        std::vector<std::string> files;   // the PNGs drawn, e.g. "tracking.png"
+        std::vector<std::string> notes;   // what was left out, and why
+    };
+    PlotsWritten writePlots(const std::filesystem::path& dir) const;
+
+private:
+    std::string trajectory_;
+    const PaperTable* paper_;
+    std::vector<ComparedRun> runs_;
+};
+
+} // namespace hydrosim

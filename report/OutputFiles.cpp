@@ -1,0 +1,125 @@
+#include <hydrosim/report/OutputFiles.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace hydrosim {
+
+namespace {
+
+void appendNumber(std::string& out, double v) {
+    char buf[32];
+    // 10 significant digits resolve 1e-12 m on a 10 mm stroke and are the same on every run.
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    out += buf;
+}
+
+} // namespace
+
+std::string timeseriesCsv(const RunResult& r) {
+    std::string out = "t,x1d,y,y_meas,e,u,xv,P1,P2,z,Ff,u_raw,ydot,Q1,Q2,F_stop";
+    for (const auto& n : r.signalNames) out += "," + n;
+    out += '\n';
+    out.reserve(r.rows.size() * 200);
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+        const SampleRecord& s = r.rows[i];
+        const ActuatorReadout& p = s.plant;
+        const double v[] = {s.t_s, s.ref.x_m, s.y_m, s.yMeasured_m, s.error_m, s.command_V, p.spool,
+                            p.P1_Pa, p.P2_Pa, p.bristle_m, p.frictionForce_N, s.commandRaw_V,
+                            p.strokeRate_m_per_s, p.Q1_m3_per_s, p.Q2_m3_per_s, p.endStopForce_N};
+        bool first = true;
+        for (double x : v) {
+            if (!first) out += ',';
+            first = false;
+            appendNumber(out, x);
+        }
+        for (double x : r.signalRows[i]) { out += ','; appendNumber(out, x); }
+        out += '\n';
+    }
+    return out;
+}
+
+nlohmann::ordered_json summaryJson(const RunResult& r) {
+    const ScenarioSpec& s = r.spec;
+    const TrackingIndexes& m = r.indexes;
+    nlohmann::ordered_json j;
+    j["scenario"] = s.name;
+    j["scenario_file"] = s.sourceFile;
+    j["controller"] = toString(s.controller.type);
+    j["trajectory"] = toString(s.trajectory.type);
+    j["trajectory_frequency_rad_per_s"] = s.trajectory.frequency_rad_per_s;
+    j["Ts_s"] = s.controller.samplePeriod_s;
+    j["index_window_s"] = {m.windowStart_s, m.windowEnd_s};
+    j["Me_mm"] = m.Me_m * 1e3;
+    j["mu_mm"] = m.mu_m * 1e3;
+    j["sigma_mm"] = m.sigma_m * 1e3;
+    j["u_max_V"] = m.uMax_V;
+    j["saturated_fraction"] = m.saturatedFraction;
+    j["u_max_run_V"] = r.uMaxRun_V;
+    j["integrator"] = toString(s.simulation.integrator);
+    j["accuracy"] = s.simulation.accuracy;
+    j["bristle_rate_cap_per_s"] = std::isfinite(s.plant.actuator.bristleRateCap_per_s)
+                                      ? nlohmann::ordered_json(s.plant.actuator.bristleRateCap_per_s)
+                                      : nlohmann::ordered_json("inf");
+    j["sim_time_s"] = r.simTime_s;
+    j["steps"] = r.stats.steps;
+    j["steps_attempted"] = r.stats.stepsAttempted;
+    j["realizations"] = r.stats.realizations;
+    // The only field that differs between identical runs.
+    j["wall_time_s"] = r.stats.wallTime_s;
+    return j;
+}
+
+std::string summaryTable(const RunResult& r) {
+    const TrackingIndexes& m = r.indexes;
+    char buf[1024];
+    std::snprintf(buf, sizeof buf,
+                  "  scenario      %s (%s, %s trajectory)\n"
+                  "  window        last period, t = %.3f .. %.3f s\n"
+                  "  Me            %.4f mm\n"
+                  "  mu            %.4f mm\n"
+                  "  sigma         %.4f mm\n"
+                  "  peak |u|      %.3f V (whole run %.3f V)\n"
+                  "  saturated     %.2f %% of samples\n"
+                  "  integrator    %s, accuracy %g: %lld steps, %lld realizations\n"
+                  "  time          %.2f s simulated in %.2f s wall (%.1fx real time)\n",
+                  r.spec.name.c_str(), toString(r.spec.controller.type), toString(r.spec.trajectory.type),
+                  m.windowStart_s, m.windowEnd_s, m.Me_m * 1e3, m.mu_m * 1e3, m.sigma_m * 1e3, m.uMax_V,
+                  r.uMaxRun_V, 100.0 * m.saturatedFraction, toString(r.spec.simulation.integrator),
+                  r.spec.simulation.accuracy, r.stats.steps, r.stats.realizations, r.simTime_s,
+                  r.stats.wallTime_s, r.simTime_s / std::max(r.stats.wallTime_s, 1e-9));
+    return buf;
+}
+
+void writeFilesAtomically(const std::filesystem::path& dir,
+                          const std::vector<std::pair<std::string, std::string>>& files) {
+    namespace fs = std::filesystem;
+    fs::create_directories(dir);
+    std::vector<std::pair<fs::path, fs::path>> written;
+    auto cleanup = [&written] {
+        std::error_code ec;
+        for (auto& [tmp, final] : written) fs::remove(tmp, ec);
+    };
+    for (const auto& [name, content] : files) {
+        const fs::path final = dir / name;
+        const fs::path tmp = dir / ("." + name + ".tmp" + std::to_string(::getpid()));
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        written.emplace_back(tmp, final);
+        f << content;
+        f.close();
+        if (!f) {
+            cleanup();
+            throw std::runtime_error("cannot write " + final.string());
+        }
+    }
+    for (auto& [tmp, final] : written) fs::rename(tmp, final);
+}
+
+void writeRunOutputs(const std::filesystem::path& dir, const RunResult& r) {
+    writeFilesAtomically(dir, {{"timeseries.csv", timeseriesCsv(r)}, {"summary.json", summaryJson(r).dump(2) + "\n"}});
+}
+
+} // namespace hydrosim

@@ -1,0 +1,7 @@
+# Running a scenario: its Simbody system, the simulation with its checks, the indexes.
+hydrosim_layer(run
+  SOURCES
+    ScenarioSystem.cpp
+    Simulation.cpp
+    Metrics.cpp
+  PUBLIC hydrosim::model hydrosim::spec)

@@ -1,0 +1,46 @@
+#pragma once
+// Runs a scenario to its end with the chosen Simbody integrator, records the controller's samples,
+// watches for divergence, and computes the tracking indexes over the reference's last period.
+#include <hydrosim/model/ControllerEventHandler.h>
+#include <hydrosim/run/Metrics.h>
+#include <hydrosim/spec/ScenarioSpec.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hydrosim {
+
+// The simulation left the model's range or the integrator gave up; what() says when and why.
+class SimulationFailure : public std::runtime_error {
+public:
+    SimulationFailure(double t_s, const std::string& why);
+    double time_s() const { return t_s_; }
+
+private:
+    double t_s_;
+};
+
+struct RunOptions {
+    bool showProgress = false;   // a progress line on stderr (only worth it on a terminal)
+};
+
+struct RunStatistics {
+    long long steps = 0, stepsAttempted = 0, realizations = 0, errorTestFailures = 0;
+    double wallTime_s = 0;
+};
+
+struct RunResult {
+    ScenarioSpec spec;
+    std::vector<SampleRecord> rows;                 // one per output interval
+    std::vector<std::string> signalNames;           // the controller's logged signals
+    std::vector<std::vector<double>> signalRows;    // aligned with rows
+    TrackingIndexes indexes;                        // last reference period
+    double uMaxRun_V = 0;                           // peak |u| over the whole run
+    double simTime_s = 0;
+    RunStatistics stats;
+};
+
+RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options = {});
+
+} // namespace hydrosim

@@ -1,0 +1,8 @@
+# Scenario and plant files: what they say (specs), units, the strict XML reader, the loader.
+hydrosim_layer(spec
+  SOURCES
+    ScenarioSpec.cpp
+    Units.cpp
+    XmlSchema.cpp
+    ScenarioLoader.cpp
+  PUBLIC hydrosim::control hydrosim::physics tinyxml2::tinyxml2)

@@ -1,0 +1,40 @@
+#pragma once
+// Scenario and plant XML files -> validated ScenarioSpec / PlantSpec in SI units. Every value may
+// carry a unit (model/Units.h); every element and attribute is checked, so a misspelt name is an
+// error rather than a silently kept default. The format is in README.md "Scenario files".
+#include <hydrosim/spec/ScenarioSpec.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hydrosim {
+
+// Bad input. The message is one line:
+//   "FILE:LINE: <element> attribute 'name': expected ..., got '...'"
+//   "FILE: ..."               when there is no line (file not found)
+//   "--set PATH=VALUE: ..."   when the offending value came from an override
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// One --set PATH=VALUE: PATH is dot-separated element names then the attribute, starting below
+// <scenario> ("controller.PI.kp", "plant.valve.order"; "plant.*" reaches into the plant file).
+struct Override {
+    std::string path;
+    std::string value;
+};
+
+// "controller.Ts=2e-4" -> {"controller.Ts", "2e-4"}; InputError without '=' or with empty parts.
+Override parseOverride(const std::string& text);
+
+ScenarioSpec loadScenario(const std::string& file, const std::vector<Override>& overrides = {});
+// As loadScenario on text already read; <plant file="..."> is resolved relative to the directory
+// of fileNameForMessages.
+ScenarioSpec parseScenario(const std::string& xmlText, const std::string& fileNameForMessages,
+                           const std::vector<Override>& overrides = {});
+// A plant model file (root <plant>).
+PlantSpec loadPlant(const std::string& file);
+
+} // namespace hydrosim

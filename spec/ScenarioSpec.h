@@ -1,0 +1,81 @@
+#pragma once
+// What a scenario file says, in SI units, after validation (model/ScenarioLoader). Defaults are
+// PLANT.md's and the paper's; the file format is described in README.md "Scenario files".
+#include <hydrosim/control/ESOController.h>
+#include <hydrosim/control/OFALuGreController.h>
+#include <hydrosim/control/PIController.h>
+#include <hydrosim/control/Sensor.h>
+#include <hydrosim/physics/ActuatorParameters.h>
+
+#include <cstdint>
+#include <string>
+
+namespace hydrosim {
+
+enum class ExternalLoadType { None, Constant, Sine };
+
+struct ExternalLoadSpec {
+    ExternalLoadType type = ExternalLoadType::None;
+    double force_N = 0;               // constant: Fe; sine: amplitude
+    double frequency_rad_per_s = 0;   // sine only
+};
+
+struct PlantSpec {
+    std::string sourceFile;           // file the plant came from (scenario or referenced model file)
+    double mass_kg = 30.0;            // load mass M with the rod
+    double initialStroke_m = 0.0;     // s at t = 0 (at rest)
+    ActuatorParameters actuator;
+    ExternalLoadSpec externalLoad;
+};
+
+enum class TrajectoryType {
+    AtanSine,   // x1d = A atan(sin(w t)) (1 - exp(-t/tau)) / (pi/4)   (paper Sect. 4)
+    Constant,   // x1d = A
+};
+
+struct TrajectorySpec {
+    TrajectoryType type = TrajectoryType::AtanSine;
+    double amplitude_m = 0.01;
+    double frequency_rad_per_s = 3.14;
+    double rampTimeConstant_s = 1.0;
+    // Period over which the tracking indexes are taken [s]; for Constant the whole last second.
+    double period_s() const;
+};
+
+enum class ControllerType { OFALuGre, OFAC, ESOC, PI };
+
+struct ControllerSpec {
+    ControllerType type = ControllerType::PI;
+    double samplePeriod_s = 0.5e-3;   // Ts
+    PIGains pi;
+    OFALuGreParameters arc;           // OFALuGre and OFAC (frictionCompensation follows the type)
+    ESOCParameters eso;
+};
+
+enum class IntegratorType { RungeKuttaMerson, RungeKutta3, RungeKutta2, CPodes, Verlet };
+
+struct SimulationSpec {
+    double duration_s = 50.0;
+    // Runge-Kutta 3 at 1e-3: integration error 1e-4 of the tracking error at 4 realizations a
+    // sample (README "Accuracy and speed", hydrosim-bench).
+    IntegratorType integrator = IntegratorType::RungeKutta3;
+    double accuracy = 1e-3;           // Simbody relative accuracy on the scaled states
+    double outputInterval_s = 1e-3;   // one row of timeseries.csv per interval; a multiple of Ts
+    std::uint64_t seed = 1;           // sensor noise
+};
+
+struct ScenarioSpec {
+    std::string name;                 // from the file name unless the file gives one
+    std::string sourceFile;
+    PlantSpec plant;
+    TrajectorySpec trajectory;
+    ControllerSpec controller;
+    SensorParameters sensor;
+    SimulationSpec simulation;
+};
+
+const char* toString(ControllerType);
+const char* toString(IntegratorType);
+const char* toString(TrajectoryType);
+
+} // namespace hydrosim
