@@ -31,8 +31,21 @@ public:
     virtual void reset() = 0;
     // One sample: returns the unsaturated command [V]; the caller saturates and holds it.
     virtual double update(const ControllerInput& in) = 0;
-    // Named internal signals worth logging (estimates, observer states), SI units in the names.
-    virtual std::vector<std::pair<std::string, double>> signals() const { return {}; }
+    // Names of the internal signals worth logging (estimates, observer states), SI units in the
+    // names; the same list for the controller's whole life.
+    virtual std::vector<std::string> signalNames() const { return {}; }
+    // Their current values in the order of signalNames(), into out[0 .. signalNames().size()).
+    // Called once per logged sample, so it allocates nothing.
+    virtual void signalValues(double* out) const {}
+    // Names and values together, for reading by hand.
+    std::vector<std::pair<std::string, double>> signals() const {
+        const std::vector<std::string> names = signalNames();
+        std::vector<double> values(names.size());
+        signalValues(values.data());
+        std::vector<std::pair<std::string, double>> out;
+        for (std::size_t i = 0; i < names.size(); ++i) out.emplace_back(names[i], values[i]);
+        return out;
+    }
 };
 
 } // namespace hydrosim

@@ -1,28 +1,14 @@
 #include <hydrosim/control/ESOController.h>
 
-#include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
+#include <hydrosim/control/numerics/DirectionalDerivative.h>
 
 #include <cmath>
 #include <stdexcept>
 
 namespace hydrosim {
 
-namespace {
-
-ESOParameters observerParameters(const ESOCParameters& p) {
-    ESOParameters o;
-    o.omega0_rad_per_s = p.omega0_rad_per_s;
-    o.nominalViscous_Ns_per_m = p.nominalViscous_Ns_per_m;
-    o.nominalCoulomb_N = p.nominalCoulomb_N;
-    o.coulombShape_s_per_m = p.coulombShape_s_per_m;
-    return o;
-}
-
-} // namespace
-
 ESOController::ESOController(const ESOCParameters& p, const HydraulicDesignModel& model, double Ts)
-    : p_(p), model_(model), Ts_(Ts), eso_(observerParameters(p), model, Ts) {}
+    : p_(p), model_(model), Ts_(Ts), eso_(p.observer, model, Ts) {}
 
 void ESOController::reset() {
     started_ = false;
@@ -32,11 +18,9 @@ void ESOController::reset() {
 }
 
 double ESOController::alpha2Rate(const Alpha2Arguments& at, const Alpha2Arguments& dir) const {
-    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
-    auto seed = [](double value, double rate) { return AD(value, Eigen::Matrix<double, 1, 1>::Constant(rate)); };
-    const AD a = alpha2(seed(at.x1d, dir.x1d), seed(at.v1d, dir.v1d), seed(at.a1d, dir.a1d), seed(at.x1, dir.x1),
-                        seed(at.x2hat, dir.x2hat));
-    return a.derivatives()(0);
+    const DirectionalScalar a = alpha2(seeded(at.x1d, dir.x1d), seeded(at.v1d, dir.v1d), seeded(at.a1d, dir.a1d),
+                                       seeded(at.x1, dir.x1), seeded(at.x2hat, dir.x2hat));
+    return rateOf(a);
 }
 
 double ESOController::update(const ControllerInput& in) {
@@ -67,9 +51,12 @@ double ESOController::update(const ControllerInput& in) {
     return numerator / model_.g(numerator, x(2));
 }
 
-std::vector<std::pair<std::string, double>> ESOController::signals() const {
+std::vector<std::string> ESOController::signalNames() const {
+    return {"eso_x1_m", "eso_x2_m_per_s", "eso_x3_m_per_s2", "eso_x4_m_per_s3"};
+}
+void ESOController::signalValues(double* out) const {
     const ExtendedStateObserver::Vector4& x = eso_.state();
-    return {{"eso_x1_m", x(0)}, {"eso_x2_m_per_s", x(1)}, {"eso_x3_m_per_s2", x(2)}, {"eso_x4_m_per_s3", x(3)}};
+    for (int i = 0; i < 4; ++i) out[i] = x(i);
 }
 
 } // namespace hydrosim

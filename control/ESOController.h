@@ -32,8 +32,7 @@ namespace hydrosim {
 
 struct ESOCParameters {
     double v1_per_s = 500, v2_per_s = 400, v3_per_s = 200;      // paper Sect. 4
-    double omega0_rad_per_s = 200;                              // ESO bandwidth, paper Sect. 4
-    double nominalViscous_Ns_per_m = 4000, nominalCoulomb_N = 100, coulombShape_s_per_m = 900; // the 4000, 100, 900 of phi
+    ESOParameters observer;                                     // w0 = 200 rad/s; bv, fc, bs of phi
 };
 
 class ESOController : public Controller {
@@ -43,7 +42,8 @@ public:
     void reset() override;
     double update(const ControllerInput& in) override;
     // The observer states: eso_x1_m, eso_x2_m_per_s, eso_x3_m_per_s2, eso_x4_m_per_s3.
-    std::vector<std::pair<std::string, double>> signals() const override;
+    std::vector<std::string> signalNames() const override;
+    void signalValues(double* out) const override;
 
     // The point alpha2 is evaluated at, or (as a direction) the rates of its arguments.
     struct Alpha2Arguments {

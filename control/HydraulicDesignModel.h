@@ -6,12 +6,24 @@
 //   g(u, x3) = (4 A be kt / (M Vt)) sqrt(Ps - sign(u) x3 M / A)   [m/(s^3 V)]
 // These are the parameters the paper calls known; a controller gets its own copy (nominal values),
 // so a plant that differs from them exercises the controller's robustness.
+#include <hydrosim/physics/ActuatorParameters.h>
+
 #include <algorithm>
 #include <cmath>
 
 namespace hydrosim {
 
 struct HydraulicDesignModel {
+    HydraulicDesignModel() = default;
+    // The design model of an actuator with these parameters moving a load of mass_kg (for a
+    // mechanism: the mass the cylinder sees, its effective mass at the operating pose).
+    HydraulicDesignModel(const ActuatorParameters& a, double mass_kg)
+        : mass_kg(mass_kg), area_m2(a.area_m2), bulkModulus_Pa(a.bulkModulus_Pa), totalVolume_m3(a.totalVolume_m3),
+          // The reduced model's Ct of a two-chamber plant with external leakage (PLANT.md).
+          leakage_m3_per_s_Pa(a.internalLeakage_m3_per_s_Pa + 0.5 * a.externalLeakage_m3_per_s_Pa),
+          flowGain_m3_per_s_V_sqrtPa(a.valve.paperFlowGain()),
+          supplyPressure_Pa(a.supplyPressure_Pa - a.returnPressure_Pa) {}
+
     double mass_kg = 30.0;
     double area_m2 = 904.78e-6;
     double bulkModulus_Pa = 2e8;

@@ -2,18 +2,17 @@
 
 #include <hydrosim/control/numerics/Projection.h>
 
-#include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
+#include <hydrosim/control/numerics/DirectionalDerivative.h>
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 namespace hydrosim {
 
 namespace {
 
-using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
-
-AD seeded(double value, double rate) { return AD(value, Eigen::Matrix<double, 1, 1>::Constant(rate)); }
+using AD = DirectionalScalar;
 
 void check(bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("OFALuGreController: ") + what);
@@ -23,7 +22,7 @@ void check(bool ok, const char* what) {
 
 OFALuGreController::OFALuGreController(const OFALuGreParameters& p, const HydraulicDesignModel& model, double Ts)
     : p_(p), model_(model), Ts_(Ts), c1_(model.c1()), c2_(model.c2()), nominal_(p.nominalFriction),
-      obs_(p.omega0_per_s, p.omega1_m_per_s2, Ts), friction_(nominal_, p.observer),
+      obs_(p.omega0_rad_per_s, p.omega1_m_per_s2, Ts), friction_(nominal_, p.observer),
       eso_(ESOParameters{p.esoOmega0_rad_per_s, 0.0, 0.0, 0.0}, model, Ts) {
     check(Ts > 0, "sample period must be > 0 s");
     check(p.k1_per_s > 0 && p.k2s_per_s >= 0 && p.k3s_V_s2_per_m >= 0 && p.k4s_per_s >= 0, "gains must be >= 0 (k1 > 0)");
@@ -129,7 +128,7 @@ double OFALuGreController::update(const ControllerInput& in) {
                             seeded(args_.F, dir_.F)};
     const AD a2 = alpha2(ad);
     a2_ = a2.value();
-    a2dot_ = a2.derivatives()(0);
+    a2dot_ = rateOf(a2);
 
     const double v = c1_ * x2 + c2_ * x3_ + a2dot_ - (eso() ? eso_.state()(3) : 0.0);
     u_ = v / model_.g(v, x3_) - p_.k3s_V_s2_per_m * (x3_ - a2_);
@@ -139,10 +138,13 @@ double OFALuGreController::update(const ControllerInput& in) {
     return u_;
 }
 
-std::vector<std::pair<std::string, double>> OFALuGreController::signals() const {
-    return {{"theta1_hat_per_s2", theta_[0]}, {"theta2_hat_per_s", theta_[1]},  {"theta3_hat_per_s", theta_[2]},
-            {"x2_hat_m_per_s", x2_},         {"x3_hat_m_per_s2", x3_},        {"z1_hat_m", friction_.z1()},
-            {"z2_hat_m", friction_.z2()},    {"alpha2_m_per_s2", a2_},         {"alpha2_rate_m_per_s3", a2dot_}};
+std::vector<std::string> OFALuGreController::signalNames() const {
+    return {"theta1_hat_per_s2", "theta2_hat_per_s", "theta3_hat_per_s", "x2_hat_m_per_s", "x3_hat_m_per_s2",
+            "z1_hat_m",          "z2_hat_m",         "alpha2_m_per_s2",  "alpha2_rate_m_per_s3"};
+}
+void OFALuGreController::signalValues(double* out) const {
+    const double v[] = {theta_[0], theta_[1], theta_[2], x2_, x3_, friction_.z1(), friction_.z2(), a2_, a2dot_};
+    std::copy(std::begin(v), std::end(v), out);
 }
 
 } // namespace hydrosim

@@ -35,7 +35,7 @@ namespace hydrosim {
 struct OFALuGreParameters {
     // Paper Sect. 4.
     double k1_per_s = 500, k2s_per_s = 3000, k3s_V_s2_per_m = 0.015, k4s_per_s = 400;
-    double omega0_per_s = 300, omega1_m_per_s2 = 0.01;
+    double omega0_rad_per_s = 300, omega1_m_per_s2 = 0.01;
     std::array<double, 3> thetaMin{-1e7, 500, 100}, thetaMax{1e7, 1500, 200}, theta0{8e6, 1200, 150};
     std::array<double, 3> gamma{2e7, 4e8, 2e3};
     DualFrictionObserverParameters observer;
@@ -69,7 +69,8 @@ public:
     std::string name() const override { return p_.frictionCompensation ? "OFALuGre" : "OFAC"; }
     void reset() override;
     double update(const ControllerInput& in) override;
-    std::vector<std::pair<std::string, double>> signals() const override;
+    std::vector<std::string> signalNames() const override;
+    void signalValues(double* out) const override;
 
     // a2 at one set of arguments; public so that a test can compare its AD rate with differences.
     template <class T> struct Alpha2Args {

@@ -16,8 +16,7 @@ double PIController::update(const ControllerInput& in) {
     return gains_.kp_V_per_m * e + gains_.ki_V_per_m_s * integral_m_s_;
 }
 
-std::vector<std::pair<std::string, double>> PIController::signals() const {
-    return {{"pi_integral_m_s", integral_m_s_}};
-}
+std::vector<std::string> PIController::signalNames() const { return {"pi_integral_m_s"}; }
+void PIController::signalValues(double* out) const { out[0] = integral_m_s_; }
 
 } // namespace hydrosim

@@ -17,7 +17,8 @@ public:
     std::string name() const override { return "PI"; }
     void reset() override;
     double update(const ControllerInput& in) override;
-    std::vector<std::pair<std::string, double>> signals() const override;
+    std::vector<std::string> signalNames() const override;
+    void signalValues(double* out) const override;
 
 private:
     PIGains gains_;

@@ -48,6 +48,13 @@ void validate(const ActuatorParameters& p, double midLength) {
 
 } // namespace
 
+// Everything one evaluation of the model gives, cached per realization.
+struct ActuatorEvaluation {
+    ActuatorReadout readout;
+    Vec3 lineUnit{0};     // barrel -> rod end, in Ground
+    double zdot[5] = {};  // rates of the scaled Z states, in their storage order
+};
+
 class HydraulicActuatorImpl : public Force::Custom::Implementation {
 public:
     HydraulicActuatorImpl(GeneralForceSubsystem& forces, const MobilizedBody& barrel, const Vec3& barrelStation,
@@ -74,6 +81,23 @@ public:
         if (iP1_ >= 0) z0[iP1_] = z0[iP2_] = 0.5 * (p_.supplyPressure_Pa + p_.returnPressure_Pa) / p_.supplyPressure_Pa;
         z0Index_ = forces_.allocateZ(s, z0);
         commandIndex_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Real>(0.0));
+        // One evaluation per realization: valid from Stage::Velocity until the time, q, u, a Z
+        // variable or the command changes. calcForce fills it; the getters reuse it.
+        const SubsystemIndex sub = forces_.getMySubsystemIndex();
+        evaluationIndex_ = s.allocateCacheEntryWithPrerequisites(
+            sub, Stage::Velocity, Stage::Infinity, false, false, /*z=*/true, {DiscreteVarKey(sub, commandIndex_)}, {},
+            new Value<ActuatorEvaluation>());
+    }
+
+    // The evaluation at s, computed at most once per realization; needs Stage::Velocity.
+    const ActuatorEvaluation& evaluation(const State& s) const {
+        const SubsystemIndex sub = forces_.getMySubsystemIndex();
+        if (!s.isCacheValueRealized(sub, evaluationIndex_)) {
+            ActuatorEvaluation& e = Value<ActuatorEvaluation>::updDowncast(s.updCacheEntry(sub, evaluationIndex_));
+            evaluate(s, e.readout, &e.lineUnit, e.zdot);
+            s.markCacheValueRealized(sub, evaluationIndex_);
+        }
+        return Value<ActuatorEvaluation>::downcast(s.getCacheEntry(sub, evaluationIndex_));
     }
 
     // Initial-state writers (the state's Z is live from Stage::Model).
@@ -211,13 +235,10 @@ public:
     }
 
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override {
-        ActuatorReadout r;
-        Vec3 e;
-        double zdot[kMaxZ];
-        evaluate(s, r, &e, zdot);
+        const ActuatorEvaluation& ev = evaluation(s);
         Vector& zd = forces_.updZDot(s);
-        for (int i = 0; i < nz_; ++i) zd[z0Index_ + i] = zdot[i];
-        const Vec3 f = r.actuatorForce_N * e;
+        for (int i = 0; i < nz_; ++i) zd[z0Index_ + i] = ev.zdot[i];
+        const Vec3 f = ev.readout.actuatorForce_N * ev.lineUnit;
         rod_.applyForceToBodyPoint(s, rodStation_, f, bodyForces);
         barrel_.applyForceToBodyPoint(s, barrelStation_, -f, bodyForces);
     }
@@ -234,10 +255,10 @@ private:
     HydraulicActuator::ExternalLoad load_;
     double kq_;             // per-land flow gain [m^3/(s sqrt(Pa))]
     double frictionScale_;  // z [m] per unit of the stored bristle state
-    static constexpr int kMaxZ = 5;
     int iP1_ = -1, iP2_ = -1, iPL_ = -1, iZ_ = -1, iXv_ = -1, iXvRate_ = -1, nz_ = 0;
     mutable ZIndex z0Index_;
     mutable DiscreteVariableIndex commandIndex_;
+    mutable CacheEntryIndex evaluationIndex_;
 };
 
 HydraulicActuator::HydraulicActuator(GeneralForceSubsystem& forces, const MobilizedBody& barrelBody,
@@ -260,10 +281,6 @@ void HydraulicActuator::setRestState(State& s) const { impl().setRest(s); }
 double HydraulicActuator::getCommand(const State& s) const { return impl().command(s); }
 double HydraulicActuator::getStroke(const State& s) const { return impl().stroke(s); }
 double HydraulicActuator::getStrokeRate(const State& s) const { return getReadout(s).strokeRate_m_per_s; }
-ActuatorReadout HydraulicActuator::getReadout(const State& s) const {
-    ActuatorReadout r;
-    impl().evaluate(s, r, nullptr, nullptr);
-    return r;
-}
+ActuatorReadout HydraulicActuator::getReadout(const State& s) const { return impl().evaluation(s).readout; }
 
 } // namespace hydrosim

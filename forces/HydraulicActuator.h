@@ -66,6 +66,8 @@ public:
     void setRestState(SimTK::State& s) const;
 
     // Readouts; need a state realized to Stage::Velocity.
+    // They read one evaluation of the model cached in the state per realization (the one
+    // calcForce used), so asking for several costs one evaluation at most.
     ActuatorReadout getReadout(const SimTK::State& s) const;
     double getStroke(const SimTK::State& s) const;       // [m], needs Stage::Position
     double getStrokeRate(const SimTK::State& s) const;   // [m/s]

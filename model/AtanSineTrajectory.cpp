@@ -42,32 +42,4 @@ ReferenceSample AtanSineTrajectory::sample(double t) const {
     return r;
 }
 
-double AtanSineTrajectory::calcValue(const SimTK::Vector& x) const { return sample(x[0]).x_m; }
-
-double AtanSineTrajectory::calcDerivative(const SimTK::Array_<int>& c, const SimTK::Vector& x) const {
-    const ReferenceSample r = sample(x[0]);
-    switch (c.size()) {
-    case 0: return r.x_m;
-    case 1: return r.v_m_per_s;
-    case 2: return r.a_m_per_s2;
-    case 3: return r.j_m_per_s3;
-    default: return 0.0;  // higher orders are not offered (getMaxDerivativeOrder)
-    }
-}
-
-ReferenceSample sampleReference(const SimTK::Function& f, double t) {
-    if (const auto* a = dynamic_cast<const AtanSineTrajectory*>(&f)) return a->sample(t);
-    const SimTK::Vector x(1, t);
-    ReferenceSample r;
-    r.x_m = f.calcValue(x);
-    const int order = f.getMaxDerivativeOrder();
-    SimTK::Array_<int> c;
-    double* out[3] = {&r.v_m_per_s, &r.a_m_per_s2, &r.j_m_per_s3};
-    for (int k = 0; k < 3 && k < order; ++k) {
-        c.push_back(0);
-        *out[k] = f.calcDerivative(c, x);
-    }
-    return r;
-}
-
 } // namespace hydrosim

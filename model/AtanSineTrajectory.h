@@ -4,29 +4,19 @@
 // normal motion w = 3.14 rad/s, slow motion w = 1.256 rad/s, A = 10 mm, tau = 1 s.
 // Derivatives up to third order (the adaptive controllers need x1d''') come from Eigen's
 // forward-mode AutoDiff nested three deep, so there are no hand-derived formulas to get wrong.
-#include <hydrosim/control/Controller.h>
-
-#include <hydrosim/forces/SimbodyAbi.h>
+#include <hydrosim/model/ReferenceTrajectory.h>
 
 namespace hydrosim {
 
-class AtanSineTrajectory : public SimTK::Function {
+class AtanSineTrajectory : public ReferenceTrajectory {
 public:
     AtanSineTrajectory(double amplitude_m, double frequency_rad_per_s, double rampTimeConstant_s);
 
     // Value and derivatives 1..3 at t [s] from one evaluation.
-    ReferenceSample sample(double t_s) const;
-
-    double calcValue(const SimTK::Vector& x) const override;
-    double calcDerivative(const SimTK::Array_<int>& derivComponents, const SimTK::Vector& x) const override;
-    int getArgumentSize() const override { return 1; }
-    int getMaxDerivativeOrder() const override { return 3; }
+    ReferenceSample sample(double t_s) const override;
 
 private:
     double amplitude_m_, w_, tau_;
 };
-
-// Value and derivatives 1..3 of any one-argument SimTK::Function (e.g. a Constant or a Spline).
-ReferenceSample sampleReference(const SimTK::Function& f, double t_s);
 
 } // namespace hydrosim

@@ -2,5 +2,6 @@
 hydrosim_layer(model
   SOURCES
     AtanSineTrajectory.cpp
+    ReferenceTrajectory.cpp
     ControllerEventHandler.cpp
   PUBLIC hydrosim::forces hydrosim::control)

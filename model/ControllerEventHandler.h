@@ -4,11 +4,16 @@
 // its derivatives, saturates the command at the valve's +-maxInput and writes it to the
 // actuator's command variable, where it is held until the next sample (zero-order hold).
 // Each sample goes to a SampleSink, which may stop the run (e.g. on divergence).
+// The handler shares ownership of its controller, sensor, reference and sink, so none of them has
+// to outlive the system that owns the handler; the caller may keep its own pointers to read them.
 #include <hydrosim/control/Controller.h>
 #include <hydrosim/control/Sensor.h>
 #include <hydrosim/forces/HydraulicActuator.h>
+#include <hydrosim/model/ReferenceTrajectory.h>
 
 #include <hydrosim/forces/SimbodyAbi.h>
+
+#include <memory>
 
 namespace hydrosim {
 
@@ -33,20 +38,22 @@ public:
 
 class ControllerEventHandler : public SimTK::PeriodicEventHandler {
 public:
-    // All references must outlive the system that owns this handler.
+    // system is the one this handler is added to (it owns the handler); actuator is one of its
+    // forces. sink may be null.
     ControllerEventHandler(const SimTK::MultibodySystem& system, const HydraulicActuator& actuator,
-                           const SimTK::Function& reference, Controller& controller, Sensor& sensor,
-                           double samplePeriod_s, SampleSink* sink);
+                           std::shared_ptr<const ReferenceTrajectory> reference,
+                           std::shared_ptr<Controller> controller, std::shared_ptr<Sensor> sensor,
+                           double samplePeriod_s, std::shared_ptr<SampleSink> sink = nullptr);
 
     void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
 private:
     const SimTK::MultibodySystem& system_;
-    const HydraulicActuator& actuator_;
-    const SimTK::Function& reference_;
-    Controller& controller_;
-    Sensor& sensor_;
-    SampleSink* sink_;
+    HydraulicActuator actuator_;  // a handle onto the force in system_'s force subsystem
+    std::shared_ptr<const ReferenceTrajectory> reference_;
+    std::shared_ptr<Controller> controller_;
+    std::shared_ptr<Sensor> sensor_;
+    std::shared_ptr<SampleSink> sink_;
     double uMax_V_;
 };
 

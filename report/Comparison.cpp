@@ -23,13 +23,6 @@ std::string lowerCase(std::string s) {
     return s;
 }
 
-// SimulationFailure::what() is "simulation failed at t = ... s: why"; the time is kept apart.
-std::string reasonOf(const SimulationFailure& e) {
-    const std::string what = e.what();
-    const std::size_t colon = what.find(" s: ");
-    return colon == std::string::npos ? what : what.substr(colon + 4);
-}
-
 std::string join(const std::vector<std::string>& names, const char* separator) {
     std::string s;
     for (const auto& n : names) s += (s.empty() ? "" : separator) + n;
@@ -84,7 +77,7 @@ void Comparison::run(unsigned jobs, const std::function<void(const ComparedRun&)
                 try {
                     r.result = runScenario(r.spec);
                 } catch (const SimulationFailure& e) {
-                    r.failure = reasonOf(e);
+                    r.failure = e.reason();
                     r.failureTime_s = e.time_s();
                 }
                 if (onFinished) {

@@ -36,7 +36,8 @@ std::string timeseriesCsv(const RunResult& r) {
             first = false;
             appendNumber(out, x);
         }
-        for (double x : r.signalRows[i]) { out += ','; appendNumber(out, x); }
+        const double* sig = r.signalRow(i);
+        for (std::size_t k = 0; k < r.signalNames.size(); ++k) { out += ','; appendNumber(out, sig[k]); }
         out += '\n';
     }
     return out;

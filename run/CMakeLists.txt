@@ -2,6 +2,7 @@
 hydrosim_layer(run
   SOURCES
     ScenarioSystem.cpp
+    RunRecorder.cpp
     Simulation.cpp
     Metrics.cpp
   PUBLIC hydrosim::model hydrosim::spec)

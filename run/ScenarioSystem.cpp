@@ -11,19 +11,7 @@ using namespace SimTK;
 
 namespace hydrosim {
 
-HydraulicDesignModel designModelOf(const PlantSpec& plant) {
-    const ActuatorParameters& a = plant.actuator;
-    HydraulicDesignModel m;
-    m.mass_kg = plant.mass_kg;
-    m.area_m2 = a.area_m2;
-    m.bulkModulus_Pa = a.bulkModulus_Pa;
-    m.totalVolume_m3 = a.totalVolume_m3;
-    // The reduced model's Ct of a two-chamber plant with external leakage (forces/HydraulicActuator).
-    m.leakage_m3_per_s_Pa = a.internalLeakage_m3_per_s_Pa + 0.5 * a.externalLeakage_m3_per_s_Pa;
-    m.flowGain_m3_per_s_V_sqrtPa = a.valve.paperFlowGain();
-    m.supplyPressure_Pa = a.supplyPressure_Pa - a.returnPressure_Pa;
-    return m;
-}
+HydraulicDesignModel designModelOf(const PlantSpec& plant) { return HydraulicDesignModel(plant.actuator, plant.mass_kg); }
 
 std::unique_ptr<Controller> makeController(const ScenarioSpec& s) {
     const ControllerSpec& c = s.controller;
@@ -40,11 +28,12 @@ std::unique_ptr<Controller> makeController(const ScenarioSpec& s) {
     throw std::logic_error("makeController: unknown controller type");
 }
 
-std::unique_ptr<Function> makeReference(const TrajectorySpec& spec) {
+std::unique_ptr<ReferenceTrajectory> makeReference(const TrajectorySpec& spec) {
     switch (spec.type) {
     case TrajectoryType::AtanSine:
         return std::make_unique<AtanSineTrajectory>(spec.amplitude_m, spec.frequency_rad_per_s, spec.rampTimeConstant_s);
-    case TrajectoryType::Constant: return std::make_unique<Function::Constant>(spec.amplitude_m, 1);
+    case TrajectoryType::Constant:
+        return std::make_unique<FunctionReference>(std::make_shared<Function::Constant>(spec.amplitude_m, 1));
     }
     throw std::logic_error("makeReference: unknown trajectory type");
 }
@@ -68,15 +57,15 @@ Body::Rigid rodBody(double mass) {
 
 } // namespace
 
-ScenarioSystem::ScenarioSystem(const ScenarioSpec& spec, SampleSink* sink)
+ScenarioSystem::ScenarioSystem(const ScenarioSpec& spec, std::shared_ptr<SampleSink> sink)
     : spec_(spec), system_(), matter_(system_), forces_(system_),
       rod_(matter_.Ground(), Transform(Vec3(kBenchMidLength_m, 0, 0)), rodBody(spec.plant.mass_kg), Transform()),
       actuator_(forces_, matter_.Ground(), Vec3(0), rod_, Vec3(0), kBenchMidLength_m, spec.plant.actuator,
                 makeLoad(spec.plant.externalLoad)),
       reference_(makeReference(spec.trajectory)), controller_(makeController(spec)),
       sensor_(std::make_unique<Sensor>(spec.sensor, spec.simulation.seed)) {
-    system_.addEventHandler(new ControllerEventHandler(system_, actuator_, *reference_, *controller_, *sensor_,
-                                                       spec.controller.samplePeriod_s, sink));
+    system_.addEventHandler(new ControllerEventHandler(system_, actuator_, reference_, controller_, sensor_,
+                                                       spec.controller.samplePeriod_s, std::move(sink)));
     system_.realizeTopology();
 }
 

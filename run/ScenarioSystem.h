@@ -18,19 +18,19 @@ namespace hydrosim {
 // The controller of a scenario; its design model takes the plant's nominal ("known") parameters.
 std::unique_ptr<Controller> makeController(const ScenarioSpec& spec);
 HydraulicDesignModel designModelOf(const PlantSpec& plant);
-std::unique_ptr<SimTK::Function> makeReference(const TrajectorySpec& spec);
+std::unique_ptr<ReferenceTrajectory> makeReference(const TrajectorySpec& spec);
 
 class ScenarioSystem {
 public:
-    // sink (may be null) receives every controller sample; it must outlive this object.
-    ScenarioSystem(const ScenarioSpec& spec, SampleSink* sink);
+    // sink (may be null) receives every controller sample.
+    ScenarioSystem(const ScenarioSpec& spec, std::shared_ptr<SampleSink> sink);
     ScenarioSystem(const ScenarioSystem&) = delete;
     ScenarioSystem& operator=(const ScenarioSystem&) = delete;
 
     const ScenarioSpec& spec() const { return spec_; }
     SimTK::MultibodySystem& system() { return system_; }
     const HydraulicActuator& actuator() const { return actuator_; }
-    const SimTK::Function& reference() const { return *reference_; }
+    const ReferenceTrajectory& reference() const { return *reference_; }
     Controller& controller() { return *controller_; }
     // The PLANT.md initial state (at rest, initial stroke), realized to Stage::Model, with error
     // weights set; controller and sensor reset.
@@ -49,9 +49,9 @@ private:
     SimTK::GeneralForceSubsystem forces_;
     SimTK::MobilizedBody::Slider rod_;
     HydraulicActuator actuator_;
-    std::unique_ptr<SimTK::Function> reference_;
-    std::unique_ptr<Controller> controller_;
-    std::unique_ptr<Sensor> sensor_;
+    std::shared_ptr<ReferenceTrajectory> reference_;
+    std::shared_ptr<Controller> controller_;
+    std::shared_ptr<Sensor> sensor_;
 };
 
 } // namespace hydrosim

@@ -15,10 +15,12 @@ namespace hydrosim {
 class SimulationFailure : public std::runtime_error {
 public:
     SimulationFailure(double t_s, const std::string& why);
-    double time_s() const { return t_s_; }
+    double time_s() const { return t_s_; }         // when [s]
+    const std::string& reason() const { return reason_; }  // why, without the time
 
 private:
     double t_s_;
+    std::string reason_;
 };
 
 struct RunOptions {
@@ -26,7 +28,7 @@ struct RunOptions {
 };
 
 struct RunStatistics {
-    long long steps = 0, stepsAttempted = 0, realizations = 0, errorTestFailures = 0;
+    long long steps = 0, stepsAttempted = 0, realizations = 0;
     double wallTime_s = 0;
 };
 
@@ -34,7 +36,8 @@ struct RunResult {
     ScenarioSpec spec;
     std::vector<SampleRecord> rows;                 // one per output interval
     std::vector<std::string> signalNames;           // the controller's logged signals
-    std::vector<std::vector<double>> signalRows;    // aligned with rows
+    std::vector<double> signalValues;               // row-major, signalNames.size() per row of rows
+    const double* signalRow(std::size_t row) const { return signalValues.data() + row * signalNames.size(); }
     TrackingIndexes indexes;                        // last reference period
     double uMaxRun_V = 0;                           // peak |u| over the whole run
     double simTime_s = 0;

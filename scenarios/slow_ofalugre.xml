@@ -8,9 +8,9 @@
        to 600 rad/s, r1 = r2 = 0, k1 = 120, k2s = 150 1/s, k3s = 0.022 V*s2/m (170 rad/s through g), ESO at 1000 rad/s.
        The paper's gains and law: paper_gains/slow_ofalugre.xml. -->
   <controller type="OFALuGre" Ts="0.5 ms">
-    <OFALuGre k1="120 1/s" k2s="150 1/s" k3s="0.022 V*s2/m" k4s="400 1/s" omega0="300 1/s" omega1="0.01 m/s2"
+    <OFALuGre k1="120 1/s" k2s="150 1/s" k3s="0.022 V*s2/m" k4s="400 1/s" omega0="300 rad/s" omega1="0.01 m/s2"
               r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m"
-              adaptation="true" velocity_rate="measured" friction_bandwidth="600 1/s"
+              adaptation="true" velocity_rate="measured" friction_bandwidth="600 rad/s"
               friction_velocity="reference" state_observer="eso" eso_omega0="1000 rad/s">
       <theta1 min="-1e7 1/s2" max="1e7 1/s2" initial="8e6 1/s2" gamma="2e7"/>
       <theta2 min="500 1/s" max="1500 1/s" initial="1200 1/s" gamma="4e8"/>

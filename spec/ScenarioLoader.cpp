@@ -211,7 +211,7 @@ void readARCGains(ElementReader& e, ControllerSpec& c) {
     e.quantity("k2s", D::Rate, a.k2s_per_s, nonNegative);
     e.quantity("k3s", D::VoltPerAcceleration, a.k3s_V_s2_per_m, nonNegative);
     e.quantity("k4s", D::Rate, a.k4s_per_s, nonNegative);
-    e.quantity("omega0", D::Rate, a.omega0_per_s, Range::between(1.0, false, INFINITY, false));
+    e.quantity("omega0", D::AngularFrequency, a.omega0_rad_per_s, Range::between(1.0, false, INFINITY, false));
     e.quantity("omega1", D::Acceleration, a.omega1_m_per_s2, nonNegative);
     e.quantity("r1", D::Dimensionless, a.observer.r1, nonNegative);
     e.quantity("r2", D::Time, a.observer.r2_s, nonNegative);
@@ -222,7 +222,7 @@ void readARCGains(ElementReader& e, ControllerSpec& c) {
              {{"measured", OFALuGreParameters::VelocityRate::Measured},
               {"observer", OFALuGreParameters::VelocityRate::Observer}},
              a.velocityRate);
-    e.quantity("friction_bandwidth", D::Rate, a.frictionBandwidth_rad_per_s, positive, /*allowInfinity=*/true);
+    e.quantity("friction_bandwidth", D::AngularFrequency, a.frictionBandwidth_rad_per_s, positive, /*allowInfinity=*/true);
     e.choice("friction_velocity", {{"estimated", false}, {"reference", true}}, a.frictionFromReference);
     e.choice("state_observer",
              {{"paper", OFALuGreParameters::StateObserver::Paper}, {"eso", OFALuGreParameters::StateObserver::ESO}},
@@ -249,10 +249,10 @@ void readESOCGains(ElementReader& e, ControllerSpec& c) {
     e.quantity("v1", D::Rate, p.v1_per_s, positive);
     e.quantity("v2", D::Rate, p.v2_per_s, nonNegative);
     e.quantity("v3", D::Rate, p.v3_per_s, nonNegative);
-    e.quantity("omega0", D::AngularFrequency, p.omega0_rad_per_s, positive);
-    e.quantity("nominal_viscous", D::Damping, p.nominalViscous_Ns_per_m, nonNegative);
-    e.quantity("nominal_coulomb", D::Force, p.nominalCoulomb_N, nonNegative);
-    e.quantity("coulomb_shape", D::InverseVelocity, p.coulombShape_s_per_m, nonNegative);
+    e.quantity("omega0", D::AngularFrequency, p.observer.omega0_rad_per_s, positive);
+    e.quantity("nominal_viscous", D::Damping, p.observer.nominalViscous_Ns_per_m, nonNegative);
+    e.quantity("nominal_coulomb", D::Force, p.observer.nominalCoulomb_N, nonNegative);
+    e.quantity("coulomb_shape", D::InverseVelocity, p.observer.coulombShape_s_per_m, nonNegative);
 }
 
 const ControllerKind kControllers[] = {
@@ -382,12 +382,6 @@ void applyOverride(XMLElement& start, XmlOrigin& origin, const std::vector<std::
     }
     e->SetAttribute(attribute.c_str(), value.c_str());
     origin.recordOverride(e, attribute, setText);
-}
-
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t");
-    if (b == std::string::npos) return "";
-    return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
 [[noreturn]] void throwBadOverride(const std::string& text) {

@@ -59,11 +59,6 @@ const DimensionInfo& info(Dimension d) {
     throw std::logic_error("Units: dimension missing from the table");
 }
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r\n");
-    if (b == std::string::npos) return "";
-    return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
 
 std::string withArticle(const std::string& noun) {
     return (std::string("aeiou").find(noun[0]) != std::string::npos ? "an " : "a ") + noun;
@@ -79,6 +74,12 @@ double shifted(const std::string& number, int pow10) {
 }
 
 } // namespace
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r\n");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
 
 const char* siUnit(Dimension d) {
     const auto& i = info(d);

@@ -38,6 +38,9 @@ class QuantityError : public std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
 
+// text without leading and trailing XML whitespace (space, tab, CR, LF).
+std::string trim(const std::string& text);
+
 // The SI value of text. NaN is always rejected; infinity only when allowInfinity.
 double parseQuantity(const std::string& text, Dimension d, bool allowInfinity = false);
 // A whole number written as one ("2", "-1"; not "2.5" or "2e0").

@@ -113,7 +113,7 @@ OFALuGreParameters adaptingConfiguration() {
     p.k2s_per_s = 200;
     p.k3s_V_s2_per_m = 0.0131;
     p.k4s_per_s = 400;
-    p.omega0_per_s = 300;
+    p.omega0_rad_per_s = 300;
     p.omega1_m_per_s2 = 0.01;
     p.observer.r1 = 0;
     p.observer.r2_s = 0;

@@ -25,7 +25,7 @@ TEST(PaperGainFiles, EachControllerCarriesThePapersGains) {
         EXPECT_EQ(e.controller.type, ControllerType::ESOC);
         EXPECT_EQ(e.controller.eso.v1_per_s, 500.0);
         EXPECT_EQ(e.controller.eso.v3_per_s, 200.0);
-        EXPECT_EQ(e.controller.eso.omega0_rad_per_s, 200.0);
+        EXPECT_EQ(e.controller.eso.observer.omega0_rad_per_s, 200.0);
         const ScenarioSpec p = loadScenario(kDir + t + "_pi.xml");
         EXPECT_EQ(p.controller.pi.kp_V_per_m, 1500.0);
         EXPECT_EQ(o.trajectory.frequency_rad_per_s, std::string(t) == "normal" ? 3.14 : 1.256);

@@ -50,8 +50,9 @@ ScenarioSpec shortPI(double duration) {
 TEST(DigitalLoop, CommandChangesOnlyAtSampleInstantsAndHoldsTheControllersValue) {
     ScenarioSpec spec = shortPI(0.05);
     const double Ts = spec.controller.samplePeriod_s;
-    Collect sink;
-    ScenarioSystem sc(spec, &sink);
+    const auto sinkPtr = std::make_shared<Collect>();
+    Collect& sink = *sinkPtr;
+    ScenarioSystem sc(spec, sinkPtr);
     // The probe period Ts/7 puts 6 probes strictly inside every sample interval.
     std::vector<std::pair<double, double>> probes;
     SimTK::MultibodySystem& sys = sc.system();
@@ -89,8 +90,9 @@ TEST(DigitalLoop, CommandChangesOnlyAtSampleInstantsAndHoldsTheControllersValue)
 TEST(DigitalLoop, PICommandIsKpEPlusKiSumOfETs) {
     ScenarioSpec spec = shortPI(0.2);
     spec.controller.pi = {1500.0, 500.0};
-    Collect sink;
-    ScenarioSystem sc(spec, &sink);
+    const auto sinkPtr = std::make_shared<Collect>();
+    Collect& sink = *sinkPtr;
+    ScenarioSystem sc(spec, sinkPtr);
     SimTK::State s = sc.makeInitialState();
     SimTK::RungeKuttaMersonIntegrator integ(sc.system());
     SimTK::TimeStepper ts(sc.system(), integ);

@@ -234,8 +234,9 @@ TEST(ESOController, CommandIsTheControlLawWithTheObserversOwnDerivative) {
                 EXPECT_EQ(sig[3].second, 0.0);
             }
             const double x1 = sig[0].second, x2 = sig[1].second, x3 = sig[2].second, x4 = sig[3].second;
-            const double x2dot = x3 - (p.nominalViscous_Ns_per_m * x2 + p.nominalCoulomb_N * std::atan(p.coulombShape_s_per_m * in.ref.v_m_per_s)) / m.mass_kg +
-                                 6 * p.omega0_rad_per_s * p.omega0_rad_per_s * (in.y_m - x1);
+            const ESOParameters& o = p.observer;
+            const double x2dot = x3 - (o.nominalViscous_Ns_per_m * x2 + o.nominalCoulomb_N * std::atan(o.coulombShape_s_per_m * in.ref.v_m_per_s)) / m.mass_kg +
+                                 6 * o.omega0_rad_per_s * o.omega0_rad_per_s * (in.y_m - x1);
             const ESOController::Alpha2Arguments at{in.ref.x_m, in.ref.v_m_per_s, in.ref.a_m_per_s2, in.y_m, x2};
             const ESOController::Alpha2Arguments dir{in.ref.v_m_per_s, in.ref.a_m_per_s2, in.ref.j_m_per_s3, x2, x2dot};
             const double h = 1e-6;
@@ -279,14 +280,7 @@ ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s)
     using namespace SimTK;
     ScenarioSpec spec;  // defaults: the default plant, the normal trajectory, Ts = 0.5 ms, RK3 at 1e-3
     const ActuatorParameters& ap = spec.plant.actuator;
-    HydraulicDesignModel design;
-    design.mass_kg = spec.plant.mass_kg;
-    design.area_m2 = ap.area_m2;
-    design.bulkModulus_Pa = ap.bulkModulus_Pa;
-    design.totalVolume_m3 = ap.totalVolume_m3;
-    design.leakage_m3_per_s_Pa = ap.internalLeakage_m3_per_s_Pa;
-    design.flowGain_m3_per_s_V_sqrtPa = ap.valve.paperFlowGain();
-    design.supplyPressure_Pa = ap.supplyPressure_Pa;
+    const HydraulicDesignModel design(ap, spec.plant.mass_kg);
 
     MultibodySystem system;
     SimbodyMatterSubsystem matter(system);
@@ -295,13 +289,13 @@ ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s)
     MobilizedBody::Slider rod(matter.Ground(), Transform(Vec3(mid, 0, 0)),
                               Body::Rigid(MassProperties(spec.plant.mass_kg, Vec3(0), UnitInertia(1.0))), Transform());
     HydraulicActuator actuator(forces, matter.Ground(), Vec3(0), rod, Vec3(0), mid, ap);
-    const AtanSineTrajectory reference(spec.trajectory.amplitude_m, spec.trajectory.frequency_rad_per_s,
-                                       spec.trajectory.rampTimeConstant_s);
-    ESOController controller(gains, design, spec.controller.samplePeriod_s);
-    Sensor sensor(spec.sensor, spec.simulation.seed);
-    Collect sink;
+    const auto reference = std::make_shared<AtanSineTrajectory>(
+        spec.trajectory.amplitude_m, spec.trajectory.frequency_rad_per_s, spec.trajectory.rampTimeConstant_s);
+    const auto controller = std::make_shared<ESOController>(gains, design, spec.controller.samplePeriod_s);
+    const auto sensor = std::make_shared<Sensor>(spec.sensor, spec.simulation.seed);
+    const auto sink = std::make_shared<Collect>();
     system.addEventHandler(new ControllerEventHandler(system, actuator, reference, controller, sensor,
-                                                      spec.controller.samplePeriod_s, &sink));
+                                                      spec.controller.samplePeriod_s, sink));
     system.realizeTopology();
     State s = system.getDefaultState();
     system.realizeModel(s);
@@ -309,8 +303,8 @@ ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s)
     rod.setQ(s, spec.plant.initialStroke_m);
     rod.setU(s, 0.0);
     actuator.setRestState(s);
-    controller.reset();
-    sensor.reset();
+    controller->reset();
+    sensor->reset();
 
     RungeKutta3Integrator integ(system);
     integ.setAccuracy(spec.simulation.accuracy);
@@ -320,8 +314,8 @@ ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s)
     stepper.stepTo(duration_s);
     EXPECT_NEAR(integ.getTime(), duration_s, 1e-9);
     ClosedLoopResult r;
-    r.samples = sink.samples.size();
-    r.indexes = computeIndexes(sink.samples, spec.trajectory.period_s());
+    r.samples = sink->samples.size();
+    r.indexes = computeIndexes(sink->samples, spec.trajectory.period_s());
     return r;
 }
 
@@ -354,7 +348,7 @@ TEST(ESOController, TracksTheNormalTrajectoryOnTheDefaultPlantWithThePapersGains
 // Measured: Me = 16 um, mu = 2.4 um.
 TEST(ESOController, RetunedGainsDampTheFrictionInducedBursts) {
     ESOCParameters retuned;
-    retuned.omega0_rad_per_s = 800;
+    retuned.observer.omega0_rad_per_s = 800;
     retuned.v1_per_s = 200;
     retuned.v2_per_s = 200;
     retuned.v3_per_s = 100;

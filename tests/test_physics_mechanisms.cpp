@@ -209,11 +209,6 @@ struct BoomGeometry {
 };
 
 struct BoomRig {
-    // Declared before the system: the event handler the system owns refers to these.
-    SimTK::Function::Constant reference;
-    PIController controller;
-    Sensor sensor;
-
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter;
     SimTK::GeneralForceSubsystem forces;
@@ -239,12 +234,14 @@ struct BoomRig {
     }
 
     BoomRig(const BoomGeometry& g, double sRef, const PIGains& gains, double Ts)
-        : reference(sRef, 1), controller(gains, Ts), sensor(SensorParameters{}, 1), system(), matter(system),
+        : system(), matter(system),
           forces(system), gravity(forces, matter, -SimTK::YAxis, kG),
           boom(matter.Ground(), SimTK::Transform(), boomBody(g), SimTK::Transform()), barrelBody(makeBarrelBody(g)),
           actuator(forces, barrelBody, g.barrelOnBracket ? g.barrelOnBracketStation : g.barrelOnGround, boom,
                    g.rodStation, g.length(g.theta0), plant()) {
-        system.addEventHandler(new ControllerEventHandler(system, actuator, reference, controller, sensor, Ts, nullptr));
+        system.addEventHandler(new ControllerEventHandler(
+            system, actuator, std::make_shared<FunctionReference>(std::make_shared<SimTK::Function::Constant>(sRef, 1)),
+            std::make_shared<PIController>(gains, Ts), std::make_shared<Sensor>(SensorParameters{}, 1), Ts));
         system.realizeTopology();
     }
 };

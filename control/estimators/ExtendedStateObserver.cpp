@@ -11,25 +11,25 @@ ExtendedStateObserver::ExtendedStateObserver(const ESOParameters& p, const Hydra
     if (!(model.mass_kg > 0)) throw std::invalid_argument("ExtendedStateObserver: design mass must be > 0 kg");
     const double w = p.omega0_rad_per_s;
     H_ << 4 * w, 6 * w * w, 4 * w * w * w, w * w * w * w;
-    F_.setZero();
-    F_(0, 1) = 1;  // A0
-    F_(1, 2) = 1;
-    F_(2, 3) = 1;
-    F_(1, 1) = -p.nominalViscous_Ns_per_m / model.mass_kg;  // linear terms of phi
-    F_(2, 1) = -model.c1();
-    F_(2, 2) = -model.c2();
-    F_.col(0) -= H_;  // -H e1^T
-    B_.setZero();
-    B_.col(0) = H_;   // y
-    B_(1, 1) = 1;     // -fc atan(bs x1d')/M
-    B_(2, 2) = 1;     // g(u, xh3) u
+    Matrix4 F = Matrix4::Zero();  // xh' = F xh + B w (header)
+    F(0, 1) = 1;  // A0
+    F(1, 2) = 1;
+    F(2, 3) = 1;
+    F(1, 1) = -p.nominalViscous_Ns_per_m / model.mass_kg;  // linear terms of phi
+    F(2, 1) = -model.c1();
+    F(2, 2) = -model.c2();
+    F.col(0) -= H_;  // -H e1^T
+    Eigen::Matrix<double, 4, 3> B = Eigen::Matrix<double, 4, 3>::Zero();
+    B.col(0) = H_;   // y
+    B(1, 1) = 1;     // -fc atan(bs x1d')/M
+    B(2, 2) = 1;     // g(u, xh3) u
     // The exponential is taken in the scaled coordinates xs_i = xh_i / w0^(i-1) with inputs
     // [y, phi2 / w0^2, gu / w0^3], where every entry of F and B is O(w0): unscaled, F spans w0^4
     // (1.6e9) to 1 and Eigen's exp loses up to 3e-8 relative in the small entries of Phi.
     const Eigen::Vector4d S(1.0, w, w * w, w * w * w);
     const Eigen::Vector3d W(1.0, w * w, w * w * w);
-    const Matrix4 Fs = S.cwiseInverse().asDiagonal() * F_ * S.asDiagonal();
-    const Eigen::Matrix<double, 4, 3> Bs = S.cwiseInverse().asDiagonal() * B_ * W.asDiagonal();
+    const Matrix4 Fs = S.cwiseInverse().asDiagonal() * F * S.asDiagonal();
+    const Eigen::Matrix<double, 4, 3> Bs = S.cwiseInverse().asDiagonal() * B * W.asDiagonal();
     const ExactDiscretization scaled(Fs, Bs, Ts);
     d_.Phi = S.asDiagonal() * scaled.Phi * S.cwiseInverse().asDiagonal();
     d_.Gamma0 = S.asDiagonal() * scaled.Gamma0 * W.cwiseInverse().asDiagonal();

@@ -68,7 +68,6 @@ public:
     void advanceWithFriction(double yNext_m, double frictionPerMass_m_per_s2, double u_V);
 
     const Vector4& state() const { return x_; }
-    double lastMeasurement_m() const { return y_; }
     // xh' of the continuous observer at the current state for measurement y, reference velocity
     // x1d' and command u (e.g. the controller's xh2' = xh3 + phi2 + 6 w0^2 (y - xh1)).
     Vector4 derivative(double y_m, double refVelocity_m_per_s, double u_V) const;
@@ -86,9 +85,6 @@ public:
     const HydraulicDesignModel& model() const { return model_; }
     double samplePeriod_s() const { return Ts_; }
     Vector4 gains() const { return H_; }
-    // The constant linear part F and input matrix B of xh' = F xh + B w (see above).
-    const Matrix4& linearPart() const { return F_; }
-    const Eigen::Matrix<double, 4, 3>& inputMatrix() const { return B_; }
     const ExactDiscretization& discretization() const { return d_; }
 
 private:
@@ -96,8 +92,6 @@ private:
     HydraulicDesignModel model_;
     double Ts_;
     Vector4 H_;
-    Matrix4 F_;
-    Eigen::Matrix<double, 4, 3> B_;
     ExactDiscretization d_;
     Vector4 x_ = Vector4::Zero();
     double y_ = 0;

@@ -20,7 +20,7 @@ ExactDiscretization discretize(double w0, double w1, double Ts) {
 
 VelocityObserver::VelocityObserver(double w0, double w1, double Ts) : w0_(w0), w1_(w1), Ts_(Ts), d_(discretize(w0, w1, Ts)) {
     if (!(w0 > 1) || !(w1 >= 0) || !(Ts > 0))
-        throw std::invalid_argument("VelocityObserver: needs omega0 > 1 1/s, omega1 >= 0 m/s^2, Ts > 0 s");
+        throw std::invalid_argument("VelocityObserver: needs omega0 > 1 rad/s, omega1 >= 0 m/s^2, Ts > 0 s");
 }
 
 void VelocityObserver::reset() {

@@ -12,7 +12,7 @@ namespace hydrosim {
 
 class VelocityObserver {
 public:
-    VelocityObserver(double omega0_per_s, double omega1_m_per_s2, double samplePeriod_s);
+    VelocityObserver(double omega0_rad_per_s, double omega1_m_per_s2, double samplePeriod_s);
     void reset();
     // The sample y [m] at the next instant (the first call after reset() starts the observer at y).
     void update(double y_m);

@@ -5,7 +5,7 @@
   <plant file="../models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s" ramp_time_constant="1 s"/>
   <controller type="OFALuGre" Ts="0.5 ms">
-    <OFALuGre k1="500 1/s" k2s="3000 1/s" k3s="0.015 V*s2/m" k4s="400 1/s" omega0="300 1/s" omega1="0.01 m/s2"
+    <OFALuGre k1="500 1/s" k2s="3000 1/s" k3s="0.015 V*s2/m" k4s="400 1/s" omega0="300 rad/s" omega1="0.01 m/s2"
               r1="2e-4" r2="2e-4 s" z_min="-2e-5 m" z_max="2e-5 m"
               adaptation="true" velocity_rate="observer" friction_bandwidth="inf">
       <theta1 min="-1e7 1/s2" max="1e7 1/s2" initial="8e6 1/s2" gamma="2e7"/>

@@ -1,0 +1,77 @@
+#include <hydrosim/run/RunRecorder.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hydrosim {
+
+RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress)
+    : spec_(spec), progress_(showProgress),
+      outputEvery_(std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.controller.samplePeriod_s))) {
+    const std::size_t n = std::size_t(spec.simulation.duration_s / spec.controller.samplePeriod_s) + 2;
+    errors_.reserve(n);
+    rows_.reserve(n / outputEvery_ + 2);
+}
+
+bool RunRecorder::record(const SampleRecord& r, const Controller& c) {
+    if (!check(r)) return false;
+    errors_.push_back({r.t_s, r.error_m, r.command_V, r.saturated});
+    uMax_ = std::max(uMax_, std::abs(r.command_V));
+    if (count_ % outputEvery_ == 0) {
+        if (rows_.empty()) {
+            signalNames_ = c.signalNames();
+            signalValues_.reserve(rows_.capacity() * signalNames_.size());
+        }
+        rows_.push_back(r);
+        const std::size_t at = signalValues_.size();
+        signalValues_.resize(at + signalNames_.size());
+        c.signalValues(signalValues_.data() + at);
+    }
+    ++count_;
+    if (progress_ && count_ % 2000 == 0) {
+        std::fprintf(stderr, "\r  %s: t = %6.2f / %.2f s (%3.0f%%)", spec_.name.c_str(), r.t_s,
+                     spec_.simulation.duration_s, 100.0 * r.t_s / spec_.simulation.duration_s);
+        std::fflush(stderr);
+    }
+    return true;
+}
+
+void RunRecorder::endProgress() const {
+    if (progress_) std::fprintf(stderr, "\r%70s\r", "");
+}
+
+bool RunRecorder::fail(double t, const std::string& why) {
+    failure_ = why;
+    failureTime_ = t;
+    return false;
+}
+
+// There is no cavitation or relief valve in the model, hence the pressure range.
+bool RunRecorder::check(const SampleRecord& r) {
+    const ActuatorParameters& a = spec_.plant.actuator;
+    const ActuatorReadout& p = r.plant;
+    char buf[256];
+    const double vals[] = {p.stroke_m, p.strokeRate_m_per_s, p.P1_Pa, p.P2_Pa, p.spool, p.bristle_m, p.frictionForce_N};
+    const char* names[] = {"stroke", "stroke rate", "P1", "P2", "spool", "bristle state z", "friction force"};
+    for (int i = 0; i < 7; ++i)
+        if (!std::isfinite(vals[i])) return fail(r.t_s, std::string(names[i]) + " is not finite");
+    if (!std::isfinite(r.commandRaw_V))
+        return fail(r.t_s, std::string("the ") + toString(spec_.controller.type) + " controller's command is not finite (" +
+                               std::to_string(r.commandRaw_V) + " V)");
+    const double lo = a.returnPressure_Pa - a.supplyPressure_Pa, hi = 3.0 * a.supplyPressure_Pa;
+    for (auto [name, P] : {std::pair{"P1", p.P1_Pa}, std::pair{"P2", p.P2_Pa}})
+        if (P < lo || P > hi) {
+            std::snprintf(buf, sizeof buf, "%s = %.4g MPa is outside [%.4g, %.4g] MPa, the range the model is valid in",
+                          name, P * 1e-6, lo * 1e-6, hi * 1e-6);
+            return fail(r.t_s, buf);
+        }
+    if (std::abs(p.stroke_m) * a.area_m2 >= a.midVolume_m3()) {
+        std::snprintf(buf, sizeof buf, "stroke %.4g mm empties a chamber (end stops %s)", p.stroke_m * 1e3,
+                      a.endStops.enabled ? "failed to hold the rod" : "are disabled");
+        return fail(r.t_s, buf);
+    }
+    return true;
+}
+
+} // namespace hydrosim

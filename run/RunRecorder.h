@@ -1,0 +1,52 @@
+#pragma once
+// The sink of a scenario run's controller samples: keeps every sample's error and command for the
+// indexes, one full record (plant readout and the controller's signals) per output interval for
+// timeseries.csv, checks each sample against the model's range of validity (finite values,
+// pressures in [Pr - Ps, 3 Ps], chambers with positive volume) and stops the run at the first
+// violation, and shows progress on stderr. Storage is reserved for the whole run up front, so
+// recording allocates nothing per sample.
+#include <hydrosim/model/ControllerEventHandler.h>
+#include <hydrosim/run/Metrics.h>
+#include <hydrosim/spec/ScenarioSpec.h>
+
+#include <string>
+#include <vector>
+
+namespace hydrosim {
+
+class RunRecorder : public SampleSink {
+public:
+    RunRecorder(const ScenarioSpec& spec, bool showProgress);
+
+    bool record(const SampleRecord& r, const Controller& c) override;
+    void endProgress() const;
+
+    // The first sample outside the model's range: why, and when [s]; empty if none.
+    const std::string& failure() const { return failure_; }
+    double failureTime_s() const { return failureTime_; }
+
+    std::vector<ErrorSample>& errors() { return errors_; }
+    std::vector<SampleRecord>& rows() { return rows_; }
+    std::vector<std::string>& signalNames() { return signalNames_; }
+    // Row-major, signalNames().size() values per row of rows().
+    std::vector<double>& signalValues() { return signalValues_; }
+    double uMax_V() const { return uMax_; }
+
+private:
+    bool fail(double t, const std::string& why);
+    bool check(const SampleRecord& r);
+
+    const ScenarioSpec& spec_;
+    bool progress_;
+    long outputEvery_;
+    long count_ = 0;
+    double uMax_ = 0;
+    std::vector<ErrorSample> errors_;
+    std::vector<SampleRecord> rows_;
+    std::vector<std::string> signalNames_;
+    std::vector<double> signalValues_;
+    std::string failure_;
+    double failureTime_ = 0;
+};
+
+} // namespace hydrosim
