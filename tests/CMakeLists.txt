@@ -12,3 +12,31 @@ gtest_discover_tests(hydrosim_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300)
+
+# The installed package as a user sees it: install into a scratch prefix, build examples/boom
+# against it with find_package(hydrosim), run it (a fixture), then check its output.
+set(HYDROSIM_EXAMPLE_WORK "${CMAKE_CURRENT_BINARY_DIR}/install_example")
+add_test(NAME Install.BuildsAndRunsTheBoomExample
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${HYDROSIM_EXAMPLE_WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_build_example.cmake)
+set_tests_properties(Install.BuildsAndRunsTheBoomExample PROPERTIES FIXTURES_SETUP boom_example TIMEOUT 600)
+add_executable(hydrosim_example_tests check_example.cpp)
+target_link_libraries(hydrosim_example_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(hydrosim_example_tests PRIVATE HYDROSIM_EXAMPLE_OUTPUT="${HYDROSIM_EXAMPLE_WORK}/boom.out")
+add_test(NAME Example.BoomFromTheInstalledPackageHoldsTheReferenceWithItsStaticLoadPressure
+         COMMAND hydrosim_example_tests)
+set_tests_properties(Example.BoomFromTheInstalledPackageHoldsTheReferenceWithItsStaticLoadPressure
+                     PROPERTIES FIXTURES_REQUIRED boom_example)
+
+# hydrosim as a subproject of a parent with its own flags, fewer dependencies and the NDEBUG
+# setting opposite to Simbody's.
+if(HYDROSIM_SIMBODY_NDEBUG)
+  set(parent_ndebug OFF)
+else()
+  set(parent_ndebug ON)
+endif()
+add_test(NAME Subproject.BuildsOnlyWhatItLinksAndLeavesTheParentAlone
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/subproject
+                 -DPARENT_NDEBUG=${parent_ndebug} -DSIMBODY_ROOT=${HYDROSIM_SIMBODY_ROOT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/build_as_subproject.cmake)
+set_tests_properties(Subproject.BuildsOnlyWhatItLinksAndLeavesTheParentAlone PROPERTIES TIMEOUT 600)

@@ -1,0 +1,27 @@
+# Configures, builds and runs tests/subproject (hydrosim through add_subdirectory in a parent with
+# its own flags, missing dependencies and the opposite NDEBUG setting), then checks that only the
+# linked layers were built.
+#   cmake -DSOURCE_DIR=... -DWORK_DIR=... -DPARENT_NDEBUG=ON|OFF [-DSIMBODY_ROOT=...] -P build_as_subproject.cmake
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT status EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "failed (${status}): ${command}\n${out}")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(disabled)
+foreach(p tinyxml2 nlohmann_json CLI11 GTest)
+  list(APPEND disabled -DCMAKE_DISABLE_FIND_PACKAGE_${p}=ON)
+endforeach()
+run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/subproject" -B "${WORK_DIR}" -DHYDROSIM_SOURCE_DIR=${SOURCE_DIR}
+    -DPARENT_NDEBUG=${PARENT_NDEBUG} -DHYDROSIM_SIMBODY_ROOT=${SIMBODY_ROOT} ${disabled})
+run(${CMAKE_COMMAND} --build "${WORK_DIR}" -j2)
+run("${WORK_DIR}/app")
+foreach(layer model spec run report)
+  file(GLOB_RECURSE built "${WORK_DIR}/*libhydrosim_${layer}.a")
+  if(built)
+    message(FATAL_ERROR "hydrosim::${layer} was built though the parent does not link it: ${built}")
+  endif()
+endforeach()

@@ -1,0 +1,38 @@
+# A parent project that takes hydrosim in with add_subdirectory (tests/build_as_subproject.cmake
+# configures it): it has its own flags and cache variables and the NDEBUG setting opposite to the
+# Simbody's, finds no tinyxml2, nlohmann_json, CLI11 or GTest, and links hydrosim::control and
+# hydrosim::forces only. Configuring fails if hydrosim changes any of the parent's cache variables
+# or flags, or defines executables or tests.
+cmake_minimum_required(VERSION 3.25)
+project(hydrosim_as_subproject LANGUAGES CXX)
+
+set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DPARENT_FLAG" CACHE STRING "the parent's own" FORCE)
+set(PARENT_SETTING "kept" CACHE STRING "a cache variable of the parent")
+if(PARENT_NDEBUG)
+  add_compile_definitions(NDEBUG)
+endif()
+
+get_cmake_property(before CACHE_VARIABLES)
+foreach(v IN LISTS before)
+  set(before_${v} "$CACHE{${v}}")
+endforeach()
+set(flags_before "${CMAKE_CXX_FLAGS}|${CMAKE_CXX_FLAGS_RELEASE}|${CMAKE_CXX_FLAGS_DEBUG}|${CMAKE_BUILD_TYPE}")
+
+add_subdirectory(${HYDROSIM_SOURCE_DIR} hydrosim)
+
+foreach(v IN LISTS before)
+  if(NOT "$CACHE{${v}}" STREQUAL "${before_${v}}")
+    message(FATAL_ERROR "hydrosim changed the parent's cache variable ${v}: '${before_${v}}' -> '$CACHE{${v}}'")
+  endif()
+endforeach()
+if(NOT "${CMAKE_CXX_FLAGS}|${CMAKE_CXX_FLAGS_RELEASE}|${CMAKE_CXX_FLAGS_DEBUG}|${CMAKE_BUILD_TYPE}" STREQUAL flags_before)
+  message(FATAL_ERROR "hydrosim changed the parent's flags")
+endif()
+foreach(t hydrosim hydrosim-bench hydrosim_tests hydrosim::spec)
+  if(TARGET ${t})
+    message(FATAL_ERROR "hydrosim as a subproject defined ${t}, which needs what the parent does not have or want")
+  endif()
+endforeach()
+
+add_executable(app main.cpp)
+target_link_libraries(app PRIVATE hydrosim::control hydrosim::forces)
