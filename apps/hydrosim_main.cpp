@@ -50,7 +50,7 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
     writeRunOutputs(outDir, result);
     std::printf("%s  outputs       %s/{timeseries.csv,summary.json}\n", summaryTable(result).c_str(), outDir.c_str());
     std::fflush(stdout);
-    renderPlot(outDir, "run", runPlotScript(spec.name + ": tracking error and command", {spec.name, "timeseries.csv"}));
+    renderPlot(outDir, "run", runPlotScript(spec.name + ": tracking error and command", {spec.name, "timeseries.csv", result}));
     std::printf("  plot          %s/run.png\n", outDir.c_str());
     return 0;
 }

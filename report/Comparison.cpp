@@ -204,7 +204,7 @@ Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {
     std::vector<std::string>& notes = out.notes;
     std::vector<PlotSource> sources;
     for (const auto& r : runs_)
-        if (r.result) sources.push_back({r.controller, r.controller + "/timeseries.csv"});
+        if (r.result) sources.push_back({r.controller, r.controller + "/timeseries.csv", *r.result});
     // An earlier comparison's pictures must not sit beside these data if a plot is skipped or fails.
     for (const char* stem : kPlotStems) removePlot(dir, stem);
     const std::vector<std::string> diverged = divergedControllers();
@@ -240,7 +240,7 @@ Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {
     } else {
         draw("estimates",
                    estimatesPlotScript(what + ofalugre.controller + " parameter estimates" + (normal ? " (cf. paper Fig. 8)" : ""),
-                                       {ofalugre.controller, ofalugre.controller + "/timeseries.csv"}));
+                                       {ofalugre.controller, ofalugre.controller + "/timeseries.csv", *ofalugre.result}));
     }
     return out;
 }

@@ -1,5 +1,6 @@
 #include <hydrosim/report/OutputFiles.h>
 
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -8,20 +9,21 @@
 
 namespace hydrosim {
 
-namespace {
-
-void appendNumber(std::string& out, double v) {
-    char buf[32];
+void appendCsvNumber(std::string& out, double v) {
     // 10 significant digits resolve 1e-12 m on a 10 mm stroke and are the same on every run.
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    out += buf;
+    // to_chars with a precision is specified as printf's "%.10g" in the C locale, byte for byte
+    // ("-1.234567891e-308", "-inf", "nan" and the like all fit in buf), without its cost.
+    char buf[32];
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+    out.append(buf, r.ptr);
 }
-
-} // namespace
 
 std::string timeseriesCsv(const RunResult& r) {
     std::string out = "t,x1d,y,y_meas,e,u,xv,P1,P2,z,Ff,u_raw,ydot,Q1,Q2,F_stop";
-    for (const auto& n : r.signalNames) out += "," + n;
+    for (const auto& n : r.signalNames) {
+        out += ',';
+        out += n;
+    }
     out += '\n';
     out.reserve(r.rows.size() * 200);
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
@@ -34,10 +36,10 @@ std::string timeseriesCsv(const RunResult& r) {
         for (double x : v) {
             if (!first) out += ',';
             first = false;
-            appendNumber(out, x);
+            appendCsvNumber(out, x);
         }
         const double* sig = r.signalRow(i);
-        for (std::size_t k = 0; k < r.signalNames.size(); ++k) { out += ','; appendNumber(out, sig[k]); }
+        for (std::size_t k = 0; k < r.signalNames.size(); ++k) { out += ','; appendCsvNumber(out, sig[k]); }
         out += '\n';
     }
     return out;

@@ -13,6 +13,8 @@
 namespace hydrosim {
 
 std::string timeseriesCsv(const RunResult& r);
+// Appends v as timeseries.csv writes every number: printf's "%.10g", byte for byte.
+void appendCsvNumber(std::string& out, double v);
 nlohmann::ordered_json summaryJson(const RunResult& r);
 // A readable table of the summary for the terminal (mm and V).
 std::string summaryTable(const RunResult& r);

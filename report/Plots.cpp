@@ -3,7 +3,9 @@
 #include <hydrosim/report/OutputFiles.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -27,12 +29,63 @@ std::string quoted(const std::string& s) {
     return out + "\"";
 }
 
-// A plot clause of one CSV column against t, times scale ("1e3": m -> mm; "" for none).
-std::string curve(const PlotSource& src, const std::string& column, const std::string& scale,
-                  const std::string& style, const std::string& title) {
-    std::string y = "column(" + quoted(column) + ")";
-    if (!scale.empty()) y = scale + "*" + y;
-    return quoted(src.csv) + " using (column(\"t\")):(" + y + ") with lines " + style + " title " + quoted(title);
+// Text for a comment line: no control characters, which could end the comment.
+std::string commentText(std::string s) {
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    return s;
+}
+
+// The values of a timeseries.csv column (by its name there) in the result's rows.
+std::vector<double> columnValues(const PlotSource& src, const std::string& column) {
+    const RunResult& r = src.result;
+    std::vector<double> v;
+    v.reserve(r.rows.size());
+    auto fill = [&](auto get) {
+        for (const SampleRecord& s : r.rows) v.push_back(get(s));
+    };
+    if (column == "t") fill([](const SampleRecord& s) { return s.t_s; });
+    else if (column == "x1d") fill([](const SampleRecord& s) { return s.ref.x_m; });
+    else if (column == "y") fill([](const SampleRecord& s) { return s.y_m; });
+    else if (column == "e") fill([](const SampleRecord& s) { return s.error_m; });
+    else if (column == "u") fill([](const SampleRecord& s) { return s.command_V; });
+    else {
+        const auto it = std::find(r.signalNames.begin(), r.signalNames.end(), column);
+        if (it == r.signalNames.end()) throw PlotError("cannot plot " + src.csv + ": it has no column " + column);
+        const std::size_t k = std::size_t(it - r.signalNames.begin());
+        for (std::size_t i = 0; i < r.rows.size(); ++i) v.push_back(r.signalRow(i)[k]);
+    }
+    return v;
+}
+
+// The data block of one run's column: $run<i>_<column>.
+std::string blockName(std::size_t run, const std::string& column) {
+    std::string name = "$run" + std::to_string(run + 1) + "_";
+    for (char c : column) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return name;
+}
+
+// An inline data block `name << EOD`, one "t,value" line per point of the column's M4 envelope,
+// after a comment naming the column and its file.
+std::string dataBlock(const std::string& name, const PlotSource& src, const std::string& column) {
+    const std::vector<PlotPoint> points = m4Envelope(columnValues(src, "t"), columnValues(src, column), kPlotWidth_px);
+    std::string s = "# " + name + ": column " + commentText(column) + " of " + commentText(src.csv) + " against t, " +
+                    std::to_string(points.size()) + " of its " + std::to_string(src.result.rows.size()) + " rows\n" +
+                    name + " << EOD\n";
+    s.reserve(s.size() + points.size() * 36 + 4);
+    for (const PlotPoint& p : points) {
+        appendCsvNumber(s, p.t);  // the very cells of timeseries.csv: finer than a pixel
+        s += ',';
+        appendCsvNumber(s, p.v);
+        s += '\n';
+    }
+    return s + "EOD\n";
+}
+
+// A plot clause of a data block's values against t, times scale ("1e3": m -> mm; "" for none).
+std::string curve(const std::string& block, const std::string& scale, const std::string& style, const std::string& title) {
+    const std::string y = scale.empty() ? "$2" : scale + "*$2";
+    return block + " using 1:(" + y + ") with lines " + style + " title " + quoted(title);
 }
 
 // Stacked panels share the left margin so their time axes line up.
@@ -43,14 +96,17 @@ std::string multiplot(const std::string& title, std::size_t panels) {
 std::string xlabelIfLast(std::size_t i, std::size_t n) { return i + 1 == n ? "set xlabel \"t (s)\"\n" : "unset xlabel\n"; }
 
 std::string header(const std::string& stem) {
-    return "# hydrosim: " + stem + ".png from the timeseries.csv files named below (SI columns, plotted in s, mm, V).\n"
-           "# Draw it again with `gnuplot " + stem + ".gp` in this directory.\n"
+    const std::string size = std::to_string(kPlotWidth_px) + "," + std::to_string(kPlotHeight_px);
+    return "# hydrosim: " + stem + ".png. Its data are the inline blocks below, each an M4 envelope (first/min/max/last\n"
+           "# sample per pixel column, " + std::to_string(kPlotWidth_px) + " columns over the run's time) of the timeseries.csv column it\n"
+           "# names: every peak of the full data, in its SI units, plotted in s, mm, V.\n"
+           "# Draw it again with `gnuplot " + stem + ".gp` in this directory; it reads no other file.\n"
            "if (!exists(\"outfile\")) outfile = " + quoted(stem + ".png") + "\n"
            "# gnuplot-nox builds without cairo offer only the libgd png terminal.\n"
            "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-           "    set terminal pngcairo size 1200,800 noenhanced\n"
+           "    set terminal pngcairo size " + size + " noenhanced\n"
            "} else {\n"
-           "    set terminal png size 1200,800 noenhanced\n"
+           "    set terminal png size " + size + " noenhanced\n"
            "}\n"
            "set output outfile\n"
            "set datafile separator \",\"\n"
@@ -113,50 +169,102 @@ std::string lastLines(const std::string& text) {
 
 } // namespace
 
+std::vector<PlotPoint> m4Envelope(const std::vector<double>& t, const std::vector<double>& v, std::size_t bins) {
+    if (t.size() != v.size()) throw std::invalid_argument("m4Envelope: " + std::to_string(t.size()) + " times but " +
+                                                          std::to_string(v.size()) + " values");
+    if (bins == 0) throw std::invalid_argument("m4Envelope: no bins");
+    std::vector<PlotPoint> out;
+    if (t.empty()) return out;
+    out.reserve(std::min(t.size(), 4 * bins));
+    const double t0 = t.front(), span = t.back() - t.front();
+    // Bin of a time: monotone in t (each rounding step is), so bins come in order along the series.
+    auto binOf = [&](double ti) {
+        if (!(span > 0)) return std::size_t(0);
+        const double b = (ti - t0) / span * double(bins);
+        return b >= double(bins) ? bins - 1 : b > 0 ? std::size_t(b) : std::size_t(0);
+    };
+    // A NaN is no extremum, but stays as a bin's first or last sample.
+    auto less = [&](std::size_t a, std::size_t b) { return v[a] < v[b] || (std::isnan(v[b]) && !std::isnan(v[a])); };
+    std::size_t first = 0, lo = 0, hi = 0, bin = binOf(t[0]);
+    auto flush = [&](std::size_t last) {
+        std::size_t keep[] = {first, lo, hi, last};
+        std::sort(std::begin(keep), std::end(keep));
+        for (std::size_t k = 0; k < 4; ++k)
+            if (k == 0 || keep[k] != keep[k - 1]) out.push_back({t[keep[k]], v[keep[k]]});
+    };
+    for (std::size_t i = 1; i < t.size(); ++i) {
+        const std::size_t b = binOf(t[i]);
+        if (b != bin) {
+            flush(i - 1);
+            first = lo = hi = i;
+            bin = b;
+            continue;
+        }
+        if (less(i, lo)) lo = i;
+        if (less(hi, i)) hi = i;
+    }
+    flush(t.size() - 1);
+    return out;
+}
+
 std::string runPlotScript(const std::string& title, const PlotSource& run) {
-    return multiplot(title, 2) +
+    const std::string e = blockName(0, "e"), u = blockName(0, "u");
+    return dataBlock(e, run, "e") + dataBlock(u, run, "u") + multiplot(title, 2) +
            "set ylabel \"error e (mm)\"\n" + xlabelIfLast(0, 2) +
-           "plot " + curve(run, "e", "1e3", "lc 1", "e = y - x1d") + "\n"
+           "plot " + curve(e, "1e3", "lc 1", "e = y - x1d") + "\n"
            "set ylabel \"command u (V)\"\n" + xlabelIfLast(1, 2) +
-           "plot " + curve(run, "u", "", "lc 2", "u (saturated)") + "\n"
+           "plot " + curve(u, "", "lc 2", "u (saturated)") + "\n"
            "unset multiplot\n";
 }
 
 std::string trackingPlotScript(const std::string& title, const std::vector<PlotSource>& runs) {
-    std::string s = multiplot(title, runs.size()) + "set ylabel \"position (mm)\"\n";
-    for (std::size_t i = 0; i < runs.size(); ++i)
-        s += xlabelIfLast(i, runs.size()) + "plot " + curve(runs[i], "x1d", "1e3", "dt 2 lc \"black\"", "x1d") + ", \\\n     " +
-             curve(runs[i], "y", "1e3", "lc " + std::to_string(i + 1), "y, " + runs[i].title) + "\n";
-    return s + "unset multiplot\n";
+    std::string blocks, s = multiplot(title, runs.size()) + "set ylabel \"position (mm)\"\n";
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const std::string x1d = blockName(i, "x1d"), y = blockName(i, "y");
+        blocks += dataBlock(x1d, runs[i], "x1d") + dataBlock(y, runs[i], "y");
+        s += xlabelIfLast(i, runs.size()) + "plot " + curve(x1d, "1e3", "dt 2 lc \"black\"", "x1d") + ", \\\n     " +
+             curve(y, "1e3", "lc " + std::to_string(i + 1), "y, " + runs[i].title) + "\n";
+    }
+    return blocks + s + "unset multiplot\n";
 }
 
 std::string errorsPlotScript(const std::string& title, const std::vector<PlotSource>& runs) {
-    std::string s = "set title " + quoted(title) + "\nset xlabel \"t (s)\"\nset ylabel \"error e = y - x1d (mm)\"\nplot ";
-    for (std::size_t i = 0; i < runs.size(); ++i)
-        s += (i ? ", \\\n     " : "") + curve(runs[i], "e", "1e3", "lc " + std::to_string(i + 1), runs[i].title);
-    return s + "\n";
+    std::string blocks, s = "set title " + quoted(title) + "\nset xlabel \"t (s)\"\nset ylabel \"error e = y - x1d (mm)\"\nplot ";
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const std::string e = blockName(i, "e");
+        blocks += dataBlock(e, runs[i], "e");
+        s += (i ? ", \\\n     " : "") + curve(e, "1e3", "lc " + std::to_string(i + 1), runs[i].title);
+    }
+    return blocks + s + "\n";
 }
 
 std::string inputsPlotScript(const std::string& title, const std::vector<PlotSource>& runs) {
-    // One y range for all panels (the largest |u|), so the panels compare at a glance.
-    std::string s = "u_max = 0\n";
-    for (const auto& r : runs)
-        s += "stats " + quoted(r.csv) + " using (abs(column(\"u\"))) nooutput\nu_max = (STATS_max > u_max) ? STATS_max : u_max\n";
+    // One y range for all panels (the largest |u|; each envelope keeps its run's extremes), so the
+    // panels compare at a glance.
+    std::string blocks, s = "u_max = 0\n";
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const std::string u = blockName(i, "u");
+        blocks += dataBlock(u, runs[i], "u");
+        s += "stats " + u + " using (abs($2)) nooutput\nu_max = (STATS_max > u_max) ? STATS_max : u_max\n";
+    }
     s += "if (u_max <= 0) u_max = 1\n" + multiplot(title, runs.size()) +
          "set yrange [-1.05*u_max:1.05*u_max]\nset ylabel \"command u (V)\"\n";
     for (std::size_t i = 0; i < runs.size(); ++i)
-        s += xlabelIfLast(i, runs.size()) + "plot " + curve(runs[i], "u", "", "lc " + std::to_string(i + 1), runs[i].title) + "\n";
-    return s + "unset multiplot\n";
+        s += xlabelIfLast(i, runs.size()) + "plot " + curve(blockName(i, "u"), "", "lc " + std::to_string(i + 1), runs[i].title) + "\n";
+    return blocks + s + "unset multiplot\n";
 }
 
 std::string estimatesPlotScript(const std::string& title, const PlotSource& run) {
     const char* labels[] = {"theta1 estimate (1/s^2)", "theta2 estimate (1/s)", "theta3 estimate (1/s)"};
     // Estimates near their bounds move in the 7th digit: %g's 6 digits would repeat tick labels.
-    std::string s = multiplot(title, 3) + "set format y \"%.7g\"\n";
-    for (std::size_t i = 0; i < 3; ++i)
+    std::string blocks, s = multiplot(title, 3) + "set format y \"%.7g\"\n";
+    for (std::size_t i = 0; i < 3; ++i) {
+        const std::string theta = blockName(0, kEstimateColumns[i]);
+        blocks += dataBlock(theta, run, kEstimateColumns[i]);
         s += "set ylabel " + quoted(labels[i]) + "\n" + xlabelIfLast(i, 3) + "plot " +
-             curve(run, kEstimateColumns[i], "", "lc " + std::to_string(i + 1), kEstimateColumns[i] + ", " + run.title) + "\n";
-    return s + "unset multiplot\n";
+             curve(theta, "", "lc " + std::to_string(i + 1), kEstimateColumns[i] + ", " + run.title) + "\n";
+    }
+    return blocks + s + "unset multiplot\n";
 }
 
 void renderPlot(const fs::path& dir, const std::string& stem, const std::string& body) {

@@ -12,8 +12,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -69,6 +71,45 @@ std::vector<std::string> keys(const ordered_json& j) {
 
 void expectNoTemporaries(const fs::path& dir) {
     for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+}
+
+// The lines of the inline data block `name << EOD` ... `EOD` of a plot script.
+std::vector<std::string> blockLines(const std::string& script, const std::string& name) {
+    std::vector<std::string> out;
+    bool in = false;
+    for (const std::string& line : lines(script)) {
+        if (in && line == "EOD") break;
+        if (in) out.push_back(line);
+        in = in || line == name + " << EOD";
+    }
+    return out;
+}
+
+// A script's data come from its own blocks: its header says what they are, and outside its
+// comments no line names a file (gnuplot reads no CSV file).
+void expectSelfContained(const std::string& script, const std::string& what) {
+    EXPECT_NE(script.find("M4 envelope (first/min/max/last"), std::string::npos) << what;
+    EXPECT_EQ(script.find("column("), std::string::npos) << what;
+    for (const std::string& line : lines(script))
+        if (line.find(".csv") != std::string::npos) {
+            EXPECT_EQ(line[0], '#') << what << ": " << line;
+        }
+}
+
+// `gnuplot <stem>.gp` in a directory that holds nothing but the script draws the PNG again.
+void expectRedrawsAlone(const fs::path& script, const fs::path& emptyDir) {
+    fs::create_directories(emptyDir);
+    fs::copy_file(script, emptyDir / script.filename());
+    const std::string cmd = "cd " + emptyDir.string() + " && gnuplot " + script.filename().string() + " >gnuplot.log 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(emptyDir / "gnuplot.log");
+    expectPng(emptyDir / script.filename().replace_extension(".png"));
 }
 
 // One comparison of the four good files, shared by the tests that read it.
@@ -141,9 +182,21 @@ TEST_F(Compare, PrintsThePaperBesideTheSimulationAndTheRanking) {
 
 TEST_F(Compare, DrawsThePlotsBesideTheirScripts) {
     ASSERT_EQ(result_.exitCode, 0) << result_.err;
-    for (const char* stem : {"tracking", "errors", "inputs"}) {
-        expectPng(out() / (std::string(stem) + ".png"));
-        EXPECT_NE(slurp(out() / (std::string(stem) + ".gp")).find("OFALuGre/timeseries.csv"), std::string::npos) << stem;
+    const std::vector<std::pair<std::string, std::vector<std::string>>> plots = {
+        {"tracking", {"x1d", "y"}}, {"errors", {"e"}}, {"inputs", {"u"}}};
+    for (const auto& [stem, columns] : plots) {
+        expectPng(out() / (stem + ".png"));
+        const std::string script = slurp(out() / (stem + ".gp"));
+        expectSelfContained(script, stem);
+        // One data block per run and column, named after its column and file in a comment.
+        for (int i = 0; i < 4; ++i)
+            for (const auto& c : columns) {
+                const std::string block = "$run" + std::to_string(i + 1) + "_" + c;
+                EXPECT_FALSE(blockLines(script, block).empty()) << stem << " " << block;
+                EXPECT_NE(script.find("# " + block + ": column " + c + " of " + kControllers[i] + "/timeseries.csv"),
+                          std::string::npos) << stem << " " << block;
+            }
+        expectRedrawsAlone(out() / (stem + ".gp"), dir_ / ("alone_" + stem));
     }
     // PI stand-ins log no parameter estimates.
     EXPECT_FALSE(fs::exists(out() / "estimates.png"));
@@ -205,13 +258,59 @@ TEST(CompareBadInput, MissingFilesAndBadArgumentsWriteNothing) {
 TEST(RunPlot, RunDrawsErrorAndCommand) {
     const fs::path d = scratch("runplot");
     std::ofstream(d / "s.xml") << scenario(1500);
-    const Result r = runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string(), d);
+    // 3 s: 3000 rows, more than the 1200 pixel columns, so the plot's data are reduced.
+    const Result r = runHydrosim("run " + (d / "s.xml").string() + " --out " + (d / "o").string() + " --set simulation.duration=3", d);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     expectPng(d / "o/run.png");
     const std::string script = slurp(d / "o/run.gp");
-    EXPECT_NE(script.find("column(\"e\")"), std::string::npos);
-    EXPECT_NE(script.find("column(\"u\")"), std::string::npos);
+    expectSelfContained(script, "run.gp");
+    EXPECT_NE(script.find("plot $run1_e using 1:(1e3*$2)"), std::string::npos);   // mm
+    EXPECT_NE(script.find("plot $run1_u using 1:($2)"), std::string::npos);       // V
+
+    // Each block's lines are rows' t and column cells of timeseries.csv, verbatim and in time
+    // order, among them the first and last rows and the column's extremes.
+    const std::vector<std::string> csv = lines(slurp(d / "o/timeseries.csv"));
+    ASSERT_EQ(csv.size(), 1u + 3000u);
+    std::vector<std::vector<std::string>> rows;
+    for (const std::string& line : csv) {
+        std::vector<std::string> cells;
+        std::istringstream in(line);
+        for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+        rows.push_back(cells);
+    }
+    const std::vector<std::string>& names = rows.front();
+    const auto index = [&](const std::string& c) { return std::size_t(std::find(names.begin(), names.end(), c) - names.begin()); };
+    for (const std::string column : {"e", "u"}) {
+        const std::size_t t = index("t"), c = index(column);
+        ASSERT_LT(c, names.size()) << column;
+        std::set<std::string> cells;
+        double lo = 1e300, hi = -1e300;
+        for (std::size_t i = 1; i < rows.size(); ++i) {
+            cells.insert(rows[i][t] + "," + rows[i][c]);
+            lo = std::min(lo, std::stod(rows[i][c]));
+            hi = std::max(hi, std::stod(rows[i][c]));
+        }
+        const std::vector<std::string> block = blockLines(script, "$run1_" + column);
+        ASSERT_GT(block.size(), 10u) << column;
+        EXPECT_LT(block.size(), rows.size() - 1) << column;
+        EXPECT_LE(block.size(), 4u * 1200u) << column;
+        EXPECT_EQ(block.front(), rows[1][t] + "," + rows[1][c]);
+        EXPECT_EQ(block.back(), rows.back()[t] + "," + rows.back()[c]);
+        double previous = -1, blockLo = 1e300, blockHi = -1e300;
+        for (const std::string& line : block) {
+            EXPECT_EQ(cells.count(line), 1u) << column << ": " << line;
+            const std::size_t comma = line.find(',');
+            const double tt = std::stod(line.substr(0, comma)), v = std::stod(line.substr(comma + 1));
+            EXPECT_GT(tt, previous) << column << ": " << line;
+            previous = tt;
+            blockLo = std::min(blockLo, v);
+            blockHi = std::max(blockHi, v);
+        }
+        EXPECT_EQ(blockLo, lo) << column;
+        EXPECT_EQ(blockHi, hi) << column;
+    }
     expectNoTemporaries(d / "o");
+    expectRedrawsAlone(d / "o/run.gp", d / "alone");
 }
 
 TEST(RunPlot, WithoutGnuplotTheDataAreWrittenAndTheExitCodeIs1) {
