@@ -2,13 +2,7 @@
 # its own flags, missing dependencies and the opposite NDEBUG setting), then checks that only the
 # linked layers were built.
 #   cmake -DSOURCE_DIR=... -DWORK_DIR=... -DPARENT_NDEBUG=ON|OFF [-DSIMBODY_ROOT=...] -P build_as_subproject.cmake
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    string(REPLACE ";" " " command "${ARGN}")
-    message(FATAL_ERROR "failed (${status}): ${command}\n${out}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/CheckedRun.cmake)
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(disabled)

@@ -1,0 +1,61 @@
+// The actuator's readout is one evaluation cached in the State per realization. It must never be
+// stale: each input it depends on (the Z states, the command, the rod's position and velocity,
+// the time through the external load) must invalidate it. Expected values come from the inputs set
+// here and PLANT.md's orifice law, not from the element.
+#include <hydrosim/forces/HydraulicActuator.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace SimTK;
+using namespace hydrosim;
+
+TEST(ReadoutCache, EveryInputInvalidatesTheCachedEvaluation) {
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    MobilizedBody::Slider rod(matter.Ground(), Transform(Vec3(0.5, 0, 0)),
+                              Body::Rigid(MassProperties(30, Vec3(0), UnitInertia(1))), Transform());
+    ActuatorParameters p;
+    p.valve.order = 0;  // the spool follows the command at once, so Q1 shows the command
+    HydraulicActuator a(forces, matter.Ground(), Vec3(0), rod, Vec3(0), 0.5, p,
+                        [](double t) { return 1000.0 * t; });  // external load [N]
+    system.realizeTopology();
+    State s = system.getDefaultState();
+    system.realize(s, Stage::Acceleration);  // calcForce fills the cache
+    EXPECT_EQ(a.getReadout(s).P1_Pa, 5e6);
+    EXPECT_EQ(a.getReadout(s).Q1_m3_per_s, 0.0);
+
+    a.setChamberPressures(s, 7e6, 3e6);  // Z
+    system.realize(s, Stage::Velocity);
+    EXPECT_EQ(a.getReadout(s).P1_Pa, 7e6);
+    EXPECT_EQ(a.getP2(s), 3e6);
+
+    a.setCommand(s, 2.0);  // the discrete command: xv = 0.2, Q1 = kq xv sqrt(Ps - P1) per PLANT.md
+    system.realize(s, Stage::Velocity);
+    const double kq = 19.0 / 60000.0 / std::sqrt(0.5 * 70e5);
+    EXPECT_EQ(a.getReadout(s).command_V, 2.0);
+    EXPECT_NEAR(a.getReadout(s).Q1_m3_per_s, kq * 0.2 * std::sqrt(3e6), 1e-15);
+
+    rod.setQ(s, 0.01);  // q
+    rod.setU(s, 0.02);  // u
+    system.realize(s, Stage::Velocity);
+    EXPECT_NEAR(a.getReadout(s).stroke_m, 0.01, 1e-15);
+    EXPECT_NEAR(a.getStrokeRate(s), 0.02, 1e-15);
+
+    s.setTime(0.5);  // the external load follows time
+    system.realize(s, Stage::Velocity);
+    EXPECT_EQ(a.getReadout(s).externalForce_N, 500.0);
+
+    // The evaluation calcForce cached is the one the getters return.
+    system.realize(s, Stage::Acceleration);
+    const ActuatorReadout cached = a.getReadout(s);
+    State copy = s;
+    copy.invalidateAllCacheAtOrAbove(Stage::Velocity);
+    system.realize(copy, Stage::Velocity);
+    const ActuatorReadout fresh = a.getReadout(copy);
+    EXPECT_EQ(cached.actuatorForce_N, fresh.actuatorForce_N);
+    EXPECT_EQ(cached.frictionForce_N, fresh.frictionForce_N);
+    EXPECT_EQ(cached.Q2_m3_per_s, fresh.Q2_m3_per_s);
+}
