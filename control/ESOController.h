@@ -2,7 +2,7 @@
 // ESOC: the extended-state-observer-based backstepping controller of Yao, Jiao, Ma (IEEE TIE 2014,
 // the paper's ref. [33]; the paper's Eq. 45-47), exactly as CONTROLLERS.md "ESOC" writes it.
 //
-// Observer: control/ExtendedStateObserver (state xh = [xh1 m, xh2 m/s, xh3 m/s^2, xh4 m/s^3],
+// Observer: control/estimators/ExtendedStateObserver (state xh = [xh1 m, xh2 m/s, xh3 m/s^2, xh4 m/s^3],
 // exact discretisation per sample with y on a first-order hold). Control law at each sample:
 //
 //   z1   = x1 - x1d                 (x1 = y, the sampled position)                     [m]

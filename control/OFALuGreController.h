@@ -2,8 +2,8 @@
 // Output feedback adaptive robust control with LuGre friction compensation (the paper's OFALuGre,
 // CONTROLLERS.md steps 1-8; paper Eq. 15-31). With frictionCompensation = false it is the paper's
 // OFAC: z^1 = z^2 = 0 and phi1 = [0, 0, x^2] (the viscous model; see update()), the same law otherwise.
-//   velocity     control/VelocityObserver (Eq. 15)
-//   friction     control/DualFrictionObserver (Eq. 16-17)
+//   velocity     control/estimators/VelocityObserver (Eq. 15)
+//   friction     control/estimators/DualFrictionObserver (Eq. 16-17)
 //   errors       e1 = y - x1d, x2eq = x1d' - k1 e1, e^2 = x^2 - x2eq               (Eq. 18)
 //   virtual      a2 = th^T phi1 + x1d'' - k1 (x^2 - x1d') - k2s (x^2 - x2eq),
 //                phi1 = [z^1, x^2 - N(x^2) z^2, x^2]                                (Eq. 21, 28)
@@ -56,7 +56,7 @@ struct OFALuGreParameters {
     // plant's bristles is a stiffness fifty times the loop's own k1 k2s, of either sign.
     bool frictionFromReference = false;
     // The state estimates: the paper's (velocity observer and the model-only x^3 above), or the
-    // ESOC's extended state observer (control/ExtendedStateObserver) at bandwidth esoOmega0 with
+    // ESOC's extended state observer (control/estimators/ExtendedStateObserver) at bandwidth esoOmega0 with
     // this controller's friction estimate th^T phi1 as its friction model; then x^2, x^3 and the
     // lumped disturbance x^4 come from it, x^2' is its own, and u gains -x^4/g as in the ESOC.
     enum class StateObserver { Paper, ESO } stateObserver = StateObserver::Paper;

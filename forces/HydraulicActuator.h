@@ -7,9 +7,9 @@
 //   two chambers  P1' = (be/V1)(Q1 - A s' - Ci(P1-P2) - Ce P1),  V1 = Vt/2 + A s
 //                 P2' = (be/V2)(-Q2 + A s' + Ci(P1-P2) - Ce P2), V2 = Vt/2 - A s
 //   reduced plant (Vt/4be) PL' = -A s' - Ct PL + QL               (paper Eq. 4-5)
-//   valve         Q = kq xv sroot(dp) per land (forces/OrificeFlow.h);
+//   valve         Q = kq xv sroot(dp) per land (physics/OrificeFlow.h);
 //                 xv'' = wv^2 (u/u_r - xv) - 2 zv wv xv'  (order 2), xv' = wv (u/u_r - xv) (order 1)
-//   friction      modified LuGre, paper Eq. 2-3 (forces/LuGreFriction.h)
+//   friction      modified LuGre, paper Eq. 2-3 (physics/LuGreFriction.h)
 //   end stops     Hunt-Crossley contact beyond +-stroke/2
 //
 // Continuous states (Z variables of the GeneralForceSubsystem, stored scaled so that Simbody's

@@ -1,13 +1,13 @@
 #pragma once
 // `hydrosim compare`: the paper's four controllers on one trajectory, each from its own scenario
 // file SCENARIOS/<trajectory>_<controller in lower case>.xml, run in parallel (each run is its own
-// Simbody system) and reported beside the paper's experimental indexes (model/PaperResults.h).
+// Simbody system) and reported beside the paper's experimental indexes (report/PaperResults.h).
 // A run that diverges is part of the result, not an error: the others are still reported.
 //
 // Outputs in DIR:
 //   compare.json                         trajectory, each controller's indexes or its failure, the paper's
 //   <Controller>/timeseries.csv, summary.json   as `hydrosim run` writes them (finished runs only)
-//   tracking.png, errors.png, inputs.png, estimates.png   with their .gp scripts (model/Plots.h)
+//   tracking.png, errors.png, inputs.png, estimates.png   with their .gp scripts (report/Plots.h)
 #include <hydrosim/report/PaperResults.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Scenario and plant XML files -> validated ScenarioSpec / PlantSpec in SI units. Every value may
-// carry a unit (model/Units.h); every element and attribute is checked, so a misspelt name is an
+// carry a unit (spec/Units.h); every element and attribute is checked, so a misspelt name is an
 // error rather than a silently kept default. The format is in README.md "Scenario files".
 #include <hydrosim/spec/ScenarioSpec.h>
 

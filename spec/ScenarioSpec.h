@@ -1,5 +1,5 @@
 #pragma once
-// What a scenario file says, in SI units, after validation (model/ScenarioLoader). Defaults are
+// What a scenario file says, in SI units, after validation (spec/ScenarioLoader). Defaults are
 // PLANT.md's and the paper's; the file format is described in README.md "Scenario files".
 #include <hydrosim/control/ESOController.h>
 #include <hydrosim/control/OFALuGreController.h>

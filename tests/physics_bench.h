@@ -31,7 +31,7 @@ constexpr double kt_printed = 1.1969e-8;                // PLANT.md's kt [m^3/(s
 constexpr double wv_rad_per_s = 2.0 * M_PI * 120.0;
 }  // namespace plant_md
 
-// PLANT.md's static (Stribeck) curve g_s(v), written out independently of forces/LuGreFriction.h.
+// PLANT.md's static (Stribeck) curve g_s(v), written out independently of physics/LuGreFriction.h.
 inline double gStatic(double v, double fs = plant_md::fs_N, double fc = plant_md::fc_N, double b1 = plant_md::b1,
                       double b2 = plant_md::b2, double b3 = plant_md::b3) {
     return (fs - fc) * (std::tanh(b1 * v) - std::tanh(b2 * v)) + fc * std::tanh(b3 * v);

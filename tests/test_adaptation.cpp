@@ -5,9 +5,11 @@
 // with N from the controller's nominal LuGre curve, an ideal valve, the command held over each
 // sample Ts = 0.5 ms and y = x1 exactly.
 //
-// Configuration: the shipped tuned set (scenarios/normal_ofalugre.xml: k1 = k2s = 200 1/s,
-// k3s = 0.0131 V s^2/m, r1 = r2 = 0, friction on the reference velocity, band-limited to 600 rad/s)
-// except for two choices, both measured in this plant with theta^3(0) = 180, true 133.3 1/s:
+// Configuration: an earlier tuned set (k1 = k2s = 200 1/s, k3s = 0.0131 V s^2/m, r1 = r2 = 0,
+// friction on the reference velocity, band-limited to 600 rad/s; the numbers below were measured
+// with it, while scenarios/normal_ofalugre.xml now has k1 = 120, k2s = 150 1/s, k3s = 0.022 V s^2/m
+// on the ESO at 1000 rad/s) with two choices, both measured in this plant with theta^3(0) = 180,
+// true 133.3 1/s:
 //  - state_observer = paper, not eso. On the ESO the mismatch theta~3 x2 (rms 1.07 m/s^2 here) is
 //    absorbed by the ESO's own states (x^3 - x3 follows theta~3 x2 to a residual of 0.14 m/s^2 rms)
 //    and cancelled through x^4 in u, so e^2 carries almost no information: with theta^ frozen,
@@ -106,7 +108,7 @@ RunResult runLoop(const OFALuGreParameters& p, const std::array<double, 3>& true
     return r;
 }
 
-// The tuned set of scenarios/normal_ofalugre.xml with the two changes the header explains.
+// The tuned set the header names, with the two changes it explains.
 OFALuGreParameters adaptingConfiguration() {
     OFALuGreParameters p;
     p.k1_per_s = 200;

@@ -274,8 +274,8 @@ struct Collect : SampleSink {
     }
 };
 
-// The scenario's system as model/ScenarioSystem.cpp assembles it, with an ESOController (which
-// ControllerSpec cannot select yet), run by RK3 at the scenario's accuracy with a TimeStepper.
+// The scenario's system as run/ScenarioSystem.cpp assembles it, built by hand around an
+// ESOController with the gains given here, run by RK3 at the scenario's accuracy with a TimeStepper.
 ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s) {
     using namespace SimTK;
     ScenarioSpec spec;  // defaults: the default plant, the normal trajectory, Ts = 0.5 ms, RK3 at 1e-3

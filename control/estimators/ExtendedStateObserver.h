@@ -24,7 +24,7 @@
 // with a 4-fold pole, so forward Euler is not acceptable). The linear part is constant,
 //   F = A0 + [linear terms of phi: -bv/M at (2,2), -c1 at (3,2), -c2 at (3,3)] - H e1^T,
 // and everything else enters as the input w = [y, -fc atan(bs x1d')/M, g(u, xh3) u] through
-// B = [H | e2 | e3]; control/ExactDiscretization gives Phi = e^(F Ts), Gamma0, Gamma1 once (taken in
+// B = [H | e2 | e3]; control/numerics/ExactDiscretization gives Phi = e^(F Ts), Gamma0, Gamma1 once (taken in
 // the coordinates xh_i / w0^(i-1), where all entries are O(w0), so Phi is exact to rounding). Over
 // the interval [t_k, t_k+1] the observer is propagated when y_k+1 is known (at sample k+1), with
 //   y                       first-order hold: linear from y_k to y_k+1 (the position moves),
