@@ -1,7 +1,8 @@
-# Simbody assembly: references, the controller adapter.
+# Simbody assembly: references, the controller adapter, the bench builder.
 hydrosim_layer(model
   SOURCES
     AtanSineTrajectory.cpp
+    BenchSystem.cpp
     ReferenceTrajectory.cpp
     ControllerEventHandler.cpp
   PUBLIC hydrosim::forces hydrosim::control)

@@ -50,35 +50,21 @@ HydraulicActuator::ExternalLoad makeLoad(const ExternalLoadSpec& l) {
     return {};
 }
 
-Body::Rigid rodBody(double mass) {
-    // Only translation along the axis is free, so the inertia only has to be valid.
-    return Body::Rigid(MassProperties(mass, Vec3(0), UnitInertia(1.0)));
+BenchParameters benchOf(const PlantSpec& plant) {
+    BenchParameters b;
+    b.mass_kg = plant.mass_kg;
+    b.initialStroke_m = plant.initialStroke_m;
+    b.actuator = plant.actuator;
+    b.externalLoad = makeLoad(plant.externalLoad);
+    return b;
 }
 
 } // namespace
 
 ScenarioSystem::ScenarioSystem(const ScenarioSpec& spec, std::shared_ptr<SampleSink> sink)
-    : spec_(spec), system_(), matter_(system_), forces_(system_),
-      rod_(matter_.Ground(), Transform(Vec3(kBenchMidLength_m, 0, 0)), rodBody(spec.plant.mass_kg), Transform()),
-      actuator_(forces_, matter_.Ground(), Vec3(0), rod_, Vec3(0), kBenchMidLength_m, spec.plant.actuator,
-                makeLoad(spec.plant.externalLoad)),
-      reference_(makeReference(spec.trajectory)), controller_(makeController(spec)),
-      sensor_(std::make_unique<Sensor>(spec.sensor, spec.simulation.seed)) {
-    system_.addEventHandler(new ControllerEventHandler(system_, actuator_, reference_, controller_, sensor_,
-                                                       spec.controller.samplePeriod_s, std::move(sink)));
-    system_.realizeTopology();
-}
-
-State ScenarioSystem::makeInitialState() {
-    State s = system_.getDefaultState();
-    system_.realizeModel(s);
-    s.updUWeights(matter_.getMySubsystemIndex())[rod_.getFirstUIndex(s)] = 1.0 / kVelocityScale_m_per_s;
-    rod_.setQ(s, spec_.plant.initialStroke_m);
-    rod_.setU(s, 0.0);
-    actuator_.setRestState(s);
-    controller_->reset();
-    sensor_->reset();
-    return s;
-}
+    : spec_(spec),
+      bench_(benchOf(spec.plant), makeReference(spec.trajectory), makeController(spec),
+             std::make_shared<Sensor>(spec.sensor, spec.simulation.seed), spec.controller.samplePeriod_s,
+             std::move(sink)) {}
 
 } // namespace hydrosim

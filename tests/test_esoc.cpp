@@ -10,7 +10,7 @@
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/spec/ScenarioSpec.h>
-#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/model/BenchSystem.h>
 
 #include <Eigen/Eigenvalues>
 #include <hydrosim/forces/SimbodyAbi.h>
@@ -274,37 +274,24 @@ struct Collect : SampleSink {
     }
 };
 
-// The scenario's system as run/ScenarioSystem.cpp assembles it, built by hand around an
-// ESOController with the gains given here, run by RK3 at the scenario's accuracy with a TimeStepper.
+// The scenario's bench (model/BenchSystem) around an ESOController with the gains given here,
+// run by RK3 at the scenario's accuracy with a TimeStepper.
 ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s) {
     using namespace SimTK;
     ScenarioSpec spec;  // defaults: the default plant, the normal trajectory, Ts = 0.5 ms, RK3 at 1e-3
-    const ActuatorParameters& ap = spec.plant.actuator;
-    const HydraulicDesignModel design(ap, spec.plant.mass_kg);
-
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter(system);
-    GeneralForceSubsystem forces(system);
-    const double mid = ScenarioSystem::kBenchMidLength_m;
-    MobilizedBody::Slider rod(matter.Ground(), Transform(Vec3(mid, 0, 0)),
-                              Body::Rigid(MassProperties(spec.plant.mass_kg, Vec3(0), UnitInertia(1.0))), Transform());
-    HydraulicActuator actuator(forces, matter.Ground(), Vec3(0), rod, Vec3(0), mid, ap);
-    const auto reference = std::make_shared<AtanSineTrajectory>(
-        spec.trajectory.amplitude_m, spec.trajectory.frequency_rad_per_s, spec.trajectory.rampTimeConstant_s);
-    const auto controller = std::make_shared<ESOController>(gains, design, spec.controller.samplePeriod_s);
-    const auto sensor = std::make_shared<Sensor>(spec.sensor, spec.simulation.seed);
+    BenchParameters bp;
+    bp.mass_kg = spec.plant.mass_kg;
+    bp.initialStroke_m = spec.plant.initialStroke_m;
+    bp.actuator = spec.plant.actuator;
+    const HydraulicDesignModel design(bp.actuator, bp.mass_kg);
     const auto sink = std::make_shared<Collect>();
-    system.addEventHandler(new ControllerEventHandler(system, actuator, reference, controller, sensor,
-                                                      spec.controller.samplePeriod_s, sink));
-    system.realizeTopology();
-    State s = system.getDefaultState();
-    system.realizeModel(s);
-    s.updUWeights(matter.getMySubsystemIndex())[rod.getFirstUIndex(s)] = 1.0 / ScenarioSystem::kVelocityScale_m_per_s;
-    rod.setQ(s, spec.plant.initialStroke_m);
-    rod.setU(s, 0.0);
-    actuator.setRestState(s);
-    controller->reset();
-    sensor->reset();
+    BenchSystem bench(bp,
+                      std::make_shared<AtanSineTrajectory>(spec.trajectory.amplitude_m, spec.trajectory.frequency_rad_per_s,
+                                                           spec.trajectory.rampTimeConstant_s),
+                      std::make_shared<ESOController>(gains, design, spec.controller.samplePeriod_s),
+                      std::make_shared<Sensor>(spec.sensor, spec.simulation.seed), spec.controller.samplePeriod_s, sink);
+    MultibodySystem& system = bench.system();
+    State s = bench.makeInitialState();
 
     RungeKutta3Integrator integ(system);
     integ.setAccuracy(spec.simulation.accuracy);
