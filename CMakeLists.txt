@@ -30,6 +30,11 @@ macro(hydrosim_find package)
 endmacro()
 
 hydrosim_find(Eigen3 3.3 NO_MODULE)
+# A changed choice of Simbody must not keep finding the previous one through the cached Simbody_DIR.
+if(DEFINED CACHE{HYDROSIM_SIMBODY_ROOT_IN_USE} AND NOT "${HYDROSIM_SIMBODY_ROOT_IN_USE}" STREQUAL "${HYDROSIM_SIMBODY_ROOT}")
+  unset(Simbody_DIR CACHE)
+endif()
+set(HYDROSIM_SIMBODY_ROOT_IN_USE "${HYDROSIM_SIMBODY_ROOT}" CACHE INTERNAL "HYDROSIM_SIMBODY_ROOT of the last configure")
 if(HYDROSIM_SIMBODY_ROOT)
   find_package(Simbody 3.7 CONFIG REQUIRED PATHS "${HYDROSIM_SIMBODY_ROOT}" NO_DEFAULT_PATH)
 else()
