@@ -19,14 +19,17 @@ const std::vector<std::string> kEstimateColumns = {"theta1_hat_per_s2", "theta2_
 
 namespace {
 
-// A gnuplot double-quoted string literal.
+// A gnuplot single-quoted string literal: gnuplot expands `command` substitution and backslash
+// escapes inside double quotes but neither inside single quotes, so a scenario name cannot run a
+// command when the script is drawn (here or by a user re-running it). A quote is doubled; control
+// characters, which would end the line, become '?'.
 std::string quoted(const std::string& s) {
-    std::string out = "\"";
+    std::string out = "'";
     for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+        if (c == '\'') out += '\'';
+        out += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '?' : c;
     }
-    return out + "\"";
+    return out + "'";
 }
 
 // Text for a comment line: no control characters, which could end the comment.

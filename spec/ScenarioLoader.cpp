@@ -5,6 +5,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -291,7 +292,19 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     s.sourceFile = r.origin().fileName();
     s.name = fs::path(s.sourceFile).stem().string();
     const Field name = r.text("name", s.name);
-    if (name.present && s.name.empty()) fail(name, "a non-empty name");
+    // The name becomes a folder (out/<name>) and a plot title: a plain file name, so that it can
+    // neither leave out/ ("..", "a/b") nor carry anything a shell or gnuplot would read.
+    const std::string plainName = "a plain name: letters, digits and . _ + - only, at most 100, not starting with '.'";
+    const bool plain = !s.name.empty() && s.name.size() <= 100 && s.name[0] != '.' &&
+                       std::all_of(s.name.begin(), s.name.end(), [](char c) {
+                           return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                                  c == '.' || c == '_' || c == '+' || c == '-';
+                       });
+    if (!plain) {
+        if (name.present) fail(name, plainName);
+        r.failHere("<scenario> has no name and its file name '" + s.name + "' is not " + plainName +
+                   ": give <scenario name=\"...\">");
+    }
 
     Field stroke, amplitude, ts, outputInterval;
     r.requiredChild("plant", [&](ElementReader& e) {

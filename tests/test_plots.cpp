@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <unistd.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -198,7 +200,7 @@ TEST(M4Envelope, DegenerateSeries) {
 
 TEST(PlotScripts, RunScriptHoldsItsDataAndReadsNoFile) {
     const RunResult r = resultWith(50000);
-    const std::string script = runPlotScript("a \"quoted\" \\ title", {"mine", "timeseries.csv", r});
+    const std::string script = runPlotScript("a 'quoted' \\ \"title\"", {"mine", "timeseries.csv", r});
     const std::vector<std::string> e = blockLines(script, "$run1_e"), u = blockLines(script, "$run1_u");
     ASSERT_FALSE(e.empty()) << script.substr(0, 2000);
     ASSERT_FALSE(u.empty());
@@ -216,7 +218,8 @@ TEST(PlotScripts, RunScriptHoldsItsDataAndReadsNoFile) {
     const std::string c = commands(script);
     EXPECT_NE(c.find("plot $run1_e using 1:(1e3*$2) with lines"), std::string::npos) << c;
     EXPECT_NE(c.find("plot $run1_u using 1:($2) with lines"), std::string::npos) << c;
-    EXPECT_NE(c.find("title \"a \\\"quoted\\\" \\\\ title\""), std::string::npos) << c;
+    // Single-quoted for gnuplot: a quote doubled, the backslash and double quotes kept as they are.
+    EXPECT_NE(c.find("title 'a ''quoted'' \\ \"title\"'"), std::string::npos) << c;
     EXPECT_EQ(c.find(".csv"), std::string::npos) << c;
     EXPECT_EQ(c.find("column("), std::string::npos) << c;
 }
@@ -239,4 +242,20 @@ TEST(PlotScripts, ComparisonScriptsHaveABlockPerRunAndColumn) {
     none.signalNames.clear();
     none.signalValues.clear();
     EXPECT_THROW(estimatesPlotScript("theta", {"A", "A/timeseries.csv", none}), PlotError);
+}
+
+// gnuplot runs `command` substitutions inside double-quoted strings, also when a user draws a
+// written script again: a title (a scenario's name) must never run anything.
+TEST(PlotScripts, ATitleCannotRunACommandWhenTheScriptIsDrawn) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("hydrosim_plots_title_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path marker = dir / "ran";
+    const RunResult r = resultWith(300);
+    const std::string title = "x`touch " + marker.string() + "`\n$(touch " + marker.string() + ")\nnext line";
+    renderPlot(dir, "run", runPlotScript(title, {"t", "timeseries.csv", r}));
+    EXPECT_TRUE(fs::exists(dir / "run.png"));
+    EXPECT_FALSE(fs::exists(marker)) << "the title ran a command";
+    fs::remove_all(dir);
 }

@@ -268,6 +268,27 @@ TEST(ScenarioLoader, NameDefaultsToTheFileStem) {
     EXPECT_EQ(parseScenario(xml, "some/dir/my_case.xml").name, "my_case");
 }
 
+// The name becomes out/<name> and a plot title: it must not leave out/, nor carry what a shell or
+// gnuplot would run.
+TEST(ScenarioLoader, ANameThatIsNotAPlainFileNameIsBadInput) {
+    for (const std::string& bad : std::vector<std::string>{"../../x", "..", ".", ".hidden", "a/b", "a\\b", "x`touch F`", "$(id)", "a b", "",
+                                  std::string(101, 'n')}) {
+        const std::string m = errorOf(with(R"(<scenario name="t">)", "<scenario name=\"" + bad + "\">"));
+        expectContains(m, {"inline/t.xml:1:", "<scenario> attribute 'name'", "plain name"});
+    }
+    for (const std::string& good : std::vector<std::string>{"normal_pi", "case-2.1+x", std::string(100, 'n')})
+        EXPECT_EQ(parseScenario(with(R"(<scenario name="t">)", "<scenario name=\"" + good + "\">"), kFile).name, good);
+    // Without a name attribute the file's stem must be plain too, and the message says how to fix it.
+    const std::string m = errorOf(with(R"(<scenario name="t">)", "<scenario>"));
+    EXPECT_EQ(m, "");  // "t" is plain
+    try {
+        parseScenario(with(R"(<scenario name="t">)", "<scenario>"), "dir/my case.xml");
+        ADD_FAILURE() << "a stem with a space was accepted";
+    } catch (const InputError& e) {
+        expectContains(e.what(), {"dir/my case.xml:1:", "'my case'", "give <scenario name="});
+    }
+}
+
 // ---- inline scenarios: each class of bad input --------------------------------------------------
 
 TEST(ScenarioLoader, MalformedXmlReportsTinyxmlLineAndError) {
