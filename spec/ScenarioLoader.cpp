@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -32,10 +33,23 @@ struct Document {
     XMLElement& root() { return *dom.RootElement(); }
 };
 
+// Scenario and plant files are small text files: anything else (a device such as /dev/zero that
+// never ends, a FIFO that blocks, a huge file) is refused before it is opened or read whole.
+constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+
 bool readFile(const std::string& path, std::string& text, std::string& why) {
     std::error_code ec;
-    if (fs::is_directory(path, ec)) {
+    const fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st)) {
+        why = ec ? ec.message() : std::strerror(ENOENT);
+        return false;
+    }
+    if (fs::is_directory(st)) {
         why = "is a directory";
+        return false;
+    }
+    if (!fs::is_regular_file(st)) {
+        why = "is not a regular file (a device, pipe or socket)";
         return false;
     }
     std::ifstream in(path, std::ios::binary);
@@ -43,14 +57,48 @@ bool readFile(const std::string& path, std::string& text, std::string& why) {
         why = std::strerror(errno);
         return false;
     }
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
+    text.assign(kMaxFileBytes + 1, '\0');
+    in.read(text.data(), std::streamsize(text.size()));
+    text.resize(std::size_t(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+        why = "is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB, more than any scenario or plant file";
+        return false;
+    }
     return true;
+}
+
+int lineAt(const std::string& text, std::size_t offset) {
+    return 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(offset), '\n'));
+}
+
+// What tinyxml2 would pass silently: a NUL byte ends its strings (so "5&#0; nm" read as "5", and
+// anything after a NUL in the file was ignored), and it decodes character references to code
+// points XML does not allow. The file must be UTF-8, which UTF-16 is not.
+void checkCharacters(const std::string& text, const XmlOrigin& origin) {
+    if (text.size() >= 2 && ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff')))
+        throw InputError(origin.fileName() + ": is UTF-16; scenario and plant files are read as UTF-8 (or ASCII) XML");
+    if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+        throw InputError(origin.at(lineAt(text, nul)) + ": a NUL byte at offset " + std::to_string(nul) +
+                         ", which XML does not allow");
+    for (std::size_t at = text.find("&#"); at != std::string::npos; at = text.find("&#", at + 2)) {
+        const std::size_t end = text.find(';', at);
+        if (end == std::string::npos || end - at > 12) continue;  // malformed: tinyxml2 reports it
+        const bool hex = text[at + 2] == 'x';
+        const std::string digits = text.substr(at + (hex ? 3 : 2), end - at - (hex ? 3 : 2));
+        if (digits.empty() || digits.find_first_not_of(hex ? "0123456789abcdefABCDEF" : "0123456789") != std::string::npos)
+            continue;
+        const unsigned long c = std::stoul(digits, nullptr, hex ? 16 : 10);
+        const bool allowed = c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) ||
+                             (c >= 0xE000 && c <= 0xFFFD) || (c >= 0x10000 && c <= 0x10FFFF);
+        if (!allowed)
+            throw InputError(origin.at(lineAt(text, at)) + ": the character reference '" + text.substr(at, end - at + 1) +
+                             "' is not a character XML allows");
+    }
 }
 
 std::unique_ptr<Document> parseDocument(const std::string& text, const std::string& fileName, const char* rootName) {
     auto doc = std::make_unique<Document>(fileName);
+    checkCharacters(text, doc->origin);
     if (doc->dom.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
         throw InputError(doc->origin.at(doc->dom.ErrorLineNum()) + ": malformed XML: " + doc->dom.ErrorStr());
     const XMLElement& root = doc->root();
@@ -286,6 +334,9 @@ Field readController(ElementReader& r, ControllerSpec& c) {
     return ts;
 }
 
+// 10^7 samples: 5000 s at 2 kHz, 320 MB of samples; 2x10^6 rows: 2000 s at 1 ms, about 400 MB.
+constexpr double kMaxSamples = 1e7, kMaxOutputRows = 2e6;
+
 ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     using I = IntegratorType;
     ScenarioSpec s;
@@ -306,7 +357,7 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
                    ": give <scenario name=\"...\">");
     }
 
-    Field stroke, amplitude, ts, outputInterval;
+    Field stroke, amplitude, ts, outputInterval, duration, delay;
     r.requiredChild("plant", [&](ElementReader& e) {
         std::string file;
         const Field fileField = e.text("file", file);
@@ -337,11 +388,11 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     r.child("sensor", [&](ElementReader& e) {
         e.quantity("quantization", D::Length, s.sensor.quantization_m, Range::nonNegative());
         e.quantity("noise_std", D::Length, s.sensor.noiseStd_m, Range::nonNegative());
-        e.integer("delay_samples", s.sensor.delaySamples, 0, INT_MAX);
+        delay = e.integer("delay_samples", s.sensor.delaySamples, 0, INT_MAX);
     });
     r.requiredChild("simulation", [&](ElementReader& e) {
         SimulationSpec& m = s.simulation;
-        e.quantity("duration", D::Time, m.duration_s, Range::positive());
+        duration = e.quantity("duration", D::Time, m.duration_s, Range::positive());
         e.choice("integrator",
                  {{toString(I::RungeKuttaMerson), I::RungeKuttaMerson},
                   {toString(I::RungeKutta3), I::RungeKutta3},
@@ -364,6 +415,20 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     if (samples < 1 || std::abs(interval - samples * Ts) > 1e-9 * interval)
         failContradiction(outputInterval, {ts},
                           "an integer multiple of Ts = " + formatQuantity(Ts, D::Time) + " within 1e-9 relative");
+    // A run is recorded in memory (every sample for the indexes, every output row for the files),
+    // so its size is bounded here rather than by an allocation failure after the fact.
+    const double runSamples = s.simulation.duration_s / Ts;
+    if (!(runSamples >= 2))
+        failContradiction(duration, {ts}, "at least 2 sample periods Ts = " + formatQuantity(Ts, D::Time) +
+                                              ", so that the run has samples to take indexes over");
+    if (runSamples > kMaxSamples)
+        failContradiction(duration, {ts}, "at most " + std::to_string(long(kMaxSamples)) +
+                                              " controller samples (duration / Ts) in one run");
+    if (s.simulation.duration_s / interval > kMaxOutputRows)
+        failContradiction(duration, {outputInterval}, "at most " + std::to_string(long(kMaxOutputRows)) +
+                                                          " output rows (duration / output_interval)");
+    if (s.sensor.delaySamples >= runSamples)
+        failContradiction(delay, {duration, ts}, "fewer delay samples than the run has samples (duration / Ts)");
     return s;
 }
 

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <initializer_list>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace hydrosim;
 namespace fs = std::filesystem;
@@ -287,6 +289,69 @@ TEST(ScenarioLoader, ANameThatIsNotAPlainFileNameIsBadInput) {
     } catch (const InputError& e) {
         expectContains(e.what(), {"dir/my case.xml:1:", "'my case'", "give <scenario name="});
     }
+}
+
+// ---- what tinyxml2 would pass silently, and files that are not files --------------------------
+
+// tinyxml2 ends a value at a NUL: "5&#0; nm" read as 5 m, and text after a NUL byte was ignored.
+TEST(ScenarioLoader, NulBytesAndCharacterReferencesXmlForbidsAreBadInput) {
+    for (const std::string ref : {"&#0;", "&#x0;", "&#1;", "&#x1F;", "&#xFFFE;", "&#xD800;", "&#1114112;"}) {
+        const std::string m = errorOf(with(R"(<sensor quantization="5 nm"/>)", "<sensor quantization=\"5" + ref + " nm\"/>"));
+        expectContains(m, {"inline/t.xml:16:", ref.c_str(), "not a character XML allows"});
+    }
+    // Allowed references still read as their characters: a tab inside a value is whitespace.
+    EXPECT_EQ(parseScenario(with(R"(<sensor quantization="5 nm"/>)", R"(<sensor quantization="5&#9;nm"/>)"), kFile)
+                  .sensor.quantization_m, 5e-9);
+    std::string withNul = kScenario;
+    withNul += std::string(1, '\0') + "<garbage/>";
+    expectContains(errorOf(withNul), {"inline/t.xml:19:", "NUL byte at offset"});
+    expectContains(errorOf(std::string("\xff\xfe<\0s\0")), {"inline/t.xml: is UTF-16"});
+}
+
+TEST(ScenarioLoader, DevicesPipesAndHugeFilesAreRefusedBeforeReading) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("hydrosim_loader_files_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string fifo = (dir / "pipe.xml").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const fs::path huge = dir / "huge.xml";
+    { std::ofstream(huge) << "<scenario/>"; }
+    fs::resize_file(huge, (16u << 20) + 1);  // sparse: no 16 MiB written
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"/dev/zero", "not a regular file"}, {fifo, "not a regular file"}, {dir.string(), "is a directory"},
+        {huge.string(), "larger than 16 MiB"}, {(dir / "missing.xml").string(), "No such file"}};
+    for (const auto& [file, why] : cases) {
+        try {
+            loadScenario(file);
+            ADD_FAILURE() << file << " was read";
+        } catch (const InputError& e) {
+            expectContains(e.what(), {file.c_str(), why.c_str()});
+        }
+    }
+    fs::remove_all(dir);
+}
+
+// A run is held in memory and indexed over its samples: too short to index, or so long (or with
+// such a delay line) that recording it would exhaust memory, is bad input, not a crash afterwards.
+TEST(ScenarioLoader, RunsTooShortToIndexOrTooLargeToRecordAreBadInput) {
+    const std::vector<std::pair<std::string, const char*>> cases = {
+        {"simulation.duration=0.5 ms", "at least 2 sample periods"},
+        {"simulation.duration=0.9 ms", "at least 2 sample periods"},
+        {"simulation.duration=1e9 s", "at most 10000000 controller samples"},
+        {"simulation.duration=1e300 s", "at most 10000000 controller samples"},
+        {"controller.Ts=1e-9 s", "at most 10000000 controller samples"},
+        {"sensor.delay_samples=2147483647", "fewer delay samples than the run has samples"},
+        {"sensor.delay_samples=100000", "fewer delay samples than the run has samples"}};
+    for (const auto& [set, expected] : cases)
+        expectContains(errorOf(kScenario, {parseOverride(set)}), {("--set " + set).c_str(), expected});
+    // Output rows: 10^7 samples allowed, but not 4x10^6 rows at 0.5 ms.
+    expectContains(errorOf(kScenario, {parseOverride("simulation.duration=2000 s"), parseOverride("simulation.output_interval=0.5 ms")}),
+                   {"at most 2000000 output rows"});
+    // The largest runs that are allowed still load.
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("simulation.duration=1 ms")}), "");
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("simulation.duration=2000 s")}), "");
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("sensor.delay_samples=99999")}), "");
 }
 
 // ---- inline scenarios: each class of bad input --------------------------------------------------
