@@ -462,17 +462,30 @@ void applyOverride(XMLElement& start, XmlOrigin& origin, const std::vector<std::
     origin.recordOverride(e, attribute, setText);
 }
 
-[[noreturn]] void throwBadOverride(const std::string& text) {
-    throw InputError("--set " + text +
-                     ": expected PATH=VALUE with PATH dot-separated element names then the "
-                     "attribute (e.g. controller.Ts=0.2ms), got '" +
-                     text + "'");
+// text, cut to what a one-line message can show.
+std::string abbreviated(const std::string& text) {
+    constexpr std::size_t kShown = 120;
+    if (text.size() <= kShown) return text;
+    return text.substr(0, kShown) + "... (" + std::to_string(text.size()) + " bytes)";
 }
 
-// Overrides may come from parseOverride or be built in code: both are checked here.
+[[noreturn]] void throwBadOverride(const std::string& text, const std::string& why = "") {
+    throw InputError("--set " + abbreviated(text) +
+                     ": expected PATH=VALUE with PATH dot-separated element names then the attribute "
+                     "(e.g. controller.Ts=0.2ms)" + why);
+}
+
+// The deepest path a scenario has is element.element.element.attribute; a path of thousands of
+// parts would build as many nested elements before being rejected.
+constexpr std::size_t kMaxPathParts = 6;
+
 void checkOverride(const Override& o, const std::string& text) {
+    const std::vector<std::string> parts = splitPath(o.path);
+    if (parts.size() > kMaxPathParts)
+        throwBadOverride(text, ", of at most " + std::to_string(kMaxPathParts) + " parts; this one has " +
+                                   std::to_string(parts.size()));
     bool emptyPart = o.value.empty();
-    for (const auto& part : splitPath(o.path)) emptyPart = emptyPart || part.empty();
+    for (const auto& part : parts) emptyPart = emptyPart || part.empty();
     if (emptyPart || o.path.find('=') != std::string::npos) throwBadOverride(text);
 }
 

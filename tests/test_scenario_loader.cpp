@@ -354,6 +354,29 @@ TEST(ScenarioLoader, RunsTooShortToIndexOrTooLargeToRecordAreBadInput) {
     EXPECT_EQ(errorOf(kScenario, {parseOverride("sensor.delay_samples=99999")}), "");
 }
 
+// A --set path of thousands of parts is refused before it builds as many nested elements, and a
+// long override is cut in the one-line message rather than echoed whole (or twice).
+TEST(ScenarioLoader, OverlongOverridesAreRefusedWithAShortMessage) {
+    std::string deep;
+    for (int i = 0; i < 30000; ++i) deep += "a.";
+    try {
+        parseOverride(deep + "b=1");
+        ADD_FAILURE() << "a 30001-part path was accepted";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        expectContains(m, {"at most 6 parts; this one has 30001", "(60003 bytes)"});
+        EXPECT_LT(m.size(), 400u);
+    }
+    try {
+        parseOverride("controller.PI.kp");
+        ADD_FAILURE();
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_EQ(m.find("controller.PI.kp"), m.rfind("controller.PI.kp")) << "echoed twice: " << m;
+    }
+    EXPECT_EQ(parseOverride("controller.OFALuGre.theta1.min=1").path, "controller.OFALuGre.theta1.min");
+}
+
 // ---- inline scenarios: each class of bad input --------------------------------------------------
 
 TEST(ScenarioLoader, MalformedXmlReportsTinyxmlLineAndError) {
