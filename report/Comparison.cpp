@@ -196,7 +196,7 @@ void Comparison::writeData(const fs::path& dir) const {
             for (const char* f : {"timeseries.csv", "summary.json"}) fs::remove(sub / f, ec);
         }
     }
-    writeFilesAtomically(dir, {{"compare.json", json().dump(2) + "\n"}});
+    writeFilesAtomically(dir, {{"compare.json", json().dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"}});
 }
 
 Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {

@@ -122,7 +122,7 @@ void writeFilesAtomically(const std::filesystem::path& dir,
 }
 
 void writeRunOutputs(const std::filesystem::path& dir, const RunResult& r) {
-    writeFilesAtomically(dir, {{"timeseries.csv", timeseriesCsv(r)}, {"summary.json", summaryJson(r).dump(2) + "\n"}});
+    writeFilesAtomically(dir, {{"timeseries.csv", timeseriesCsv(r)}, {"summary.json", summaryJson(r).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"}});
 }
 
 } // namespace hydrosim

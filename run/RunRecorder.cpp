@@ -6,6 +6,10 @@
 
 namespace hydrosim {
 
+namespace {
+constexpr double kCavitationMargin_Pa = 1e5;  // one atmosphere
+} // namespace
+
 RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress)
     : spec_(spec), progress_(showProgress),
       outputEvery_(std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.controller.samplePeriod_s))) {
@@ -16,6 +20,24 @@ RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress)
 
 bool RunRecorder::record(const SampleRecord& r, const Controller& c) {
     if (!check(r)) return false;
+    if (integrator_) {
+        // Checked at every sample against the window's whole budget, so a run that is too stiff
+        // stops after at most kMaxStepsPerSample * kStepWindow steps, not at the window's end.
+        const long long attempts = integrator_->getNumStepsAttempted();
+        if (count_ % kStepWindow == 0) {
+            attemptsAtWindowStart_ = attempts;
+            windowStart_s_ = r.t_s;
+        } else if (attempts - attemptsAtWindowStart_ > kMaxStepsPerSample * kStepWindow) {
+            char buf[320];
+            std::snprintf(buf, sizeof buf,
+                          "the integrator took %lld steps in the %ld samples since t = %.6f s, beyond its budget of "
+                          "%ld a sample over %ld samples: the plant is too stiff for %s at this accuracy (check "
+                          "masses, bulk modulus, stiffnesses and the bristle rate cap)",
+                          attempts - attemptsAtWindowStart_, count_ % kStepWindow, windowStart_s_, kMaxStepsPerSample,
+                          kStepWindow, toString(spec_.simulation.integrator));
+            return fail(r.t_s, buf);
+        }
+    }
     errors_.push_back({r.t_s, r.error_m, r.command_V, r.saturated});
     uMax_ = std::max(uMax_, std::abs(r.command_V));
     if (count_ % outputEvery_ == 0) {
@@ -59,13 +81,23 @@ bool RunRecorder::check(const SampleRecord& r) {
     if (!std::isfinite(r.commandRaw_V))
         return fail(r.t_s, std::string("the ") + toString(spec_.controller.type) + " controller's command is not finite (" +
                                std::to_string(r.commandRaw_V) + " V)");
-    const double lo = a.returnPressure_Pa - a.supplyPressure_Pa, hi = 3.0 * a.supplyPressure_Pa;
-    for (auto [name, P] : {std::pair{"P1", p.P1_Pa}, std::pair{"P2", p.P2_Pa}})
-        if (P < lo || P > hi) {
-            std::snprintf(buf, sizeof buf, "%s = %.4g MPa is outside [%.4g, %.4g] MPa, the range the model is valid in",
-                          name, P * 1e-6, lo * 1e-6, hi * 1e-6);
+    // A chamber more than one atmosphere below the return line would cavitate (the oil cannot be
+    // pulled below vapour pressure); far above supply, only a missing relief valve holds it.
+    const double lo = a.returnPressure_Pa - kCavitationMargin_Pa, hi = 3.0 * a.supplyPressure_Pa;
+    for (auto [name, P] : {std::pair{"P1", p.P1_Pa}, std::pair{"P2", p.P2_Pa}}) {
+        if (P < lo) {
+            std::snprintf(buf, sizeof buf,
+                          "%s = %.4g MPa is below Pr - 1 bar = %.4g MPa: the oil would cavitate, which the model "
+                          "does not describe (is the load beyond what the cylinder can hold?)",
+                          name, P * 1e-6, lo * 1e-6);
             return fail(r.t_s, buf);
         }
+        if (P > hi) {
+            std::snprintf(buf, sizeof buf, "%s = %.4g MPa is above 3 Ps = %.4g MPa, beyond the model's range (it has no relief valve)",
+                          name, P * 1e-6, hi * 1e-6);
+            return fail(r.t_s, buf);
+        }
+    }
     if (std::abs(p.stroke_m) * a.area_m2 >= a.midVolume_m3()) {
         std::snprintf(buf, sizeof buf, "stroke %.4g mm empties a chamber (end stops %s)", p.stroke_m * 1e3,
                       a.endStops.enabled ? "failed to hold the rod" : "are disabled");

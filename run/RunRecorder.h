@@ -19,6 +19,12 @@ public:
     RunRecorder(const ScenarioSpec& spec, bool showProgress);
 
     bool record(const SampleRecord& r, const Controller& c) override;
+    // Stop the run when the integrator takes more than kMaxStepsPerSample attempted steps a sample
+    // over a window of kStepWindow samples: a plant too stiff for it (a tiny mass, a huge bulk
+    // modulus or contact stiffness) would otherwise run for hours. Counted, not timed, so a run
+    // stops at the same sample on every machine.
+    void watch(const SimTK::Integrator& integrator) { integrator_ = &integrator; }
+    static constexpr long kMaxStepsPerSample = 1000, kStepWindow = 200;
     void endProgress() const;
 
     // The first sample outside the model's range: why, and when [s]; empty if none.
@@ -47,6 +53,9 @@ private:
     std::vector<double> signalValues_;
     std::string failure_;
     double failureTime_ = 0;
+    const SimTK::Integrator* integrator_ = nullptr;
+    long long attemptsAtWindowStart_ = 0;
+    double windowStart_s_ = 0;
 };
 
 } // namespace hydrosim

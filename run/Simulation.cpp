@@ -38,6 +38,26 @@ IntegratorPtr makeIntegrator(IntegratorType t, const System& s) {
     throw std::logic_error("makeIntegrator: unknown integrator");
 }
 
+// SimTK's exceptions span several lines, each nested one prefixed with the C++ source location
+// that threw it: keep what they say, on one line.
+constexpr int kMaxStepsBetweenSamples = 100000;
+
+std::string conciseSimTKMessage(const std::string& what) {
+    std::string out;
+    std::size_t begin = 0;
+    while (begin < what.size()) {
+        const std::size_t end = std::min(what.find('\n', begin), what.size());
+        std::string line = what.substr(begin, end - begin);
+        begin = end + 1;
+        const std::size_t b = line.find_first_not_of(" \t"), e = line.find_last_not_of(" \t\r");
+        if (b == std::string::npos) continue;
+        line = line.substr(b, e - b + 1);
+        if (line.rfind("SimTK Exception thrown at", 0) == 0) continue;
+        out += (out.empty() ? "" : " ") + line;
+    }
+    return out.size() > 400 ? out.substr(0, 400) + "..." : out;
+}
+
 } // namespace
 
 SimulationFailure::SimulationFailure(double t, const std::string& why)
@@ -54,12 +74,30 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     integ->setAccuracy(spec.simulation.accuracy);
     integ->setFinalTime(spec.simulation.duration_s);
     TimeStepper stepper(scenario.system(), *integ);
+    recorder.watch(*integ);
+    // The recorder bounds the steps per sample on average; this bounds them between two samples,
+    // where a plant far too stiff would otherwise never reach the next one. The stepper then
+    // returns at every sample, which changes nothing in the integration.
+    integ->setInternalStepLimit(kMaxStepsBetweenSamples);
+    stepper.setReportAllSignificantStates(true);
     try {
         stepper.initialize(s);
-        stepper.stepTo(spec.simulation.duration_s);
+        while (!integ->isSimulationOver() && integ->getTime() < spec.simulation.duration_s) {
+            if (stepper.stepTo(spec.simulation.duration_s) == Integrator::ReachedStepLimit) {
+                recorder.endProgress();
+                char buf[256];
+                std::snprintf(buf, sizeof buf,
+                              "the integrator took more than %d steps between two samples: the plant is too stiff "
+                              "for %s at this accuracy (check masses, bulk modulus, stiffnesses and the bristle rate cap)",
+                              kMaxStepsBetweenSamples, toString(spec.simulation.integrator));
+                throw SimulationFailure(integ->getTime(), buf);
+            }
+        }
+    } catch (const SimulationFailure&) {
+        throw;
     } catch (const std::exception& e) {
         recorder.endProgress();
-        throw SimulationFailure(integ->getTime(), std::string("the integrator stopped: ") + e.what());
+        throw SimulationFailure(integ->getTime(), "the integrator stopped: " + conciseSimTKMessage(e.what()));
     }
     recorder.endProgress();
     if (!recorder.failure().empty()) throw SimulationFailure(recorder.failureTime_s(), recorder.failure());

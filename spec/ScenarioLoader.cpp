@@ -158,10 +158,14 @@ PlantSpec readPlant(ElementReader& r, Field& stroke) {
         stroke = e.quantity("stroke", D::Length, a.stroke_m, positive);
         volume = e.quantity("total_volume", D::Volume, a.totalVolume_m3, positive);
     });
-    r.child("fluid", [&](ElementReader& e) { e.quantity("bulk_modulus", D::Pressure, a.bulkModulus_Pa, positive); });
+    // Physical ranges: mineral oils have 1.4-1.8 GPa, water 2.2 GPa (10 GPa bounds any liquid);
+    // servo hydraulics run at up to 42 MPa, rarely 70 (100 MPa bounds them).
+    r.child("fluid", [&](ElementReader& e) {
+        e.quantity("bulk_modulus", D::Pressure, a.bulkModulus_Pa, Range::between(0.0, false, 1e10, true));
+    });
     r.child("supply", [&](ElementReader& e) {
-        ps = e.quantity("Ps", D::Pressure, a.supplyPressure_Pa);
-        pr = e.quantity("Pr", D::Pressure, a.returnPressure_Pa, nonNegative);
+        ps = e.quantity("Ps", D::Pressure, a.supplyPressure_Pa, Range::between(-INFINITY, false, 1e8, true));
+        pr = e.quantity("Pr", D::Pressure, a.returnPressure_Pa, Range::between(0.0, true, 1e8, true));
     });
     r.child("valve", [&](ElementReader& e) {
         ValveParameters& v = a.valve;

@@ -140,7 +140,9 @@ TEST(Cli, MissingFileAndUnknownOptionAreBadInput) {
 }
 
 TEST(Cli, DivergenceStopsWithExitCode3AndNoOutputs) {
-    // Without end stops a load above Ps*A (9 kN) pushes the rod through the cap.
+    // A load above Ps*A (9 kN) overwhelms the cylinder: the chamber it pulls on drops below the
+    // return pressure until the oil would cavitate, where the model stops (before, without end
+    // stops, the rod went on through the cap with P1 at -8.9 MPa).
     const fs::path d = scratch("diverge");
     const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() +
                                   " --set plant.end_stops.enabled=false --set plant.external_load.type=constant"
@@ -148,7 +150,41 @@ TEST(Cli, DivergenceStopsWithExitCode3AndNoOutputs) {
                               d);
     EXPECT_EQ(r.exitCode, 3) << r.err;
     EXPECT_NE(r.err.find("simulation failed at t ="), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("chamber"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("would cavitate"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d / "o/timeseries.csv"));
     EXPECT_FALSE(fs::exists(d / "o/summary.json"));
+}
+
+// A plant far too stiff for the explicit integrator stops with exit 3 and says why, instead of
+// running for hours: a 1e-9 kg load never reaches the second sample (more than 10^5 steps between
+// two samples); a 0.1 g load reaches samples, but at more than 1000 steps each.
+TEST(Cli, APlantTooStiffForTheIntegratorStopsWithExitCode3) {
+    const fs::path d = scratch("stiff");
+    const Result tiny = runHydrosim("run " + kNormal + " --out " + (d / "a").string() +
+                                        " --set plant.mechanics.mass=1e-9 --set simulation.duration=1", d);
+    EXPECT_EQ(tiny.exitCode, 3) << tiny.err;
+    EXPECT_NE(tiny.err.find("more than 100000 steps between two samples"), std::string::npos) << tiny.err;
+    EXPECT_NE(tiny.err.find("too stiff for rk3"), std::string::npos) << tiny.err;
+    const Result light = runHydrosim("run " + kNormal + " --out " + (d / "b").string() +
+                                         " --set plant.mechanics.mass=1e-4 --set simulation.duration=1", d);
+    EXPECT_EQ(light.exitCode, 3) << light.err;
+    EXPECT_NE(light.err.find("beyond its budget of 1000 a sample over 200 samples"), std::string::npos) << light.err;
+    EXPECT_FALSE(fs::exists(d / "b/timeseries.csv"));
+    // One line each, without SimTK's source locations.
+    EXPECT_EQ(std::count(light.err.begin(), light.err.end(), '\n'), 1) << light.err;
+}
+
+// A path that is not UTF-8 cannot go into JSON as it is: it is written with U+FFFD in its place,
+// after a complete run, instead of failing after the simulation with no outputs.
+TEST(Cli, ANonUtf8PathIsWrittenWithReplacementCharacters) {
+    const fs::path d = scratch("utf8");
+    const fs::path dir = d / "case\xff";
+    fs::create_directories(dir);
+    fs::copy_file(kNormal, dir / "s.xml");
+    fs::copy(kSource + "/scenarios/models", dir / "models", fs::copy_options::recursive);
+    const Result r = runHydrosim("run '" + (dir / "s.xml").string() + "' --out " + (d / "o").string() +
+                                     " --set simulation.duration=0.1", d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string summary = slurp(d / "o/summary.json");
+    EXPECT_NE(summary.find("case\xef\xbf\xbd/s.xml"), std::string::npos) << summary;
 }

@@ -213,7 +213,7 @@ TEST(CompareDivergence, ADivergedRunIsReportedAndTheOthersAreWritten) {
     const ordered_json& esoc = j["controllers"]["ESOC"];
     EXPECT_EQ(keys(esoc), (std::vector<std::string>{"status", "failure", "failure_time_s"}));
     EXPECT_EQ(esoc["status"], "diverged");
-    EXPECT_NE(esoc["failure"].get<std::string>().find("chamber"), std::string::npos) << esoc.dump();
+    EXPECT_NE(esoc["failure"].get<std::string>().find("would cavitate"), std::string::npos) << esoc.dump();
     EXPECT_GT(esoc["failure_time_s"].get<double>(), 0.0);
     EXPECT_LT(esoc["failure_time_s"].get<double>(), 0.5);
     EXPECT_FALSE(fs::exists(d / "o/ESOC/summary.json"));

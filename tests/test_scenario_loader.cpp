@@ -377,6 +377,15 @@ TEST(ScenarioLoader, OverlongOverridesAreRefusedWithAShortMessage) {
     EXPECT_EQ(parseOverride("controller.OFALuGre.theta1.min=1").path, "controller.OFALuGre.theta1.min");
 }
 
+// Beyond any servo hydraulics or liquid: Ps = 1e14 Pa let the rod pass 13.6 mm through the end
+// stop, 1e40 froze it; a bulk modulus of 1e15 Pa ran for minutes.
+TEST(ScenarioLoader, SupplyPressureAndBulkModulusHavePhysicalUpperBounds) {
+    expectContains(errorOf(kScenario, {parseOverride("plant.supply.Ps=1e14")}), {"--set plant.supply.Ps=1e14", "<= 1e+08 Pa"});
+    expectContains(errorOf(kScenario, {parseOverride("plant.supply.Pr=2e8")}), {"--set plant.supply.Pr=2e8", "in [0, 1e+08] Pa"});
+    expectContains(errorOf(kScenario, {parseOverride("plant.fluid.bulk_modulus=1e15")}), {"--set plant.fluid.bulk_modulus=1e15", "in (0, 1e+10] Pa"});
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("plant.supply.Ps=100 MPa"), parseOverride("plant.fluid.bulk_modulus=1e10")}), "");
+}
+
 // ---- inline scenarios: each class of bad input --------------------------------------------------
 
 TEST(ScenarioLoader, MalformedXmlReportsTinyxmlLineAndError) {
@@ -552,7 +561,7 @@ TEST(PlantFiles, ErrorsInsideThePlantFileNameThatFileAndTheStrokeContradictionNa
         loadPlant((d / "bad.xml").string());
         FAIL();
     } catch (const InputError& e) {
-        expectContains(e.what(), {"bad.xml:3: <fluid> attribute 'bulk_modulus'", "> 0 Pa"});
+        expectContains(e.what(), {"bad.xml:3: <fluid> attribute 'bulk_modulus'", "in (0, 1e+10] Pa"});
     }
 }
 
