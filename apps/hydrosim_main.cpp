@@ -32,6 +32,8 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
     using namespace hydrosim;
     const ScenarioSpec spec = loadScenario(scenarioFile, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/" + spec.name;
+    // Before the simulation, which a bad --out would waste.
+    prepareOutputDirectory(outDir, {"timeseries.csv", "summary.json", "run.png", "run.gp"});
 
     RunOptions options;
     options.showProgress = ::isatty(STDERR_FILENO);
@@ -47,6 +49,7 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
         removePlot(outDir, "run");
         throw;
     }
+    removePlot(outDir, "run");  // an earlier run's picture must never sit beside these data
     writeRunOutputs(outDir, result);
     std::printf("%s  outputs       %s/{timeseries.csv,summary.json}\n", summaryTable(result).c_str(), outDir.c_str());
     std::fflush(stdout);
@@ -61,6 +64,7 @@ int compareCommand(const std::string& trajectory, std::string outDir, const std:
     // Every file is loaded and checked before anything runs, so bad input writes nothing.
     Comparison comparison(trajectory, scenariosDir, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/compare_" + trajectory;
+    prepareOutputDirectory(outDir, {"compare.json", "tracking.png", "errors.png", "inputs.png", "estimates.png"});
     if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
 
     std::printf("hydrosim: comparing %s (%s/%s_*.xml, %.1f s) with %u parallel run%s\n", trajectory.c_str(),
@@ -123,6 +127,9 @@ int main(int argc, char** argv) {
         if (*run) return runCommand(scenarioFile, outDir, sets);
         if (*compare) return compareCommand(trajectory, outDir, sets, scenariosDir, jobs);
     } catch (const hydrosim::InputError& e) {
+        std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const hydrosim::OutputError& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
         return kExitBadInput;
     } catch (const hydrosim::SimulationFailure& e) {

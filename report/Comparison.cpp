@@ -186,6 +186,7 @@ std::string Comparison::table() const {
 }
 
 void Comparison::writeData(const fs::path& dir) const {
+    for (const char* stem : kPlotStems) removePlot(dir, stem);  // an earlier run's plots never sit beside these data
     for (const auto& r : runs_) {
         const fs::path sub = dir / r.controller;
         if (r.result) {

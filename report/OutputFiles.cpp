@@ -1,8 +1,12 @@
 #include <hydrosim/report/OutputFiles.h>
 
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <fstream>
+#include <signal.h>
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
@@ -97,14 +101,70 @@ std::string summaryTable(const RunResult& r) {
     return buf;
 }
 
-void writeFilesAtomically(const std::filesystem::path& dir,
-                          const std::vector<std::pair<std::string, std::string>>& files) {
-    namespace fs = std::filesystem;
-    fs::create_directories(dir);
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string reasonOf(const std::error_code& ec) { return ec.message(); }
+
+// Temporaries ".NAME.tmpPID" that a killed run (kill -9) left behind: their process is gone.
+void removeStaleTemporaries(const fs::path& dir, const std::string& name) {
+    std::error_code ec;
+    const std::string prefix = "." + name + ".tmp";
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string file = it->path().filename().string();
+        if (file.rfind(prefix, 0) != 0) continue;
+        const std::string pid = file.substr(prefix.size());
+        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+        if (std::stol(pid) != ::getpid() && ::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH) {
+            std::error_code rm;
+            fs::remove(it->path(), rm);
+        }
+    }
+}
+
+} // namespace
+
+void checkReplaceable(const fs::path& dir, const std::string& name) {
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(dir / name, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st))
+        throw OutputError((dir / name).string() + " is not a regular file, so it cannot be replaced; nothing was written");
+}
+
+void prepareOutputDirectory(const fs::path& dir, const std::vector<std::string>& targets) {
+    const std::string where = dir.string() + ": cannot write the outputs there: ";
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
+        throw OutputError(where + "it is a symbolic link to " + fs::read_symlink(dir, ec).string() + ", which does not exist");
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError(where + reasonOf(ec));
+    if (!fs::is_directory(dir, ec)) throw OutputError(where + "it is not a directory");
+    const fs::path probe = dir / (".hydrosim-write-test" + std::to_string(::getpid()));
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+    if (fd < 0) throw OutputError(where + std::strerror(errno));
+    const bool ok = ::write(fd, "x", 1) == 1;
+    const int writeErrno = errno;
+    ::close(fd);
+    ::unlink(probe.c_str());
+    if (!ok) throw OutputError(where + std::strerror(writeErrno));
+    for (const std::string& name : targets) checkReplaceable(dir, name);
+}
+
+void writeFilesAtomically(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+    prepareOutputDirectory(dir);
+    // Nothing is written unless every target can be replaced (a folder in a file's place cannot).
+    for (const auto& [name, content] : files) {
+        checkReplaceable(dir, name);
+        removeStaleTemporaries(dir, name);
+    }
     std::vector<std::pair<fs::path, fs::path>> written;
-    auto cleanup = [&written] {
+    auto removeAll = [&written](bool finalsToo) {
         std::error_code ec;
-        for (auto& [tmp, final] : written) fs::remove(tmp, ec);
+        for (auto& [tmp, final] : written) {
+            fs::remove(tmp, ec);
+            if (finalsToo) fs::remove(final, ec);
+        }
     };
     for (const auto& [name, content] : files) {
         const fs::path final = dir / name;
@@ -114,11 +174,21 @@ void writeFilesAtomically(const std::filesystem::path& dir,
         f << content;
         f.close();
         if (!f) {
-            cleanup();
-            throw std::runtime_error("cannot write " + final.string());
+            removeAll(false);
+            throw OutputError("cannot write " + final.string() + ": " + std::strerror(errno));
         }
     }
-    for (auto& [tmp, final] : written) fs::rename(tmp, final);
+    // The set is all or nothing: if one rename fails, the ones already in place go too, so no mix
+    // of this run's files and an earlier run's is left.
+    for (auto& [tmp, final] : written) {
+        std::error_code ec;
+        fs::rename(tmp, final, ec);
+        if (ec) {
+            removeAll(true);
+            throw OutputError("cannot write " + final.string() + ": " + reasonOf(ec) + "; none of " + dir.string() +
+                              "'s outputs were kept");
+        }
+    }
 }
 
 void writeRunOutputs(const std::filesystem::path& dir, const RunResult& r) {

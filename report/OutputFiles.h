@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace hydrosim {
@@ -19,8 +20,23 @@ nlohmann::ordered_json summaryJson(const RunResult& r);
 // A readable table of the summary for the terminal (mm and V).
 std::string summaryTable(const RunResult& r);
 
+// The output folder cannot be used: not creatable, not a directory, not writable, or a target in
+// it that cannot be replaced. The message names the path and why.
+class OutputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Creates dir if needed and checks that a file can be written in it and that each of targets, if
+// it exists, is a regular file that can be replaced; throws OutputError. Called before a
+// simulation runs, so a bad --out costs no simulation.
+void prepareOutputDirectory(const std::filesystem::path& dir, const std::vector<std::string>& targets = {});
+// Throws OutputError if dir/name exists and is not a regular file.
+void checkReplaceable(const std::filesystem::path& dir, const std::string& name);
+
 // Writes every (name, content) pair into dir as temporaries first and renames them only when all
-// were written, so a failed run leaves none of them. Creates dir if needed. Throws on I/O errors.
+// were written; if a rename fails, the files already renamed are removed too, so dir holds this
+// run's whole set or none of it. Temporaries of killed runs are removed. Throws OutputError.
 void writeFilesAtomically(const std::filesystem::path& dir,
                           const std::vector<std::pair<std::string, std::string>>& files);
 

@@ -188,3 +188,43 @@ TEST(Cli, ANonUtf8PathIsWrittenWithReplacementCharacters) {
     const std::string summary = slurp(d / "o/summary.json");
     EXPECT_NE(summary.find("case\xef\xbf\xbd/s.xml"), std::string::npos) << summary;
 }
+
+// An output folder that cannot take the outputs is bad input found before the simulation runs
+// (nothing is printed about running it), with one line naming the path and why.
+TEST(Cli, AnUnusableOutputFolderIsBadInputBeforeTheSimulation) {
+    const fs::path d = scratch("outdir");
+    write(d / "file", "x");
+    fs::create_symlink(d / "nowhere" / "x", d / "dangling");
+    fs::create_directories(d / "taken" / "summary.json");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {(d / "file").string(), "Not a directory"},
+        {(d / "file" / "sub").string(), "Not a directory"},
+        {"/dev/null", "Not a directory"},
+        {(d / "dangling").string(), "symbolic link to"},
+        {(d / std::string(300, 'n')).string(), "File name too long"},
+        {(d / "taken").string(), "summary.json is not a regular file"}};
+    for (const auto& [out, why] : cases) {
+        const Result r = runHydrosim("run " + kNormal + " --out '" + out + "'", d);
+        EXPECT_EQ(r.exitCode, 2) << out << ": " << r.err;
+        EXPECT_NE(r.err.find(why), std::string::npos) << out << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(r.out.find("running"), std::string::npos) << "the simulation ran for " << out;
+    }
+    EXPECT_TRUE(fs::is_directory(d / "taken" / "summary.json"));
+    EXPECT_FALSE(fs::exists(d / "taken" / "timeseries.csv"));
+}
+
+// Temporaries that a killed run left (".NAME.tmpPID" of a process that is gone) are removed by
+// the next run that writes the same folder; an earlier run's plot is removed before new data land.
+TEST(Cli, ARunRemovesTheTemporariesOfAKilledRun) {
+    const fs::path d = scratch("stale");
+    fs::create_directories(d / "o");
+    write(d / "o" / ".summary.json.tmp2147483646", "half");
+    write(d / "o" / ".timeseries.csv.tmp2147483646", "half");
+    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=0.1", d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_FALSE(fs::exists(d / "o" / ".summary.json.tmp2147483646"));
+    EXPECT_FALSE(fs::exists(d / "o" / ".timeseries.csv.tmp2147483646"));
+    for (const auto& e : fs::directory_iterator(d / "o"))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
