@@ -67,6 +67,25 @@ bool readFile(const std::string& path, std::string& text, std::string& why) {
     return true;
 }
 
+// tinyxml2's error codes, as what to look for in the file.
+std::string xmlErrorInWords(tinyxml2::XMLError e) {
+    using namespace tinyxml2;
+    switch (e) {
+    case XML_ERROR_PARSING_ELEMENT: return "an element is malformed (a missing '>' or '/>', or a bad name)";
+    case XML_ERROR_PARSING_ATTRIBUTE:
+        return "an attribute is malformed (a missing '=' or quote, or a '<' in its value)";
+    case XML_ERROR_PARSING_TEXT: return "text between elements is malformed (a stray '<' or '&')";
+    case XML_ERROR_PARSING_CDATA: return "a CDATA section is not closed";
+    case XML_ERROR_PARSING_COMMENT: return "a comment is not closed ('-->' is missing)";
+    case XML_ERROR_PARSING_DECLARATION: return "the <?xml ...?> declaration is malformed";
+    case XML_ERROR_PARSING_UNKNOWN: return "a '<!' construct that is not a comment or CDATA";
+    case XML_ERROR_EMPTY_DOCUMENT: return "the file holds no element (it is empty or only whitespace and comments)";
+    case XML_ERROR_MISMATCHED_ELEMENT: return "an element is closed by another element's end tag, or not at all";
+    case XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested too deeply";
+    default: return std::string("the XML cannot be read (") + XMLDocument::ErrorIDToName(e) + ")";
+    }
+}
+
 int lineAt(const std::string& text, std::size_t offset) {
     return 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(offset), '\n'));
 }
@@ -100,7 +119,9 @@ std::unique_ptr<Document> parseDocument(const std::string& text, const std::stri
     auto doc = std::make_unique<Document>(fileName);
     checkCharacters(text, doc->origin);
     if (doc->dom.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-        throw InputError(doc->origin.at(doc->dom.ErrorLineNum()) + ": malformed XML: " + doc->dom.ErrorStr());
+        throw InputError(doc->origin.at(doc->dom.ErrorLineNum()) + ": malformed XML: " + xmlErrorInWords(doc->dom.ErrorID()));
+    if (!doc->dom.RootElement())  // only a declaration, comments or whitespace: valid to tinyxml2
+        throw InputError(fileName + ": malformed XML: " + xmlErrorInWords(tinyxml2::XML_ERROR_EMPTY_DOCUMENT));
     const XMLElement& root = doc->root();
     if (std::strcmp(root.Name(), rootName) != 0)
         throw InputError(doc->origin.at(root.GetLineNum()) + ": expected the root element <" + rootName + ">, got <" +

@@ -69,8 +69,11 @@ double shifted(const std::string& number, int pow10) {
     if (pow10 == 0) return std::strtod(number.c_str(), nullptr);
     const auto e = number.find_first_of("eE");
     const std::string mantissa = number.substr(0, e);
+    // strtol saturates at LONG_MIN/MAX for an exponent of twenty digits; adding pow10 to that would
+    // overflow. Beyond 10^±100000 every double is 0 or infinite, as strtod makes the bare number.
     const long exponent = e == std::string::npos ? 0 : std::strtol(number.c_str() + e + 1, nullptr, 10);
-    return std::strtod((mantissa + "e" + std::to_string(exponent + pow10)).c_str(), nullptr);
+    const long bounded = std::clamp(exponent, -100000L, 100000L);
+    return std::strtod((mantissa + "e" + std::to_string(bounded + pow10)).c_str(), nullptr);
 }
 
 } // namespace

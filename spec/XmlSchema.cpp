@@ -1,9 +1,28 @@
 #include <hydrosim/spec/XmlSchema.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <climits>
 
 namespace hydrosim {
+
+std::string shownText(const std::string& text) {
+    constexpr std::size_t kShown = 120;
+    std::string out;
+    for (std::size_t i = 0; i < text.size() && out.size() < kShown; ++i) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else if (c == '\r') out += "\\r";
+        else if (c < 0x20 || c == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", c);
+            out += buf;
+        } else out += char(c);
+    }
+    if (out.size() >= kShown && text.size() > kShown) out += "... (" + std::to_string(text.size()) + " bytes)";
+    return out;
+}
 
 using tinyxml2::XMLElement;
 
@@ -82,7 +101,7 @@ Field ElementReader::makeField(const char* attribute, const std::string& default
     f.element = e_.Name();
     f.attribute = attribute;
     f.present = a != nullptr;
-    f.got = a ? "'" + std::string(a->Value()) + "'" : defaultGot;
+    f.got = a ? "'" + shownText(a->Value()) + "'" : defaultGot;
     const std::string setText = origin_.overrideOf(&e_, attribute);
     f.overridden = !setText.empty();
     // The attribute's own line: for an element spread over several lines it is the exact one.
@@ -226,8 +245,8 @@ void ElementReader::finish() {
                              expected);
         }
         if (n->ToText())
-            throw InputError(origin_.at(n->GetLineNum()) + ": unexpected text '" + n->Value() + "' in <" + e_.Name() +
-                             ">; values go in attributes");
+            throw InputError(origin_.at(n->GetLineNum()) + ": unexpected text '" + shownText(trim(n->Value())) + "' in <" +
+                             e_.Name() + ">; values go in attributes");
     }
 }
 

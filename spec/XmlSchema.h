@@ -51,6 +51,10 @@ struct Field {
     std::string name() const { return "<" + element + "> attribute '" + attribute + "'"; }
 };
 
+// Text from a file or the command line as a message shows it: on one line (control characters as
+// \n, \t, \xHH) and cut after 120 characters with the full length given.
+std::string shownText(const std::string& text);
+
 // "WHERE: <e> attribute 'a': expected EXPECTED, got GOT" (without the name after a --set).
 [[noreturn]] void fail(const Field& f, const std::string& expected);
 // A check of f against other fields, which the message names with their locations. If one of the

@@ -386,11 +386,32 @@ TEST(ScenarioLoader, SupplyPressureAndBulkModulusHavePhysicalUpperBounds) {
     EXPECT_EQ(errorOf(kScenario, {parseOverride("plant.supply.Ps=100 MPa"), parseOverride("plant.fluid.bulk_modulus=1e10")}), "");
 }
 
+// Messages are one line, in words, with quoted values cut to a readable length.
+TEST(ScenarioLoader, MessagesAreOneReadableLine) {
+    expectContains(errorOf(""), {"inline/t.xml", "holds no element"});
+    expectContains(errorOf("<!-- only a comment -->\n"), {"holds no element"});
+    expectContains(errorOf(with("  </plant>\n", "  </plnt>\n")), {"malformed XML", "closed by another element's end tag"});
+    expectContains(errorOf(with("<sensor quantization=\"5 nm\"/>", "<sensor quantization=\"5 nm\"/><!-- open")),
+                   {"malformed XML", "comment is not closed"});
+    // Stray text with newlines in it, and a 10 MB attribute.
+    const std::string stray = errorOf(with("  <sensor", "  text\non three\nlines\n  <sensor"));
+    expectContains(stray, {"unexpected text 'text\\non three\\nlines'"});
+    EXPECT_EQ(stray.find('\n'), std::string::npos) << stray;
+    const std::string huge = errorOf(with(R"(quantization="5 nm")", "quantization=\"" + std::string(10u << 20, '7') + "x\""));
+    expectContains(huge, {"<sensor> attribute 'quantization'", "(10485761 bytes)"});
+    EXPECT_LT(huge.size(), 1000u);
+    // A number that underflows reads as 0 with or without a unit (it overflowed an exponent).
+    EXPECT_EQ(parseQuantity("1e-99999999999999999999 mm", Dimension::Length), 0.0);
+    EXPECT_EQ(parseQuantity("1e-99999999999999999999", Dimension::Length), 0.0);
+    EXPECT_THROW(parseQuantity("1e99999999999999999999 mm", Dimension::Length), QuantityError);
+}
+
 // ---- inline scenarios: each class of bad input --------------------------------------------------
 
 TEST(ScenarioLoader, MalformedXmlReportsTinyxmlLineAndError) {
     const std::string m = errorOf(with(R"(<fluid bulk_modulus="2e8 Pa"/>)", R"(<fluid bulk_modulus="2e8 Pa>)"));
-    expectContains(m, {"inline/t.xml:", "malformed XML", "XML_ERROR"});
+    expectContains(m, {"inline/t.xml:5:", "malformed XML", "an element is malformed"});
+    EXPECT_EQ(m.find("XML_ERROR"), std::string::npos) << "tinyxml2's codes instead of words: " << m;
     EXPECT_EQ(m.rfind("inline/t.xml:5:", 0), 0u) << m;
 }
 
