@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -28,7 +29,8 @@ std::vector<hydrosim::Override> parseOverrides(const std::vector<std::string>& s
     return overrides;
 }
 
-int runCommand(const std::string& scenarioFile, std::string outDir, const std::vector<std::string>& sets) {
+int runCommand(const std::string& scenarioFile, std::string outDir, const std::vector<std::string>& sets,
+               double maxWall_s) {
     using namespace hydrosim;
     const ScenarioSpec spec = loadScenario(scenarioFile, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/" + spec.name;
@@ -37,6 +39,7 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
 
     RunOptions options;
     options.showProgress = ::isatty(STDERR_FILENO);
+    options.maxWall_s = maxWall_s;
     std::printf("hydrosim: running %s (%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(), spec.simulation.duration_s);
     std::fflush(stdout);
     RunResult result;
@@ -103,6 +106,9 @@ int main(int argc, char** argv) {
     run->add_option("--out", outDir, "output directory (default out/<scenario name>)");
     run->add_option("--set", sets, "override a scenario field by its XML path, e.g. controller.Ts=2e-4")
         ->type_name("PATH=VALUE");
+    double maxWall_s = INFINITY;
+    run->add_option("--max-wall", maxWall_s, "stop the run (exit 3) after this many seconds of wall time")
+        ->check(CLI::Range(1e-3, 1e6))->type_name("SECONDS");
 
     std::string trajectory, scenariosDir = HYDROSIM_SOURCE_DIR "/scenarios";
     unsigned jobs = 0;
@@ -124,7 +130,7 @@ int main(int argc, char** argv) {
     }
 
     try {
-        if (*run) return runCommand(scenarioFile, outDir, sets);
+        if (*run) return runCommand(scenarioFile, outDir, sets, maxWall_s);
         if (*compare) return compareCommand(trajectory, outDir, sets, scenariosDir, jobs);
     } catch (const hydrosim::InputError& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());

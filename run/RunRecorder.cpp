@@ -18,8 +18,22 @@ RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress)
     rows_.reserve(n / outputEvery_ + 2);
 }
 
+void RunRecorder::limitWallTime(double maxWall_s) {
+    maxWall_s_ = maxWall_s;
+    wallStart_ = std::chrono::steady_clock::now();
+}
+
 bool RunRecorder::record(const SampleRecord& r, const Controller& c) {
     if (!check(r)) return false;
+    if (std::isfinite(maxWall_s_) && count_ % kStepWindow == 0) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+        if (wall > maxWall_s_) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "stopped after %.3g s of wall time (--max-wall %g s), %.4g s of %.4g s simulated",
+                          wall, maxWall_s_, r.t_s, spec_.simulation.duration_s);
+            return fail(r.t_s, buf);
+        }
+    }
     if (integrator_) {
         // Checked at every sample against the window's whole budget, so a run that is too stiff
         // stops after at most kMaxStepsPerSample * kStepWindow steps, not at the window's end.

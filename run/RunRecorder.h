@@ -9,6 +9,8 @@
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 
+#include <chrono>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,8 @@ public:
     // modulus or contact stiffness) would otherwise run for hours. Counted, not timed, so a run
     // stops at the same sample on every machine.
     void watch(const SimTK::Integrator& integrator) { integrator_ = &integrator; }
+    // Stop the run once it has taken maxWall_s of wall time (checked every 200 samples).
+    void limitWallTime(double maxWall_s);
     static constexpr long kMaxStepsPerSample = 1000, kStepWindow = 200;
     void endProgress() const;
 
@@ -54,6 +58,8 @@ private:
     std::string failure_;
     double failureTime_ = 0;
     const SimTK::Integrator* integrator_ = nullptr;
+    double maxWall_s_ = INFINITY;
+    std::chrono::steady_clock::time_point wallStart_;
     long long attemptsAtWindowStart_ = 0;
     double windowStart_s_ = 0;
 };

@@ -75,6 +75,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     integ->setFinalTime(spec.simulation.duration_s);
     TimeStepper stepper(scenario.system(), *integ);
     recorder.watch(*integ);
+    recorder.limitWallTime(options.maxWall_s);
     // The recorder bounds the steps per sample on average; this bounds them between two samples,
     // where a plant far too stiff would otherwise never reach the next one. The stepper then
     // returns at every sample, which changes nothing in the integration.

@@ -5,6 +5,7 @@
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ private:
 
 struct RunOptions {
     bool showProgress = false;   // a progress line on stderr (only worth it on a terminal)
+    // Stop with a SimulationFailure once the run has taken this much wall time [s]; infinity =
+    // no limit. Unlike the step budget this depends on the machine, so it is only an option.
+    double maxWall_s = INFINITY;
 };
 
 struct RunStatistics {

@@ -228,3 +228,14 @@ TEST(Cli, ARunRemovesTheTemporariesOfAKilledRun) {
     for (const auto& e : fs::directory_iterator(d / "o"))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
+
+// --max-wall stops a run that takes longer (a 50 s run cannot finish in 0.2 s: that would be
+// 250 times real time), with exit 3 and no outputs; a bad value is bad input.
+TEST(Cli, MaxWallStopsALongRunWithExitCode3) {
+    const fs::path d = scratch("maxwall");
+    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --max-wall 0.2", d);
+    EXPECT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_NE(r.err.find("of wall time (--max-wall 0.2 s)"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d / "o/timeseries.csv"));
+    EXPECT_EQ(runHydrosim("run " + kNormal + " --max-wall -1", d).exitCode, 2);
+}
