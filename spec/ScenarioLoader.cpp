@@ -487,15 +487,8 @@ void applyOverride(XMLElement& start, XmlOrigin& origin, const std::vector<std::
     origin.recordOverride(e, attribute, setText);
 }
 
-// text, cut to what a one-line message can show.
-std::string abbreviated(const std::string& text) {
-    constexpr std::size_t kShown = 120;
-    if (text.size() <= kShown) return text;
-    return text.substr(0, kShown) + "... (" + std::to_string(text.size()) + " bytes)";
-}
-
 [[noreturn]] void throwBadOverride(const std::string& text, const std::string& why = "") {
-    throw InputError("--set " + abbreviated(text) +
+    throw InputError("--set " + shownText(text) +
                      ": expected PATH=VALUE with PATH dot-separated element names then the attribute "
                      "(e.g. controller.Ts=0.2ms)" + why);
 }
