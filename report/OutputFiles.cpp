@@ -105,8 +105,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string reasonOf(const std::error_code& ec) { return ec.message(); }
-
 // Temporaries ".NAME.tmpPID" that a killed run (kill -9) left behind: their process is gone.
 void removeStaleTemporaries(const fs::path& dir, const std::string& name) {
     std::error_code ec;
@@ -138,7 +136,7 @@ void prepareOutputDirectory(const fs::path& dir, const std::vector<std::string>&
     if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
         throw OutputError(where + "it is a symbolic link to " + fs::read_symlink(dir, ec).string() + ", which does not exist");
     fs::create_directories(dir, ec);
-    if (ec) throw OutputError(where + reasonOf(ec));
+    if (ec) throw OutputError(where + ec.message());
     if (!fs::is_directory(dir, ec)) throw OutputError(where + "it is not a directory");
     const fs::path probe = dir / (".hydrosim-write-test" + std::to_string(::getpid()));
     const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
@@ -185,7 +183,7 @@ void writeFilesAtomically(const fs::path& dir, const std::vector<std::pair<std::
         fs::rename(tmp, final, ec);
         if (ec) {
             removeAll(true);
-            throw OutputError("cannot write " + final.string() + ": " + reasonOf(ec) + "; none of " + dir.string() +
+            throw OutputError("cannot write " + final.string() + ": " + ec.message() + "; none of " + dir.string() +
                               "'s outputs were kept");
         }
     }

@@ -18,6 +18,11 @@ RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress)
     rows_.reserve(n / outputEvery_ + 2);
 }
 
+std::string RunRecorder::tooStiff(const ScenarioSpec& spec) {
+    return std::string("the plant is too stiff for ") + toString(spec.simulation.integrator) +
+           " at this accuracy (check masses, bulk modulus, stiffnesses and the bristle rate cap)";
+}
+
 void RunRecorder::limitWallTime(double maxWall_s) {
     maxWall_s_ = maxWall_s;
     wallStart_ = std::chrono::steady_clock::now();
@@ -42,14 +47,13 @@ bool RunRecorder::record(const SampleRecord& r, const Controller& c) {
             attemptsAtWindowStart_ = attempts;
             windowStart_s_ = r.t_s;
         } else if (attempts - attemptsAtWindowStart_ > kMaxStepsPerSample * kStepWindow) {
-            char buf[320];
+            char buf[200];
             std::snprintf(buf, sizeof buf,
                           "the integrator took %lld steps in the %ld samples since t = %.6f s, beyond its budget of "
-                          "%ld a sample over %ld samples: the plant is too stiff for %s at this accuracy (check "
-                          "masses, bulk modulus, stiffnesses and the bristle rate cap)",
+                          "%ld a sample over %ld samples: ",
                           attempts - attemptsAtWindowStart_, count_ % kStepWindow, windowStart_s_, kMaxStepsPerSample,
-                          kStepWindow, toString(spec_.simulation.integrator));
-            return fail(r.t_s, buf);
+                          kStepWindow);
+            return fail(r.t_s, buf + tooStiff(spec_));
         }
     }
     errors_.push_back({r.t_s, r.error_m, r.command_V, r.saturated});

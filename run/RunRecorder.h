@@ -2,8 +2,8 @@
 // The sink of a scenario run's controller samples: keeps every sample's error and command for the
 // indexes, one full record (plant readout and the controller's signals) per output interval for
 // timeseries.csv, checks each sample against the model's range of validity (finite values,
-// pressures in [Pr - Ps, 3 Ps], chambers with positive volume) and stops the run at the first
-// violation, and shows progress on stderr. Storage is reserved for the whole run up front, so
+// pressures in [Pr - 1 bar, 3 Ps], chambers with positive volume) and the integrator's work
+// against a budget, stops the run at the first violation, and shows progress on stderr. Storage is reserved for the whole run up front, so
 // recording allocates nothing per sample.
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
@@ -29,6 +29,11 @@ public:
     // Stop the run once it has taken maxWall_s of wall time (checked every 200 samples).
     void limitWallTime(double maxWall_s);
     static constexpr long kMaxStepsPerSample = 1000, kStepWindow = 200;
+    // The budget between two samples, which runScenario gives the integrator as its internal step
+    // limit (a plant far too stiff never reaches the next sample for record() to see it).
+    static constexpr int kMaxStepsBetweenSamples = 100000;
+    // "the plant is too stiff for <integrator> at this accuracy (check ...)": how a budget failure ends.
+    static std::string tooStiff(const ScenarioSpec& spec);
     void endProgress() const;
 
     // The first sample outside the model's range: why, and when [s]; empty if none.

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 
 using namespace SimTK;
 
@@ -40,8 +39,6 @@ IntegratorPtr makeIntegrator(IntegratorType t, const System& s) {
 
 // SimTK's exceptions span several lines, each nested one prefixed with the C++ source location
 // that threw it: keep what they say, on one line.
-constexpr int kMaxStepsBetweenSamples = 100000;
-
 std::string conciseSimTKMessage(const std::string& what) {
     std::string out;
     std::size_t begin = 0;
@@ -79,19 +76,17 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     // The recorder bounds the steps per sample on average; this bounds them between two samples,
     // where a plant far too stiff would otherwise never reach the next one. The stepper then
     // returns at every sample, which changes nothing in the integration.
-    integ->setInternalStepLimit(kMaxStepsBetweenSamples);
+    integ->setInternalStepLimit(RunRecorder::kMaxStepsBetweenSamples);
     stepper.setReportAllSignificantStates(true);
     try {
         stepper.initialize(s);
         while (!integ->isSimulationOver() && integ->getTime() < spec.simulation.duration_s) {
             if (stepper.stepTo(spec.simulation.duration_s) == Integrator::ReachedStepLimit) {
                 recorder.endProgress();
-                char buf[256];
-                std::snprintf(buf, sizeof buf,
-                              "the integrator took more than %d steps between two samples: the plant is too stiff "
-                              "for %s at this accuracy (check masses, bulk modulus, stiffnesses and the bristle rate cap)",
-                              kMaxStepsBetweenSamples, toString(spec.simulation.integrator));
-                throw SimulationFailure(integ->getTime(), buf);
+                throw SimulationFailure(integ->getTime(),
+                                        "the integrator took more than " +
+                                            std::to_string(RunRecorder::kMaxStepsBetweenSamples) +
+                                            " steps between two samples: " + RunRecorder::tooStiff(spec));
             }
         }
     } catch (const SimulationFailure&) {
