@@ -57,9 +57,12 @@ bool readFile(const std::string& path, std::string& text, std::string& why) {
         why = std::strerror(errno);
         return false;
     }
-    text.assign(kMaxFileBytes + 1, '\0');
-    in.read(text.data(), std::streamsize(text.size()));
-    text.resize(std::size_t(in.gcount()));
+    // Read in chunks up to one byte past the limit: the memory follows the file's real length
+    // (a file may grow after the status check), never the limit's 16 MiB.
+    text.clear();
+    char chunk[1 << 16];
+    while (text.size() <= kMaxFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+        text.append(chunk, std::size_t(in.gcount()));
     if (text.size() > kMaxFileBytes) {
         why = "is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB, more than any scenario or plant file";
         return false;
@@ -566,12 +569,16 @@ ScenarioSpec loadScenario(const std::string& file, const std::vector<Override>& 
 PlantSpec loadPlant(const std::string& file) {
     std::string text, why;
     if (!readFile(file, text, why)) throw InputError(file + ": cannot read the plant file: " + why);
-    const auto doc = parseDocument(text, file, "plant");
+    return parsePlant(text, file);
+}
+
+PlantSpec parsePlant(const std::string& xmlText, const std::string& fileNameForMessages) {
+    const auto doc = parseDocument(xmlText, fileNameForMessages, "plant");
     ElementReader reader(doc->root(), doc->origin);
     Field stroke;
     PlantSpec p = readPlant(reader, stroke);
     reader.finish();
-    p.sourceFile = file;
+    p.sourceFile = fileNameForMessages;
     return p;
 }
 

@@ -36,5 +36,7 @@ ScenarioSpec parseScenario(const std::string& xmlText, const std::string& fileNa
                            const std::vector<Override>& overrides = {});
 // A plant model file (root <plant>).
 PlantSpec loadPlant(const std::string& file);
+// As loadPlant on text already read.
+PlantSpec parsePlant(const std::string& xmlText, const std::string& fileNameForMessages);
 
 } // namespace hydrosim

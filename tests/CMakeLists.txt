@@ -40,3 +40,13 @@ add_test(NAME Subproject.BuildsOnlyWhatItLinksAndLeavesTheParentAlone
                  -DPARENT_NDEBUG=${parent_ndebug} -DSIMBODY_ROOT=${HYDROSIM_SIMBODY_ROOT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_as_subproject.cmake)
 set_tests_properties(Subproject.BuildsOnlyWhatItLinksAndLeavesTheParentAlone PROPERTIES TIMEOUT 600)
+
+# The loaders under libFuzzer for a bounded time (tests/fuzz), when clang is there (the bootstrap
+# installs it): a separate clang build with ASan and UBSan, seeded from scenarios/.
+find_program(HYDROSIM_CLANGXX NAMES clang++ clang++-14 DOC "clang++ for the fuzz test")
+if(HYDROSIM_CLANGXX)
+  add_test(NAME Fuzz.LoadersSurviveOneMinuteOfLibFuzzer
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
+                   -DSECONDS=60 -DCLANGXX=${HYDROSIM_CLANGXX} -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+  set_tests_properties(Fuzz.LoadersSurviveOneMinuteOfLibFuzzer PROPERTIES TIMEOUT 900)
+endif()
