@@ -5,7 +5,10 @@
 // (nothing written), 3 simulation failure (compare: after writing everything else).
 #include <hydrosim/report/Comparison.h>
 #include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/OutputSet.h>
 #include <hydrosim/report/Plots.h>
+#include <hydrosim/report/RunEnvelopes.h>
+#include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 
@@ -14,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <thread>
 #include <unistd.h>
@@ -29,45 +33,60 @@ std::vector<hydrosim::Override> parseOverrides(const std::vector<std::string>& s
     return overrides;
 }
 
+// A PlotError leaves the data complete: they are put in place without the picture, then exit 1.
+void drawOrCommitData(hydrosim::OutputSet& out, const std::function<void()>& draw) {
+    try {
+        draw();
+    } catch (const hydrosim::PlotError&) {
+        out.commit();
+        throw;
+    }
+    out.commit();
+}
+
 int runCommand(const std::string& scenarioFile, std::string outDir, const std::vector<std::string>& sets,
                double maxWall_s) {
     using namespace hydrosim;
     const ScenarioSpec spec = loadScenario(scenarioFile, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/" + spec.name;
-    // Before the simulation, which a bad --out would waste.
-    prepareOutputDirectory(outDir, {"timeseries.csv", "summary.json", "run.png", "run.gp"});
+    // Before the simulation, which a bad --out would waste. Until commit() everything goes into a
+    // staging folder, which a failure removes: the folder keeps its previous complete set.
+    OutputSet out(outDir, {{"timeseries.csv", "summary.json", "run.png", "run.gp"}, {}, {}});
+    TimeseriesWriter csv(out.staging() / "timeseries.csv");
+    RunEnvelopes plotData(kPlotWidth_px);
 
     RunOptions options;
     options.showProgress = ::isatty(STDERR_FILENO);
     options.maxWall_s = maxWall_s;
+    options.rowSinks = {&csv, &plotData};
     std::printf("hydrosim: running %s (%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(), spec.simulation.duration_s);
     std::fflush(stdout);
     RunResult result;
     try {
         result = runScenario(spec, options);
     } catch (const SimulationFailure&) {
-        // Nothing in DIR may look like this run's result.
-        std::error_code ec;
-        for (const char* f : {"timeseries.csv", "summary.json"}) std::filesystem::remove(std::filesystem::path(outDir) / f, ec);
-        removePlot(outDir, "run");
+        if (!csv.error().empty()) throw OutputError(csv.error());
         throw;
     }
-    removePlot(outDir, "run");  // an earlier run's picture must never sit beside these data
-    writeRunOutputs(outDir, result);
+    csv.close();
+    writeSummary(out.staging(), result);
     std::printf("%s  outputs       %s/{timeseries.csv,summary.json}\n", summaryTable(result).c_str(), outDir.c_str());
     std::fflush(stdout);
-    renderPlot(outDir, "run", runPlotScript(spec.name + ": tracking error and command", {spec.name, "timeseries.csv", result}));
+    drawOrCommitData(out, [&] {
+        renderPlot(out.staging(), "run",
+                   runPlotScript(spec.name + ": tracking error and command", {spec.name, "timeseries.csv", plotData}));
+    });
     std::printf("  plot          %s/run.png\n", outDir.c_str());
     return 0;
 }
 
 int compareCommand(const std::string& trajectory, std::string outDir, const std::vector<std::string>& sets,
-                   const std::string& scenariosDir, unsigned jobs) {
+                   const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
     using namespace hydrosim;
     // Every file is loaded and checked before anything runs, so bad input writes nothing.
     Comparison comparison(trajectory, scenariosDir, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/compare_" + trajectory;
-    prepareOutputDirectory(outDir, {"compare.json", "tracking.png", "errors.png", "inputs.png", "estimates.png"});
+    OutputSet out(outDir, comparison.outputNames());
     if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
 
     std::printf("hydrosim: comparing %s (%s/%s_*.xml, %.1f s) with %u parallel run%s\n", trajectory.c_str(),
@@ -75,19 +94,20 @@ int compareCommand(const std::string& trajectory, std::string outDir, const std:
                 jobs == 1 ? "" : "s");
     std::fflush(stdout);
     const bool progress = ::isatty(STDERR_FILENO);
-    comparison.run(jobs, [progress](const ComparedRun& r) {
+    comparison.run(jobs, out.staging(), [progress](const ComparedRun& r) {
         if (!progress) return;
         if (r.result) std::fprintf(stderr, "  %s done (%.2f s wall)\n", r.controller.c_str(), r.result->stats.wallTime_s);
         else std::fprintf(stderr, "  %s diverged\n", r.controller.c_str());
-    });
-    comparison.writeData(outDir);
+    }, maxWall_s);
+    comparison.writeData(out.staging());
     std::printf("%s", comparison.table().c_str());
     std::printf("outputs: %s/compare.json, %s/<controller>/{timeseries.csv,summary.json}\n", outDir.c_str(), outDir.c_str());
     std::fflush(stdout);
 
     const std::size_t diverged = comparison.divergedControllers().size();
     if (diverged) std::fprintf(stderr, "hydrosim: %zu of %zu runs diverged (see the table)\n", diverged, comparison.runs().size());
-    const Comparison::PlotsWritten plots = comparison.writePlots(outDir);
+    Comparison::PlotsWritten plots;
+    drawOrCommitData(out, [&] { plots = comparison.writePlots(out.staging()); });
     for (const auto& f : plots.files) std::printf("plot: %s/%s\n", outDir.c_str(), f.c_str());
     for (const auto& note : plots.notes) std::printf("note: %s\n", note.c_str());
     return diverged ? kExitSimulationFailure : 0;
@@ -121,6 +141,8 @@ int main(int argc, char** argv) {
     compare->add_option("--scenarios", scenariosDir, "folder of <trajectory>_<controller>.xml")->capture_default_str();
     compare->add_option("--jobs", jobs, "parallel runs (default: the number of cores, at most 4)")
         ->check(CLI::Range(1u, 1000u));
+    compare->add_option("--max-wall", maxWall_s, "stop runs still going after this many seconds of wall time (exit 3)")
+        ->check(CLI::Range(1e-3, 1e6))->type_name("SECONDS");
 
     try {
         app.parse(argc, argv);
@@ -131,7 +153,7 @@ int main(int argc, char** argv) {
 
     try {
         if (*run) return runCommand(scenarioFile, outDir, sets, maxWall_s);
-        if (*compare) return compareCommand(trajectory, outDir, sets, scenariosDir, jobs);
+        if (*compare) return compareCommand(trajectory, outDir, sets, scenariosDir, jobs, maxWall_s);
     } catch (const hydrosim::InputError& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
         return kExitBadInput;
@@ -142,7 +164,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "hydrosim: %s\n", e.what());
         return kExitSimulationFailure;
     } catch (const hydrosim::PlotError& e) {
-        std::fprintf(stderr, "hydrosim: error: %s (the data files are written)\n", e.what());
+        std::fprintf(stderr, "hydrosim: error: %s (the data files are written, without it)\n", e.what());
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());

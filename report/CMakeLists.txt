@@ -2,6 +2,10 @@
 hydrosim_layer(report
   SOURCES
     OutputFiles.cpp
+    TimeseriesWriter.cpp
+    OutputSet.cpp
+    M4Envelope.cpp
+    RunEnvelopes.cpp
     Plots.cpp
     Comparison.cpp
   PUBLIC hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json)

@@ -2,9 +2,11 @@
 
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/Plots.h>
+#include <hydrosim/report/TimeseriesWriter.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cctype>
 #include <cstdio>
 #include <exception>
@@ -64,21 +66,36 @@ Comparison::Comparison(const std::string& trajectory, const fs::path& scenariosD
     }
 }
 
-void Comparison::run(unsigned jobs, const std::function<void(const ComparedRun&)>& onFinished) {
+void Comparison::run(unsigned jobs, const fs::path& dir, const std::function<void(const ComparedRun&)>& onFinished,
+                     double maxWall_s) {
     jobs = std::clamp<unsigned>(jobs, 1, unsigned(runs_.size()));
     std::atomic<std::size_t> next{0};
     std::mutex mutex;
     std::exception_ptr error;
+    const auto start = std::chrono::steady_clock::now();
     // Each run builds its own Simbody system from its own spec and writes only its own slot.
     auto worker = [&] {
         for (std::size_t i; (i = next++) < runs_.size();) {
             ComparedRun& r = runs_[i];
             try {
+                const fs::path csv = dir / r.controller / "timeseries.csv";
+                TimeseriesWriter writer(csv);
+                RunEnvelopes envelopes(kPlotWidth_px);
+                RunOptions options;
+                options.rowSinks = {&writer, &envelopes};
+                options.maxWall_s =
+                    maxWall_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 try {
-                    r.result = runScenario(r.spec);
+                    if (!(options.maxWall_s > 0)) throw SimulationFailure(0, "not started: --max-wall was spent");
+                    r.result = runScenario(r.spec, options);
+                    writer.close();
+                    r.plotData = std::move(envelopes);
                 } catch (const SimulationFailure& e) {
+                    if (!writer.error().empty()) throw OutputError(writer.error());
                     r.failure = e.reason();
                     r.failureTime_s = e.time_s();
+                    std::error_code ec;
+                    fs::remove(csv, ec);  // nothing in a diverged run's folder may look like its result
                 }
                 if (onFinished) {
                     std::lock_guard<std::mutex> lock(mutex);
@@ -95,6 +112,16 @@ void Comparison::run(unsigned jobs, const std::function<void(const ComparedRun&)
     worker();
     for (auto& t : threads) t.join();
     if (error) std::rethrow_exception(error);
+}
+
+OutputNames Comparison::outputNames() const {
+    OutputNames n;
+    n.files.push_back("compare.json");
+    for (const char* stem : kPlotStems)
+        for (const char* ext : {".png", ".gp"}) n.files.push_back(std::string(stem) + ext);
+    for (const auto& r : runs_) n.folders.push_back(r.controller);
+    n.folderFiles = {"timeseries.csv", "summary.json"};
+    return n;
 }
 
 std::vector<std::string> Comparison::divergedControllers() const {
@@ -186,18 +213,10 @@ std::string Comparison::table() const {
 }
 
 void Comparison::writeData(const fs::path& dir) const {
-    for (const char* stem : kPlotStems) removePlot(dir, stem);  // an earlier run's plots never sit beside these data
-    for (const auto& r : runs_) {
-        const fs::path sub = dir / r.controller;
-        if (r.result) {
-            writeRunOutputs(sub, *r.result);
-        } else {
-            // Nothing in a diverged controller's directory may look like its result.
-            std::error_code ec;
-            for (const char* f : {"timeseries.csv", "summary.json"}) fs::remove(sub / f, ec);
-        }
-    }
-    writeFilesAtomically(dir, {{"compare.json", json().dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"}});
+    for (const auto& r : runs_)
+        if (r.result) writeSummary(dir / r.controller, *r.result);
+    writeTextFile(dir / "compare.json",
+                  json().dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
 }
 
 Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {
@@ -205,9 +224,7 @@ Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {
     std::vector<std::string>& notes = out.notes;
     std::vector<PlotSource> sources;
     for (const auto& r : runs_)
-        if (r.result) sources.push_back({r.controller, r.controller + "/timeseries.csv", *r.result});
-    // An earlier comparison's pictures must not sit beside these data if a plot is skipped or fails.
-    for (const char* stem : kPlotStems) removePlot(dir, stem);
+        if (r.result) sources.push_back({r.controller, r.controller + "/timeseries.csv", *r.plotData});
     const std::vector<std::string> diverged = divergedControllers();
     if (sources.empty()) {
         notes.push_back("no plots: every run diverged");
@@ -241,7 +258,7 @@ Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {
     } else {
         draw("estimates",
                    estimatesPlotScript(what + ofalugre.controller + " parameter estimates" + (normal ? " (cf. paper Fig. 8)" : ""),
-                                       {ofalugre.controller, ofalugre.controller + "/timeseries.csv", *ofalugre.result}));
+                                       {ofalugre.controller, ofalugre.controller + "/timeseries.csv", *ofalugre.plotData}));
     }
     return out;
 }

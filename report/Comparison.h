@@ -8,12 +8,15 @@
 //   compare.json                         trajectory, each controller's indexes or its failure, the paper's
 //   <Controller>/timeseries.csv, summary.json   as `hydrosim run` writes them (finished runs only)
 //   tracking.png, errors.png, inputs.png, estimates.png   with their .gp scripts (report/Plots.h)
+#include <hydrosim/report/OutputSet.h>
 #include <hydrosim/report/PaperResults.h>
+#include <hydrosim/report/RunEnvelopes.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -25,7 +28,9 @@ namespace hydrosim {
 struct ComparedRun {
     std::string controller;            // display name: OFALuGre, OFAC, ESOC, PI
     ScenarioSpec spec;
-    std::optional<RunResult> result;   // empty until run, and for a run that diverged
+    std::optional<RunResult> result;   // empty until run, and for a run that diverged (no rows:
+                                       // they are streamed into its timeseries.csv)
+    std::optional<RunEnvelopes> plotData;  // what the plots draw of a finished run
     std::string failure;               // why it diverged, without the time
     double failureTime_s = 0;
     bool diverged() const { return !failure.empty(); }
@@ -38,22 +43,28 @@ public:
     Comparison(const std::string& trajectory, const std::filesystem::path& scenariosDir,
                const std::vector<Override>& overrides);
 
-    // Runs the four on up to `jobs` threads (at least 1). A SimulationFailure is recorded in its
-    // run; any other exception is rethrown here after all threads have finished. onFinished is
-    // called (serialised, in completion order) after each run.
-    void run(unsigned jobs, const std::function<void(const ComparedRun&)>& onFinished = {});
+    // Runs the four on up to `jobs` threads (at least 1), each streaming its timeseries.csv into
+    // dir/<Controller>/ (a folder that must exist; a diverged run's file is removed). A
+    // SimulationFailure is recorded in its run; any other exception (OutputError when a file
+    // cannot be written) is rethrown here after all threads have finished. onFinished is called
+    // (serialised, in completion order) after each run. maxWall_s bounds the whole comparison's
+    // wall time: a run still going then stops as diverged ("stopped after ... of wall time").
+    void run(unsigned jobs, const std::filesystem::path& dir,
+             const std::function<void(const ComparedRun&)>& onFinished = {}, double maxWall_s = INFINITY);
 
     const std::string& trajectory() const { return trajectory_; }
     const std::vector<ComparedRun>& runs() const { return runs_; }
     const PaperTable& paper() const { return *paper_; }
     std::vector<std::string> divergedControllers() const;
+    // What the comparison writes into its folder (for OutputSet).
+    OutputNames outputNames() const;
 
     nlohmann::ordered_json json() const;
     // The readable table: paper beside simulation, then whether the ranking holds.
     std::string table() const;
 
-    // DIR/<Controller>/{timeseries.csv,summary.json} of each finished run (a diverged run's
-    // directory loses any earlier run's files), then DIR/compare.json.
+    // DIR/<Controller>/summary.json of each finished run (beside the timeseries.csv run() wrote),
+    // then DIR/compare.json.
     void writeData(const std::filesystem::path& dir) const;
     // The PNGs of the finished runs; throws PlotError.
     struct PlotsWritten {

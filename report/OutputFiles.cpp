@@ -4,12 +4,8 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
-#include <signal.h>
-#include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace hydrosim {
 
@@ -22,30 +18,37 @@ void appendCsvNumber(std::string& out, double v) {
     out.append(buf, r.ptr);
 }
 
-std::string timeseriesCsv(const RunResult& r) {
+std::string timeseriesHeader(const std::vector<std::string>& signalNames) {
     std::string out = "t,x1d,y,y_meas,e,u,xv,P1,P2,z,Ff,u_raw,ydot,Q1,Q2,F_stop";
-    for (const auto& n : r.signalNames) {
+    for (const auto& n : signalNames) {
         out += ',';
         out += n;
     }
-    out += '\n';
-    out.reserve(r.rows.size() * 200);
-    for (std::size_t i = 0; i < r.rows.size(); ++i) {
-        const SampleRecord& s = r.rows[i];
-        const ActuatorReadout& p = s.plant;
-        const double v[] = {s.t_s, s.ref.x_m, s.y_m, s.yMeasured_m, s.error_m, s.command_V, p.spool,
-                            p.P1_Pa, p.P2_Pa, p.bristle_m, p.frictionForce_N, s.commandRaw_V,
-                            p.strokeRate_m_per_s, p.Q1_m3_per_s, p.Q2_m3_per_s, p.endStopForce_N};
-        bool first = true;
-        for (double x : v) {
-            if (!first) out += ',';
-            first = false;
-            appendCsvNumber(out, x);
-        }
-        const double* sig = r.signalRow(i);
-        for (std::size_t k = 0; k < r.signalNames.size(); ++k) { out += ','; appendCsvNumber(out, sig[k]); }
-        out += '\n';
+    return out += '\n';
+}
+
+void appendTimeseriesRow(std::string& out, const SampleRecord& s, const double* signals, std::size_t signalCount) {
+    const ActuatorReadout& p = s.plant;
+    const double v[] = {s.t_s, s.ref.x_m, s.y_m, s.yMeasured_m, s.error_m, s.command_V, p.spool,
+                        p.P1_Pa, p.P2_Pa, p.bristle_m, p.frictionForce_N, s.commandRaw_V,
+                        p.strokeRate_m_per_s, p.Q1_m3_per_s, p.Q2_m3_per_s, p.endStopForce_N};
+    bool first = true;
+    for (double x : v) {
+        if (!first) out += ',';
+        first = false;
+        appendCsvNumber(out, x);
     }
+    for (std::size_t k = 0; k < signalCount; ++k) {
+        out += ',';
+        appendCsvNumber(out, signals[k]);
+    }
+    out += '\n';
+}
+
+std::string timeseriesCsv(const RunResult& r) {
+    std::string out = timeseriesHeader(r.signalNames);
+    out.reserve(r.rows.size() * 200);
+    for (std::size_t i = 0; i < r.rows.size(); ++i) appendTimeseriesRow(out, r.rows[i], r.signalRow(i), r.signalNames.size());
     return out;
 }
 
@@ -101,96 +104,16 @@ std::string summaryTable(const RunResult& r) {
     return buf;
 }
 
-namespace {
-
-namespace fs = std::filesystem;
-
-// Temporaries ".NAME.tmpPID" that a killed run (kill -9) left behind: their process is gone.
-void removeStaleTemporaries(const fs::path& dir, const std::string& name) {
-    std::error_code ec;
-    const std::string prefix = "." + name + ".tmp";
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string file = it->path().filename().string();
-        if (file.rfind(prefix, 0) != 0) continue;
-        const std::string pid = file.substr(prefix.size());
-        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
-        if (std::stol(pid) != ::getpid() && ::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH) {
-            std::error_code rm;
-            fs::remove(it->path(), rm);
-        }
-    }
+void writeTextFile(const std::filesystem::path& path, const std::string& content) {
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f << content;
+    f.close();
+    if (!f) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
 }
 
-} // namespace
-
-void checkReplaceable(const fs::path& dir, const std::string& name) {
-    std::error_code ec;
-    const fs::file_status st = fs::symlink_status(dir / name, ec);
-    if (fs::exists(st) && !fs::is_regular_file(st))
-        throw OutputError((dir / name).string() + " is not a regular file, so it cannot be replaced; nothing was written");
-}
-
-void prepareOutputDirectory(const fs::path& dir, const std::vector<std::string>& targets) {
-    const std::string where = dir.string() + ": cannot write the outputs there: ";
-    std::error_code ec;
-    if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
-        throw OutputError(where + "it is a symbolic link to " + fs::read_symlink(dir, ec).string() + ", which does not exist");
-    fs::create_directories(dir, ec);
-    if (ec) throw OutputError(where + ec.message());
-    if (!fs::is_directory(dir, ec)) throw OutputError(where + "it is not a directory");
-    const fs::path probe = dir / (".hydrosim-write-test" + std::to_string(::getpid()));
-    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-    if (fd < 0) throw OutputError(where + std::strerror(errno));
-    const bool ok = ::write(fd, "x", 1) == 1;
-    const int writeErrno = errno;
-    ::close(fd);
-    ::unlink(probe.c_str());
-    if (!ok) throw OutputError(where + std::strerror(writeErrno));
-    for (const std::string& name : targets) checkReplaceable(dir, name);
-}
-
-void writeFilesAtomically(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-    prepareOutputDirectory(dir);
-    // Nothing is written unless every target can be replaced (a folder in a file's place cannot).
-    for (const auto& [name, content] : files) {
-        checkReplaceable(dir, name);
-        removeStaleTemporaries(dir, name);
-    }
-    std::vector<std::pair<fs::path, fs::path>> written;
-    auto removeAll = [&written](bool finalsToo) {
-        std::error_code ec;
-        for (auto& [tmp, final] : written) {
-            fs::remove(tmp, ec);
-            if (finalsToo) fs::remove(final, ec);
-        }
-    };
-    for (const auto& [name, content] : files) {
-        const fs::path final = dir / name;
-        const fs::path tmp = dir / ("." + name + ".tmp" + std::to_string(::getpid()));
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        written.emplace_back(tmp, final);
-        f << content;
-        f.close();
-        if (!f) {
-            removeAll(false);
-            throw OutputError("cannot write " + final.string() + ": " + std::strerror(errno));
-        }
-    }
-    // The set is all or nothing: if one rename fails, the ones already in place go too, so no mix
-    // of this run's files and an earlier run's is left.
-    for (auto& [tmp, final] : written) {
-        std::error_code ec;
-        fs::rename(tmp, final, ec);
-        if (ec) {
-            removeAll(true);
-            throw OutputError("cannot write " + final.string() + ": " + ec.message() + "; none of " + dir.string() +
-                              "'s outputs were kept");
-        }
-    }
-}
-
-void writeRunOutputs(const std::filesystem::path& dir, const RunResult& r) {
-    writeFilesAtomically(dir, {{"timeseries.csv", timeseriesCsv(r)}, {"summary.json", summaryJson(r).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"}});
+void writeSummary(const std::filesystem::path& dir, const RunResult& r) {
+    writeTextFile(dir / "summary.json",
+                  summaryJson(r).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
 }
 
 } // namespace hydrosim

@@ -1,7 +1,8 @@
 #pragma once
-// The files a run leaves in its output directory, each written whole or not at all (a temporary
-// file in the same directory, then rename):
-//   timeseries.csv  one row per output interval, SI units (columns in README.md)
+// The files a run leaves in its output folder (written into an OutputSet's staging folder, so
+// they appear together or not at all; report/OutputSet.h):
+//   timeseries.csv  one row per output interval, SI units (columns in README.md); streamed as the
+//                   run goes by report/TimeseriesWriter.h, or whole from rows held in memory
 //   summary.json    scenario, tracking indexes over the last reference period, run statistics
 #include <hydrosim/run/Simulation.h>
 
@@ -13,6 +14,10 @@
 
 namespace hydrosim {
 
+// The header line of timeseries.csv and one row of it (both end in a newline).
+std::string timeseriesHeader(const std::vector<std::string>& signalNames);
+void appendTimeseriesRow(std::string& out, const SampleRecord& s, const double* signals, std::size_t signalCount);
+// The whole file from a result whose rows are in memory.
 std::string timeseriesCsv(const RunResult& r);
 // Appends v as timeseries.csv writes every number: printf's "%.10g", byte for byte.
 void appendCsvNumber(std::string& out, double v);
@@ -20,26 +25,16 @@ nlohmann::ordered_json summaryJson(const RunResult& r);
 // A readable table of the summary for the terminal (mm and V).
 std::string summaryTable(const RunResult& r);
 
-// The output folder cannot be used: not creatable, not a directory, not writable, or a target in
-// it that cannot be replaced. The message names the path and why.
+// The output folder cannot be used (not creatable, not a directory, not writable, holding what
+// hydrosim did not write) or a file in it cannot be written. The message names the path and why.
 class OutputError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 
-// Creates dir if needed and checks that a file can be written in it and that each of targets, if
-// it exists, is a regular file that can be replaced; throws OutputError. Called before a
-// simulation runs, so a bad --out costs no simulation.
-void prepareOutputDirectory(const std::filesystem::path& dir, const std::vector<std::string>& targets = {});
-// Throws OutputError if dir/name exists and is not a regular file.
-void checkReplaceable(const std::filesystem::path& dir, const std::string& name);
-
-// Writes every (name, content) pair into dir as temporaries first and renames them only when all
-// were written; if a rename fails, the files already renamed are removed too, so dir holds this
-// run's whole set or none of it. Temporaries of killed runs are removed. Throws OutputError.
-void writeFilesAtomically(const std::filesystem::path& dir,
-                          const std::vector<std::pair<std::string, std::string>>& files);
-
-void writeRunOutputs(const std::filesystem::path& dir, const RunResult& r);
+// Writes content into path (created or truncated); throws OutputError naming the path.
+void writeTextFile(const std::filesystem::path& path, const std::string& content);
+// DIR/summary.json; non-UTF-8 text (a name, a path) is written with U+FFFD in its place.
+void writeSummary(const std::filesystem::path& dir, const RunResult& r);
 
 } // namespace hydrosim

@@ -39,28 +39,6 @@ std::string commentText(std::string s) {
     return s;
 }
 
-// The values of a timeseries.csv column (by its name there) in the result's rows.
-std::vector<double> columnValues(const PlotSource& src, const std::string& column) {
-    const RunResult& r = src.result;
-    std::vector<double> v;
-    v.reserve(r.rows.size());
-    auto fill = [&](auto get) {
-        for (const SampleRecord& s : r.rows) v.push_back(get(s));
-    };
-    if (column == "t") fill([](const SampleRecord& s) { return s.t_s; });
-    else if (column == "x1d") fill([](const SampleRecord& s) { return s.ref.x_m; });
-    else if (column == "y") fill([](const SampleRecord& s) { return s.y_m; });
-    else if (column == "e") fill([](const SampleRecord& s) { return s.error_m; });
-    else if (column == "u") fill([](const SampleRecord& s) { return s.command_V; });
-    else {
-        const auto it = std::find(r.signalNames.begin(), r.signalNames.end(), column);
-        if (it == r.signalNames.end()) throw PlotError("cannot plot " + src.csv + ": it has no column " + column);
-        const std::size_t k = std::size_t(it - r.signalNames.begin());
-        for (std::size_t i = 0; i < r.rows.size(); ++i) v.push_back(r.signalRow(i)[k]);
-    }
-    return v;
-}
-
 // The data block of one run's column: $run<i>_<column>.
 std::string blockName(std::size_t run, const std::string& column) {
     std::string name = "$run" + std::to_string(run + 1) + "_";
@@ -71,9 +49,11 @@ std::string blockName(std::size_t run, const std::string& column) {
 // An inline data block `name << EOD`, one "t,value" line per point of the column's M4 envelope,
 // after a comment naming the column and its file.
 std::string dataBlock(const std::string& name, const PlotSource& src, const std::string& column) {
-    const std::vector<PlotPoint> points = m4Envelope(columnValues(src, "t"), columnValues(src, column), kPlotWidth_px);
+    const M4Envelope* envelope = src.data.column(column);
+    if (!envelope) throw PlotError("cannot plot " + src.csv + ": it has no column " + column);
+    const std::vector<PlotPoint> points = envelope->points();
     std::string s = "# " + name + ": column " + commentText(column) + " of " + commentText(src.csv) + " against t, " +
-                    std::to_string(points.size()) + " of its " + std::to_string(src.result.rows.size()) + " rows\n" +
+                    std::to_string(points.size()) + " of its " + std::to_string(src.data.rows()) + " rows\n" +
                     name + " << EOD\n";
     s.reserve(s.size() + points.size() * 36 + 4);
     for (const PlotPoint& p : points) {
@@ -172,44 +152,6 @@ std::string lastLines(const std::string& text) {
 
 } // namespace
 
-std::vector<PlotPoint> m4Envelope(const std::vector<double>& t, const std::vector<double>& v, std::size_t bins) {
-    if (t.size() != v.size()) throw std::invalid_argument("m4Envelope: " + std::to_string(t.size()) + " times but " +
-                                                          std::to_string(v.size()) + " values");
-    if (bins == 0) throw std::invalid_argument("m4Envelope: no bins");
-    std::vector<PlotPoint> out;
-    if (t.empty()) return out;
-    out.reserve(std::min(t.size(), 4 * bins));
-    const double t0 = t.front(), span = t.back() - t.front();
-    // Bin of a time: monotone in t (each rounding step is), so bins come in order along the series.
-    auto binOf = [&](double ti) {
-        if (!(span > 0)) return std::size_t(0);
-        const double b = (ti - t0) / span * double(bins);
-        return b >= double(bins) ? bins - 1 : b > 0 ? std::size_t(b) : std::size_t(0);
-    };
-    // A NaN is no extremum, but stays as a bin's first or last sample.
-    auto less = [&](std::size_t a, std::size_t b) { return v[a] < v[b] || (std::isnan(v[b]) && !std::isnan(v[a])); };
-    std::size_t first = 0, lo = 0, hi = 0, bin = binOf(t[0]);
-    auto flush = [&](std::size_t last) {
-        std::size_t keep[] = {first, lo, hi, last};
-        std::sort(std::begin(keep), std::end(keep));
-        for (std::size_t k = 0; k < 4; ++k)
-            if (k == 0 || keep[k] != keep[k - 1]) out.push_back({t[keep[k]], v[keep[k]]});
-    };
-    for (std::size_t i = 1; i < t.size(); ++i) {
-        const std::size_t b = binOf(t[i]);
-        if (b != bin) {
-            flush(i - 1);
-            first = lo = hi = i;
-            bin = b;
-            continue;
-        }
-        if (less(i, lo)) lo = i;
-        if (less(hi, i)) hi = i;
-    }
-    flush(t.size() - 1);
-    return out;
-}
-
 std::string runPlotScript(const std::string& title, const PlotSource& run) {
     const std::string e = blockName(0, "e"), u = blockName(0, "u");
     return dataBlock(e, run, "e") + dataBlock(u, run, "u") + multiplot(title, 2) +
@@ -273,7 +215,11 @@ std::string estimatesPlotScript(const std::string& title, const PlotSource& run)
 void renderPlot(const fs::path& dir, const std::string& stem, const std::string& body) {
     const std::string script = stem + ".gp", png = stem + ".png";
     const std::string tmp = "." + png + ".tmp" + std::to_string(::getpid());
-    writeFilesAtomically(dir, {{script, header(stem) + body}});
+    try {
+        writeTextFile(dir / script, header(stem) + body);
+    } catch (const OutputError& e) {
+        throw PlotError(e.what());
+    }
     std::string output;
     const int status = runGnuplot(dir, script, tmp, output);
     std::error_code ec;
@@ -282,19 +228,13 @@ void renderPlot(const fs::path& dir, const std::string& stem, const std::string&
     if (!drawn) {
         fs::remove(tmpPath, ec);
         fs::remove(dir / png, ec);   // an earlier run's picture would not show these data
-        const std::string what = "cannot draw " + (dir / png).string() + ": ";
+        const std::string what = "cannot draw " + png + ": ";
         if (status == 127) throw PlotError(what + "gnuplot is not installed or not on PATH (Debian package gnuplot-nox)");
-        if (status == 126) throw PlotError(what + "cannot enter " + dir.string());
+        if (status == 126) throw PlotError(what + "gnuplot cannot enter the output folder");
         throw PlotError(what + "gnuplot " + script + (status ? " exited with status " + std::to_string(status) : " wrote no image") +
                         (output.empty() ? "" : ": " + lastLines(output)));
     }
     fs::rename(tmpPath, dir / png);
-}
-
-void removePlot(const fs::path& dir, const std::string& stem) {
-    std::error_code ec;
-    fs::remove(dir / (stem + ".png"), ec);
-    fs::remove(dir / (stem + ".gp"), ec);
 }
 
 } // namespace hydrosim

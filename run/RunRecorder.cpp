@@ -10,12 +10,20 @@ namespace {
 constexpr double kCavitationMargin_Pa = 1e5;  // one atmosphere
 } // namespace
 
-RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress)
+RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks)
     : spec_(spec), progress_(showProgress),
-      outputEvery_(std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.controller.samplePeriod_s))) {
-    const std::size_t n = std::size_t(spec.simulation.duration_s / spec.controller.samplePeriod_s) + 2;
+      outputEvery_(std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.controller.samplePeriod_s))),
+      rowSinks_(std::move(rowSinks)) {
+    const double Ts = spec.controller.samplePeriod_s, period = spec.trajectory.period_s();
+    // Samples come at k Ts for k = 0 .. lastSample, before the end of the run.
+    const long lastSample = std::max(0L, long(std::ceil(spec.simulation.duration_s / Ts * (1 - 1e-12))) - 1);
+    lastRow_s_ = double(lastSample / outputEvery_ * outputEvery_) * Ts;
+    // The indexes need the last period before the last sample; a few samples more leave the
+    // window's first sample to computeIndexes, and memory follows the period, not the duration.
+    keepErrorsFrom_s_ = double(lastSample) * Ts - period - 4 * Ts;
+    const std::size_t n = std::size_t(std::min(spec.simulation.duration_s, period + 5 * Ts) / Ts) + 2;
     errors_.reserve(n);
-    rows_.reserve(n / outputEvery_ + 2);
+    if (rowSinks_.empty()) rows_.reserve(std::size_t(lastSample / outputEvery_) + 2);
 }
 
 std::string RunRecorder::tooStiff(const ScenarioSpec& spec) {
@@ -56,17 +64,25 @@ bool RunRecorder::record(const SampleRecord& r, const Controller& c) {
             return fail(r.t_s, buf + tooStiff(spec_));
         }
     }
-    errors_.push_back({r.t_s, r.error_m, r.command_V, r.saturated});
+    if (r.t_s >= keepErrorsFrom_s_) errors_.push_back({r.t_s, r.error_m, r.command_V, r.saturated});
     uMax_ = std::max(uMax_, std::abs(r.command_V));
     if (count_ % outputEvery_ == 0) {
-        if (rows_.empty()) {
+        if (count_ == 0) {
             signalNames_ = c.signalNames();
-            signalValues_.reserve(rows_.capacity() * signalNames_.size());
+            if (rowSinks_.empty()) signalValues_.reserve(rows_.capacity() * signalNames_.size());
+            else signalValues_.resize(signalNames_.size());
+            for (RowSink* sink : rowSinks_) sink->begin(signalNames_, r.t_s, lastRow_s_);
         }
-        rows_.push_back(r);
-        const std::size_t at = signalValues_.size();
-        signalValues_.resize(at + signalNames_.size());
-        c.signalValues(signalValues_.data() + at);
+        if (rowSinks_.empty()) {
+            rows_.push_back(r);
+            const std::size_t at = signalValues_.size();
+            signalValues_.resize(at + signalNames_.size());
+            c.signalValues(signalValues_.data() + at);
+        } else {
+            c.signalValues(signalValues_.data());
+            for (RowSink* sink : rowSinks_)
+                if (!sink->row(r, signalValues_.data())) return fail(r.t_s, "an output file cannot take more rows");
+        }
     }
     ++count_;
     if (progress_ && count_ % 2000 == 0) {

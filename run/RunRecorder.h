@@ -1,12 +1,14 @@
 #pragma once
-// The sink of a scenario run's controller samples: keeps every sample's error and command for the
-// indexes, one full record (plant readout and the controller's signals) per output interval for
-// timeseries.csv, checks each sample against the model's range of validity (finite values,
+// The sink of a scenario run's controller samples: keeps the error and command of the samples the
+// indexes are taken over (the last reference period), one full record (plant readout and the
+// controller's signals) per output interval for timeseries.csv (or hands it to RowSinks as the run
+// goes, keeping nothing), checks each sample against the model's range of validity (finite values,
 // pressures in [Pr - 1 bar, 3 Ps], chambers with positive volume) and the integrator's work
 // against a budget, stops the run at the first violation, and shows progress on stderr. Storage is reserved for the whole run up front, so
 // recording allocates nothing per sample.
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
+#include <hydrosim/run/RowSink.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 
 #include <chrono>
@@ -18,7 +20,8 @@ namespace hydrosim {
 
 class RunRecorder : public SampleSink {
 public:
-    RunRecorder(const ScenarioSpec& spec, bool showProgress);
+    // With rowSinks, output rows go there and rows() stays empty.
+    RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks = {});
 
     bool record(const SampleRecord& r, const Controller& c) override;
     // Stop the run when the integrator takes more than kMaxStepsPerSample attempted steps a sample
@@ -54,6 +57,8 @@ private:
     const ScenarioSpec& spec_;
     bool progress_;
     long outputEvery_;
+    std::vector<RowSink*> rowSinks_;
+    double keepErrorsFrom_s_, lastRow_s_;
     long count_ = 0;
     double uMax_ = 0;
     std::vector<ErrorSample> errors_;

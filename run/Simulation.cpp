@@ -62,7 +62,7 @@ SimulationFailure::SimulationFailure(double t, const std::string& why)
 
 RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     const auto wall0 = std::chrono::steady_clock::now();
-    const auto recorderPtr = std::make_shared<RunRecorder>(spec, options.showProgress);
+    const auto recorderPtr = std::make_shared<RunRecorder>(spec, options.showProgress, options.rowSinks);
     RunRecorder& recorder = *recorderPtr;
     ScenarioSystem scenario(spec, recorderPtr);
     State s = scenario.makeInitialState();
@@ -110,7 +110,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     r.uMaxRun_V = recorder.uMax_V();
     r.rows = std::move(recorder.rows());
     r.signalNames = std::move(recorder.signalNames());
-    r.signalValues = std::move(recorder.signalValues());
+    if (options.rowSinks.empty()) r.signalValues = std::move(recorder.signalValues());
     r.stats.steps = integ->getNumStepsTaken();
     r.stats.stepsAttempted = integ->getNumStepsAttempted();
     r.stats.realizations = integ->getNumRealizations();

@@ -3,6 +3,7 @@
 // watches for divergence, and computes the tracking indexes over the reference's last period.
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
+#include <hydrosim/run/RowSink.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 
 #include <cmath>
@@ -29,6 +30,9 @@ struct RunOptions {
     // Stop with a SimulationFailure once the run has taken this much wall time [s]; infinity =
     // no limit. Unlike the step budget this depends on the machine, so it is only an option.
     double maxWall_s = INFINITY;
+    // If not empty, every output row goes to each of these as the run goes, and RunResult::rows
+    // and signalValues stay empty (a sink that refuses a row stops the run: SimulationFailure).
+    std::vector<RowSink*> rowSinks;
 };
 
 struct RunStatistics {
@@ -38,7 +42,7 @@ struct RunStatistics {
 
 struct RunResult {
     ScenarioSpec spec;
-    std::vector<SampleRecord> rows;                 // one per output interval
+    std::vector<SampleRecord> rows;                 // one per output interval (none with RunOptions::rowSinks)
     std::vector<std::string> signalNames;           // the controller's logged signals
     std::vector<double> signalValues;               // row-major, signalNames.size() per row of rows
     const double* signalRow(std::size_t row) const { return signalValues.data() + row * signalNames.size(); }

@@ -214,21 +214,6 @@ TEST(Cli, AnUnusableOutputFolderIsBadInputBeforeTheSimulation) {
     EXPECT_FALSE(fs::exists(d / "taken" / "timeseries.csv"));
 }
 
-// Temporaries that a killed run left (".NAME.tmpPID" of a process that is gone) are removed by
-// the next run that writes the same folder; an earlier run's plot is removed before new data land.
-TEST(Cli, ARunRemovesTheTemporariesOfAKilledRun) {
-    const fs::path d = scratch("stale");
-    fs::create_directories(d / "o");
-    write(d / "o" / ".summary.json.tmp2147483646", "half");
-    write(d / "o" / ".timeseries.csv.tmp2147483646", "half");
-    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=0.1", d);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_FALSE(fs::exists(d / "o" / ".summary.json.tmp2147483646"));
-    EXPECT_FALSE(fs::exists(d / "o" / ".timeseries.csv.tmp2147483646"));
-    for (const auto& e : fs::directory_iterator(d / "o"))
-        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
-}
-
 // --max-wall stops a run that takes longer (a 50 s run cannot finish in 0.2 s: that would be
 // 250 times real time), with exit 3 and no outputs; a bad value is bad input.
 TEST(Cli, MaxWallStopsALongRunWithExitCode3) {

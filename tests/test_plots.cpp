@@ -200,7 +200,7 @@ TEST(M4Envelope, DegenerateSeries) {
 
 TEST(PlotScripts, RunScriptHoldsItsDataAndReadsNoFile) {
     const RunResult r = resultWith(50000);
-    const std::string script = runPlotScript("a 'quoted' \\ \"title\"", {"mine", "timeseries.csv", r});
+    const std::string script = runPlotScript("a 'quoted' \\ \"title\"", {"mine", "timeseries.csv", RunEnvelopes::of(r, kPlotWidth_px)});
     const std::vector<std::string> e = blockLines(script, "$run1_e"), u = blockLines(script, "$run1_u");
     ASSERT_FALSE(e.empty()) << script.substr(0, 2000);
     ASSERT_FALSE(u.empty());
@@ -226,7 +226,8 @@ TEST(PlotScripts, RunScriptHoldsItsDataAndReadsNoFile) {
 
 TEST(PlotScripts, ComparisonScriptsHaveABlockPerRunAndColumn) {
     const RunResult a = resultWith(3000), b = resultWith(2000);
-    const std::vector<PlotSource> runs = {{"A", "A/timeseries.csv", a}, {"B", "B/timeseries.csv", b}};
+    const RunEnvelopes ea = RunEnvelopes::of(a, kPlotWidth_px), eb = RunEnvelopes::of(b, kPlotWidth_px);
+    const std::vector<PlotSource> runs = {{"A", "A/timeseries.csv", ea}, {"B", "B/timeseries.csv", eb}};
     const std::string tracking = trackingPlotScript("t", runs), errors = errorsPlotScript("e", runs),
                       inputs = inputsPlotScript("u", runs);
     for (const char* name : {"$run1_x1d", "$run1_y", "$run2_x1d", "$run2_y"}) EXPECT_FALSE(blockLines(tracking, name).empty()) << name;
@@ -236,12 +237,13 @@ TEST(PlotScripts, ComparisonScriptsHaveABlockPerRunAndColumn) {
     EXPECT_NE(commands(inputs).find("stats $run2_u using (abs($2)) nooutput"), std::string::npos) << commands(inputs);
     for (const std::string* s : {&tracking, &errors, &inputs}) EXPECT_EQ(commands(*s).find(".csv"), std::string::npos) << *s;
 
-    const std::string estimates = estimatesPlotScript("theta", {"A", "A/timeseries.csv", a});
+    const std::string estimates = estimatesPlotScript("theta", {"A", "A/timeseries.csv", ea});
     for (const auto& c : kEstimateColumns) EXPECT_FALSE(blockLines(estimates, "$run1_" + c).empty()) << c;
     RunResult none = a;
     none.signalNames.clear();
     none.signalValues.clear();
-    EXPECT_THROW(estimatesPlotScript("theta", {"A", "A/timeseries.csv", none}), PlotError);
+    const RunEnvelopes enone = RunEnvelopes::of(none, kPlotWidth_px);
+    EXPECT_THROW(estimatesPlotScript("theta", {"A", "A/timeseries.csv", enone}), PlotError);
 }
 
 // gnuplot runs `command` substitutions inside double-quoted strings, also when a user draws a
@@ -254,7 +256,7 @@ TEST(PlotScripts, ATitleCannotRunACommandWhenTheScriptIsDrawn) {
     const fs::path marker = dir / "ran";
     const RunResult r = resultWith(300);
     const std::string title = "x`touch " + marker.string() + "`\n$(touch " + marker.string() + ")\nnext line";
-    renderPlot(dir, "run", runPlotScript(title, {"t", "timeseries.csv", r}));
+    renderPlot(dir, "run", runPlotScript(title, {"t", "timeseries.csv", RunEnvelopes::of(r, kPlotWidth_px)}));
     EXPECT_TRUE(fs::exists(dir / "run.png"));
     EXPECT_FALSE(fs::exists(marker)) << "the title ran a command";
     fs::remove_all(dir);

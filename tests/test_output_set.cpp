@@ -1,0 +1,159 @@
+// The output folder as a whole (report/OutputSet.h): written into a staging sibling and swapped
+// into place in one step, so a reader sees the previous complete set or the new one; a failed run
+// leaves the previous set as it was and no temporary behind; a killed run's staging folder is
+// removed by the next run; the folder may hold only hydrosim's outputs; timeseries.csv is streamed,
+// so a run's memory does not grow with its duration.
+#include "CliHarness.h"
+
+#include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/OutputSet.h>
+
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+
+namespace fs = std::filesystem;
+using hydrosim::testing::Result;
+using hydrosim::testing::runHydrosim;
+using hydrosim::testing::slurp;
+
+namespace {
+
+const std::string kSource = HYDROSIM_SOURCE_DIR;
+const std::string kNormal = kSource + "/scenarios/normal_pi.xml";
+
+fs::path scratch(const std::string& name) { return hydrosim::testing::scratch("outputset", name); }
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+// Every entry of dir (recursively) and its content, to compare two states of a folder.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+    std::map<std::string, std::string> m;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        m[fs::relative(e.path(), dir).string()] = e.is_regular_file() ? slurp(e.path()) : "<dir>";
+    return m;
+}
+
+// Nothing whose name starts with '.' (a staging folder, a temporary) in dir or beside it.
+void expectNoTemporaries(const fs::path& parent) {
+    for (const auto& e : fs::recursive_directory_iterator(parent))
+        EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
+std::string run(const fs::path& out, const std::string& extra = "") {
+    return "run " + kNormal + " --out " + out.string() + " --set simulation.duration=2.1" + extra;
+}
+
+} // namespace
+
+TEST(OutputSet, AFailedRunLeavesThePreviousCompleteSetAsItWas) {
+    const fs::path d = scratch("keep");
+    ASSERT_EQ(runHydrosim(run(d / "o"), d).exitCode, 0);
+    const auto before = snapshot(d / "o");
+    ASSERT_EQ(before.count("run.png"), 1u);
+    // An external load beyond what the cylinder can hold: the run stops (exit 3).
+    const Result r = runHydrosim(run(d / "o", " --set plant.end_stops.enabled=false --set plant.external_load.type=constant"
+                                              " --set plant.external_load.force=-20e3"), d);
+    ASSERT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_EQ(snapshot(d / "o"), before);
+    expectNoTemporaries(d / "o");
+    for (const auto& e : fs::directory_iterator(d)) EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
+TEST(OutputSet, ANewSetReplacesTheWholeFolder) {
+    const fs::path d = scratch("replace");
+    ASSERT_EQ(runHydrosim(run(d / "o"), d).exitCode, 0);
+    ASSERT_TRUE(fs::exists(d / "o/run.png"));
+    // Without gnuplot the new data come without a picture, and the old picture is gone with the
+    // old set: it never sits beside data it does not show.
+    const Result r = runHydrosim(run(d / "o", " --set sensor.noise_std=1e-6"), d, "PATH=/nonexistent");
+    ASSERT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_FALSE(fs::exists(d / "o/run.png"));
+    EXPECT_TRUE(fs::exists(d / "o/run.gp"));
+    EXPECT_NE(slurp(d / "o/summary.json").find("\"scenario\""), std::string::npos);
+    expectNoTemporaries(d);
+}
+
+TEST(OutputSet, ARunRemovesTheStagingFolderOfAKilledRun) {
+    const fs::path d = scratch("stale");
+    fs::create_directories(d / ".o.tmp2147483646");
+    write(d / ".o.tmp2147483646/timeseries.csv", "half");
+    fs::create_directories(d / ".o.old2147483646");
+    fs::create_directories(d / ".other.tmp2147483646");  // another folder's: not this run's to remove
+    const Result r = runHydrosim(run(d / "o"), d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_FALSE(fs::exists(d / ".o.tmp2147483646"));
+    EXPECT_FALSE(fs::exists(d / ".o.old2147483646"));
+    EXPECT_TRUE(fs::exists(d / ".other.tmp2147483646"));
+    EXPECT_TRUE(fs::exists(d / "o/timeseries.csv"));
+}
+
+// The folder is replaced as a whole, so a file of the user's in it is refused before anything
+// runs, and stays.
+TEST(OutputSet, AFolderWithSomethingElseInItIsBadInput) {
+    const fs::path d = scratch("foreign");
+    fs::create_directories(d / "o");
+    write(d / "o/notes.txt", "mine");
+    const Result r = runHydrosim(run(d / "o"), d);
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("notes.txt is not one of hydrosim's outputs"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out.find("running"), std::string::npos);
+    EXPECT_EQ(slurp(d / "o/notes.txt"), "mine");
+    EXPECT_EQ(snapshot(d / "o").size(), 1u);
+
+    // compare: its controllers' folders may hold only their two files.
+    fs::create_directories(d / "c/PI");
+    write(d / "c/PI/mine.csv", "x");
+    const Result c = runHydrosim("compare normal --out " + (d / "c").string(), d);
+    EXPECT_EQ(c.exitCode, 2) << c.err;
+    EXPECT_NE(c.err.find("PI/mine.csv is not one of hydrosim's outputs"), std::string::npos) << c.err;
+}
+
+// A link to a folder stays a link; the folder it points to gets the outputs.
+TEST(OutputSet, ALinkToAFolderIsFollowed) {
+    const fs::path d = scratch("link");
+    fs::create_directories(d / "real");
+    fs::create_directory_symlink(d / "real", d / "o");
+    ASSERT_EQ(runHydrosim(run(d / "o"), d).exitCode, 0);
+    EXPECT_TRUE(fs::is_symlink(d / "o"));
+    EXPECT_TRUE(fs::exists(d / "real/timeseries.csv"));
+}
+
+TEST(OutputSet, CommitOrNothingInTheLibrary) {
+    const fs::path d = scratch("library");
+    {
+        hydrosim::OutputSet set(d / "o", {{"a.txt"}, {}, {}});
+        hydrosim::writeTextFile(set.staging() / "a.txt", "one");
+        EXPECT_FALSE(fs::exists(d / "o"));
+    }  // not committed: nothing
+    EXPECT_FALSE(fs::exists(d / "o"));
+    expectNoTemporaries(d);
+    for (const char* text : {"one", "two"}) {
+        hydrosim::OutputSet set(d / "o", {{"a.txt"}, {}, {}});
+        hydrosim::writeTextFile(set.staging() / "a.txt", text);
+        set.commit();
+        EXPECT_EQ(slurp(d / "o/a.txt"), text);
+    }
+    expectNoTemporaries(d);
+    EXPECT_THROW(hydrosim::OutputSet(d / "o" / "a.txt", {{"a.txt"}, {}, {}}), hydrosim::OutputError);
+}
+
+// timeseries.csv is written as the run goes: ten times the duration, ten times the rows, about
+// the same peak memory (before, every row stayed in memory: some 25 MB more for the longer run).
+TEST(OutputSet, PeakMemoryDoesNotGrowWithTheDuration) {
+    const fs::path d = scratch("memory");
+    auto peakAfter = [&](const std::string& duration) {
+        // Without gnuplot, whose own memory would count too (exit 1: the data are written).
+        const Result r = runHydrosim("run " + kNormal + " --out " + (d / duration).string() +
+                                         " --set simulation.duration=" + duration, d, "PATH=/nonexistent");
+        EXPECT_EQ(r.exitCode, 1) << r.err;
+        rusage u{};
+        getrusage(RUSAGE_CHILDREN, &u);
+        return double(u.ru_maxrss) / 1024.0;  // MiB
+    };
+    const double shortRun = peakAfter("5"), longRun = peakAfter("50");
+    const std::string csv = slurp(d / "50/timeseries.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 50001);
+    EXPECT_LT(longRun - shortRun, 4.0) << "peak " << shortRun << " MiB for 5 s, " << longRun << " MiB for 50 s";
+}
