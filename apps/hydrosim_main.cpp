@@ -3,6 +3,7 @@
 //   hydrosim compare normal|slow [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
 // Exit codes: 0 success, 1 other failure (e.g. gnuplot; the data files are written), 2 bad input
 // (nothing written), 3 simulation failure (compare: after writing everything else).
+// --verbose (before the command): on an integrator failure, also Simbody's own message.
 #include <hydrosim/report/Comparison.h>
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/OutputSet.h>
@@ -118,6 +119,8 @@ int compareCommand(const std::string& trajectory, std::string outDir, const std:
 int main(int argc, char** argv) {
     CLI::App app{"hydrosim: electro-hydraulic servo actuator simulations on Simbody"};
     app.require_subcommand(1);
+    bool verbose = false;
+    app.add_flag("-v,--verbose", verbose, "on a failure, also print what the integrator said (several lines)");
 
     std::string scenarioFile, outDir;
     std::vector<std::string> sets;
@@ -161,7 +164,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
         return kExitBadInput;
     } catch (const hydrosim::SimulationFailure& e) {
-        std::fprintf(stderr, "hydrosim: %s\n", e.what());
+        if (e.details().empty()) std::fprintf(stderr, "hydrosim: %s\n", e.what());
+        else if (!verbose) std::fprintf(stderr, "hydrosim: %s (--verbose: what the integrator said)\n", e.what());
+        else std::fprintf(stderr, "hydrosim: %s; the integrator said:\n%s\n", e.what(), e.details().c_str());
         return kExitSimulationFailure;
     } catch (const hydrosim::PlotError& e) {
         std::fprintf(stderr, "hydrosim: error: %s (the data files are written, without it)\n", e.what());

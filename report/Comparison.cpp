@@ -83,10 +83,9 @@ void Comparison::run(unsigned jobs, const fs::path& dir, const std::function<voi
                 RunEnvelopes envelopes(kPlotWidth_px);
                 RunOptions options;
                 options.rowSinks = {&writer, &envelopes};
-                options.maxWall_s =
-                    maxWall_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                options.maxWall_s = maxWall_s;
+                options.wallStart = start;
                 try {
-                    if (!(options.maxWall_s > 0)) throw SimulationFailure(0, "not started: --max-wall was spent");
                     r.result = runScenario(r.spec, options);
                     writer.close();
                     r.plotData = std::move(envelopes);

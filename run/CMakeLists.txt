@@ -4,5 +4,6 @@ hydrosim_layer(run
     ScenarioSystem.cpp
     RunRecorder.cpp
     Simulation.cpp
+    IntegratorFailure.cpp
     Metrics.cpp
   PUBLIC hydrosim::model hydrosim::spec)

@@ -31,9 +31,9 @@ std::string RunRecorder::tooStiff(const ScenarioSpec& spec) {
            " at this accuracy (check masses, bulk modulus, stiffnesses and the bristle rate cap)";
 }
 
-void RunRecorder::limitWallTime(double maxWall_s) {
+void RunRecorder::limitWallTime(double maxWall_s, std::chrono::steady_clock::time_point start) {
     maxWall_s_ = maxWall_s;
-    wallStart_ = std::chrono::steady_clock::now();
+    wallStart_ = start;
 }
 
 bool RunRecorder::record(const SampleRecord& r, const Controller& c) {

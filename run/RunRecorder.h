@@ -29,8 +29,8 @@ public:
     // modulus or contact stiffness) would otherwise run for hours. Counted, not timed, so a run
     // stops at the same sample on every machine.
     void watch(const SimTK::Integrator& integrator) { integrator_ = &integrator; }
-    // Stop the run once it has taken maxWall_s of wall time (checked every 200 samples).
-    void limitWallTime(double maxWall_s);
+    // Stop the run once maxWall_s of wall time have passed since start (checked every 200 samples).
+    void limitWallTime(double maxWall_s, std::chrono::steady_clock::time_point start);
     static constexpr long kMaxStepsPerSample = 1000, kStepWindow = 200;
     // The budget between two samples, which runScenario gives the integrator as its internal step
     // limit (a plant far too stiff never reaches the next sample for record() to see it).

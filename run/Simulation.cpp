@@ -1,5 +1,6 @@
 #include <hydrosim/run/Simulation.h>
 
+#include <hydrosim/run/IntegratorFailure.h>
 #include <hydrosim/run/RunRecorder.h>
 #include <hydrosim/run/ScenarioSystem.h>
 
@@ -37,28 +38,11 @@ IntegratorPtr makeIntegrator(IntegratorType t, const System& s) {
     throw std::logic_error("makeIntegrator: unknown integrator");
 }
 
-// SimTK's exceptions span several lines, each nested one prefixed with the C++ source location
-// that threw it: keep what they say, on one line.
-std::string conciseSimTKMessage(const std::string& what) {
-    std::string out;
-    std::size_t begin = 0;
-    while (begin < what.size()) {
-        const std::size_t end = std::min(what.find('\n', begin), what.size());
-        std::string line = what.substr(begin, end - begin);
-        begin = end + 1;
-        const std::size_t b = line.find_first_not_of(" \t"), e = line.find_last_not_of(" \t\r");
-        if (b == std::string::npos) continue;
-        line = line.substr(b, e - b + 1);
-        if (line.rfind("SimTK Exception thrown at", 0) == 0) continue;
-        out += (out.empty() ? "" : " ") + line;
-    }
-    return out.size() > 400 ? out.substr(0, 400) + "..." : out;
-}
-
 } // namespace
 
-SimulationFailure::SimulationFailure(double t, const std::string& why)
-    : std::runtime_error("simulation failed at " + formatTime(t) + ": " + why), t_s_(t), reason_(why) {}
+SimulationFailure::SimulationFailure(double t, const std::string& why, std::string details)
+    : std::runtime_error("simulation failed at " + formatTime(t) + ": " + why), t_s_(t), reason_(why),
+      details_(std::move(details)) {}
 
 RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -72,7 +56,7 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     integ->setFinalTime(spec.simulation.duration_s);
     TimeStepper stepper(scenario.system(), *integ);
     recorder.watch(*integ);
-    recorder.limitWallTime(options.maxWall_s);
+    recorder.limitWallTime(options.maxWall_s, options.wallStart.value_or(wall0));
     // The recorder bounds the steps per sample on average; this bounds them between two samples,
     // where a plant far too stiff would otherwise never reach the next one. The stepper then
     // returns at every sample, which changes nothing in the integration.
@@ -93,7 +77,8 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         throw;
     } catch (const std::exception& e) {
         recorder.endProgress();
-        throw SimulationFailure(integ->getTime(), "the integrator stopped: " + conciseSimTKMessage(e.what()));
+        throw SimulationFailure(integ->getTime(), "the integrator gave up: " + integratorFailureInWords(e.what(), spec.simulation),
+                                e.what());
     }
     recorder.endProgress();
     if (!recorder.failure().empty()) throw SimulationFailure(recorder.failureTime_s(), recorder.failure());

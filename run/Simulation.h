@@ -6,7 +6,9 @@
 #include <hydrosim/run/RowSink.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 
+#include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,13 +18,15 @@ namespace hydrosim {
 // The simulation left the model's range or the integrator gave up; what() says when and why.
 class SimulationFailure : public std::runtime_error {
 public:
-    SimulationFailure(double t_s, const std::string& why);
+    // details: what the integrator itself said (Simbody's exception text, several lines), if any.
+    SimulationFailure(double t_s, const std::string& why, std::string details = "");
     double time_s() const { return t_s_; }         // when [s]
     const std::string& reason() const { return reason_; }  // why, without the time
+    const std::string& details() const { return details_; }
 
 private:
     double t_s_;
-    std::string reason_;
+    std::string reason_, details_;
 };
 
 struct RunOptions {
@@ -30,6 +34,9 @@ struct RunOptions {
     // Stop with a SimulationFailure once the run has taken this much wall time [s]; infinity =
     // no limit. Unlike the step budget this depends on the machine, so it is only an option.
     double maxWall_s = INFINITY;
+    // Where that wall time counts from (a command that runs several, like compare, gives its own
+    // start); by default the run's start.
+    std::optional<std::chrono::steady_clock::time_point> wallStart;
     // If not empty, every output row goes to each of these as the run goes, and RunResult::rows
     // and signalValues stay empty (a sink that refuses a row stops the run: SimulationFailure).
     std::vector<RowSink*> rowSinks;
