@@ -108,7 +108,14 @@ int compareCommand(const std::string& trajectory, std::string outDir, const std:
     const std::size_t diverged = comparison.divergedControllers().size();
     if (diverged) std::fprintf(stderr, "hydrosim: %zu of %zu runs diverged (see the table)\n", diverged, comparison.runs().size());
     Comparison::PlotsWritten plots;
-    drawOrCommitData(out, [&] { plots = comparison.writePlots(out.staging()); });
+    try {
+        drawOrCommitData(out, [&] { plots = comparison.writePlots(out.staging()); });
+    } catch (const PlotError& e) {
+        // A diverged run outranks a missing picture: 3 says the simulation failed.
+        if (!diverged) throw;
+        std::fprintf(stderr, "hydrosim: error: %s (the data files are written, without it)\n", e.what());
+        return kExitSimulationFailure;
+    }
     for (const auto& f : plots.files) std::printf("plot: %s/%s\n", outDir.c_str(), f.c_str());
     for (const auto& note : plots.notes) std::printf("note: %s\n", note.c_str());
     return diverged ? kExitSimulationFailure : 0;

@@ -224,6 +224,14 @@ TEST(CompareDivergence, ADivergedRunIsReportedAndTheOthersAreWritten) {
     }
     EXPECT_NE(r.out.find("diverged at t = "), std::string::npos) << r.out;
     expectPng(d / "o/errors.png");
+    EXPECT_FALSE(fs::exists(d / "o/ESOC/timeseries.csv"));
+
+    // Without gnuplot as well: the divergence, 3, outranks the missing pictures, 1.
+    const Result n = runHydrosim("compare normal --scenarios " + (d / "scenarios").string() + " --out " + (d / "n").string(), d,
+                                 "PATH=/nonexistent");
+    EXPECT_EQ(n.exitCode, 3) << n.err;
+    EXPECT_TRUE(fs::exists(d / "n/compare.json"));
+    EXPECT_FALSE(fs::exists(d / "n/errors.png"));
 }
 
 TEST(CompareBadInput, ABadOverrideWritesNothing) {
