@@ -385,7 +385,7 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
                    ": give <scenario name=\"...\">");
     }
 
-    Field stroke, amplitude, ts, outputInterval, duration, delay;
+    Field stroke, amplitude, trajectoryType, frequency, ts, outputInterval, duration, delay;
     r.requiredChild("plant", [&](ElementReader& e) {
         std::string file;
         const Field fileField = e.text("file", file);
@@ -404,12 +404,12 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     });
     r.requiredChild("trajectory", [&](ElementReader& e) {
         TrajectorySpec& t = s.trajectory;
-        e.choice("type",
-                 {{toString(TrajectoryType::AtanSine), TrajectoryType::AtanSine},
-                  {toString(TrajectoryType::Constant), TrajectoryType::Constant}},
-                 t.type, /*required=*/true);
+        trajectoryType = e.choice("type",
+                                  {{toString(TrajectoryType::AtanSine), TrajectoryType::AtanSine},
+                                   {toString(TrajectoryType::Constant), TrajectoryType::Constant}},
+                                  t.type, /*required=*/true);
         amplitude = e.quantity("amplitude", D::Length, t.amplitude_m);
-        e.quantity("frequency", D::AngularFrequency, t.frequency_rad_per_s, Range::positive());
+        frequency = e.quantity("frequency", D::AngularFrequency, t.frequency_rad_per_s, Range::positive());
         e.quantity("ramp_time_constant", D::Time, t.rampTimeConstant_s, Range::positive());
     });
     r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller); });
@@ -449,6 +449,17 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     if (!(runSamples >= 2))
         failContradiction(duration, {ts}, "at least 2 sample periods Ts = " + formatQuantity(Ts, D::Time) +
                                               ", so that the run has samples to take indexes over");
+    // The indexes are taken over the reference's last period: a shorter run would give them over
+    // part of one, which compares with nothing. 1e-5 relative is the 6 digits the message shows
+    // the period with, so that the value it names is accepted.
+    const double period = s.trajectory.period_s();
+    if (!(s.simulation.duration_s >= period * (1 - 1e-5))) {
+        if (s.trajectory.type == TrajectoryType::AtanSine)
+            failContradiction(duration, {frequency}, "at least one reference period 2*pi/w = " + formatQuantity(period, D::Time) +
+                                                         " (the indexes are taken over the last period)");
+        failContradiction(duration, {trajectoryType}, "at least " + formatQuantity(period, D::Time) +
+                                                          " (the indexes of a constant reference are taken over the last second)");
+    }
     if (runSamples > kMaxSamples)
         failContradiction(duration, {ts}, "at most " + std::to_string(long(kMaxSamples)) +
                                               " controller samples (duration / Ts) in one run");

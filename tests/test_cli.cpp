@@ -27,7 +27,7 @@ const std::string kSource = HYDROSIM_SOURCE_DIR;
 const std::string kNormal = kSource + "/scenarios/normal_pi.xml";
 
 // A scenario with an inline plant whose line numbers the tests know.
-std::string scenarioWith(const std::string& plantLines, const std::string& simulation = "duration=\"0.1 s\"") {
+std::string scenarioWith(const std::string& plantLines, const std::string& simulation = "duration=\"2.1 s\"") {
     return "<scenario name=\"t\">\n"                                                   // line 1
            "  <plant>\n"                                                                // line 2
            + plantLines +                                                               // line 3..
@@ -53,18 +53,18 @@ void expectBadInput(const Result& r, const fs::path& outDir, const std::vector<s
 
 TEST(Cli, RunWritesTheTimeseriesAndSummary) {
     const fs::path d = scratch("run");
-    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=1", d);
+    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=2.1", d);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string csv = slurp(d / "o/timeseries.csv");
     EXPECT_EQ(csv.substr(0, csv.find('\n')).rfind("t,x1d,y,y_meas,e,u,xv,P1,P2,z,Ff", 0), 0u);
-    // One row per 1 ms output interval over 1 s: t = 0 .. 0.999.
-    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1000);
+    // One row per 1 ms output interval over 2.1 s (just over the reference's period): t = 0 .. 2.099.
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2100);
     const auto j = nlohmann::json::parse(slurp(d / "o/summary.json"));
     for (const char* k : {"controller", "trajectory", "Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction",
                           "sim_time_s", "wall_time_s", "steps"})
         EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_EQ(j["controller"], "PI");
-    EXPECT_NEAR(j["sim_time_s"].get<double>(), 1.0, 1e-9);
+    EXPECT_NEAR(j["sim_time_s"].get<double>(), 2.1, 1e-9);
     EXPECT_NE(r.out.find("Me"), std::string::npos);
     // No temporary files are left behind.
     for (const auto& e : fs::directory_iterator(d / "o")) EXPECT_NE(e.path().filename().string()[0], '.');
@@ -72,7 +72,7 @@ TEST(Cli, RunWritesTheTimeseriesAndSummary) {
 
 TEST(Cli, IdenticalRunsGiveIdenticalFiles) {
     const fs::path d = scratch("determinism");
-    const std::string args = " --set simulation.duration=0.5 --set sensor.noise_std=1e-6 --set simulation.seed=7";
+    const std::string args = " --set simulation.duration=2.1 --set sensor.noise_std=1e-6 --set simulation.seed=7";
     ASSERT_EQ(runHydrosim("run " + kNormal + " --out " + (d / "a").string() + args, d).exitCode, 0);
     ASSERT_EQ(runHydrosim("run " + kNormal + " --out " + (d / "b").string() + args, d).exitCode, 0);
     ASSERT_EQ(runHydrosim("run " + kNormal + " --out " + (d / "c").string() + args + " --set simulation.seed=8", d).exitCode, 0);
@@ -146,7 +146,7 @@ TEST(Cli, DivergenceStopsWithExitCode3AndNoOutputs) {
     const fs::path d = scratch("diverge");
     const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() +
                                   " --set plant.end_stops.enabled=false --set plant.external_load.type=constant"
-                                  " --set plant.external_load.force=-20e3 --set simulation.duration=2",
+                                  " --set plant.external_load.force=-20e3 --set simulation.duration=2.1",
                               d);
     EXPECT_EQ(r.exitCode, 3) << r.err;
     EXPECT_NE(r.err.find("simulation failed at t ="), std::string::npos) << r.err;
@@ -161,12 +161,12 @@ TEST(Cli, DivergenceStopsWithExitCode3AndNoOutputs) {
 TEST(Cli, APlantTooStiffForTheIntegratorStopsWithExitCode3) {
     const fs::path d = scratch("stiff");
     const Result tiny = runHydrosim("run " + kNormal + " --out " + (d / "a").string() +
-                                        " --set plant.mechanics.mass=1e-9 --set simulation.duration=1", d);
+                                        " --set plant.mechanics.mass=1e-9 --set simulation.duration=2.1", d);
     EXPECT_EQ(tiny.exitCode, 3) << tiny.err;
     EXPECT_NE(tiny.err.find("more than 100000 steps between two samples"), std::string::npos) << tiny.err;
     EXPECT_NE(tiny.err.find("too stiff for rk3"), std::string::npos) << tiny.err;
     const Result light = runHydrosim("run " + kNormal + " --out " + (d / "b").string() +
-                                         " --set plant.mechanics.mass=1e-4 --set simulation.duration=1", d);
+                                         " --set plant.mechanics.mass=1e-4 --set simulation.duration=2.1", d);
     EXPECT_EQ(light.exitCode, 3) << light.err;
     EXPECT_NE(light.err.find("beyond its budget of 1000 a sample over 200 samples"), std::string::npos) << light.err;
     EXPECT_FALSE(fs::exists(d / "b/timeseries.csv"));
@@ -183,7 +183,7 @@ TEST(Cli, ANonUtf8PathIsWrittenWithReplacementCharacters) {
     fs::copy_file(kNormal, dir / "s.xml");
     fs::copy(kSource + "/scenarios/models", dir / "models", fs::copy_options::recursive);
     const Result r = runHydrosim("run '" + (dir / "s.xml").string() + "' --out " + (d / "o").string() +
-                                     " --set simulation.duration=0.1", d);
+                                     " --set simulation.duration=2.1", d);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string summary = slurp(d / "o/summary.json");
     EXPECT_NE(summary.find("case\xef\xbf\xbd/s.xml"), std::string::npos) << summary;
@@ -221,7 +221,7 @@ TEST(Cli, ARunRemovesTheTemporariesOfAKilledRun) {
     fs::create_directories(d / "o");
     write(d / "o" / ".summary.json.tmp2147483646", "half");
     write(d / "o" / ".timeseries.csv.tmp2147483646", "half");
-    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=0.1", d);
+    const Result r = runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set simulation.duration=2.1", d);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_FALSE(fs::exists(d / "o" / ".summary.json.tmp2147483646"));
     EXPECT_FALSE(fs::exists(d / "o" / ".timeseries.csv.tmp2147483646"));

@@ -1,5 +1,6 @@
 // `hydrosim compare` and the plots: on four short PI scenarios with different gains standing in
-// for the four controllers' files (0.5 s each), never on the shipped 50 s scenarios.
+// for the four controllers' files (2.1 s each, just over one reference period), never on the
+// shipped 50 s scenarios.
 #include <hydrosim/report/PaperResults.h>
 
 #include "CliHarness.h"
@@ -32,12 +33,13 @@ fs::path scratch(const std::string& name) { return hydrosim::testing::scratch("c
 
 const std::string kPlant = HYDROSIM_SOURCE_DIR "/scenarios/models/bench_default.xml";
 
-// A 0.5 s PI scenario; plant: a <plant .../> element.
+// A 2.1 s PI scenario, just over the reference period 2*pi/w = 2.001 s, the shortest run the
+// loader takes; plant: a <plant .../> element.
 std::string scenario(double kp_V_per_m, const std::string& plant = "<plant file=\"" + kPlant + "\"/>") {
     return "<scenario>\n  " + plant +
            "\n  <trajectory type=\"atan_sine\" amplitude=\"10 mm\" frequency=\"3.14 rad/s\" ramp_time_constant=\"1 s\"/>\n"
            "  <controller type=\"PI\" Ts=\"0.5 ms\"><PI kp=\"" + std::to_string(kp_V_per_m) + " V/m\" ki=\"500 V/(m*s)\"/></controller>\n"
-           "  <simulation duration=\"0.5 s\"/>\n</scenario>\n";
+           "  <simulation duration=\"2.1 s\"/>\n</scenario>\n";
 }
 
 const char* const kControllers[] = {"OFALuGre", "OFAC", "ESOC", "PI"};
@@ -160,7 +162,7 @@ TEST_F(Compare, NumbersAreThoseOfEachControllersSummary) {
         const auto s = ordered_json::parse(slurp(out() / name / "summary.json"));
         for (const char* k : {"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"})
             EXPECT_EQ(j["controllers"][name][k].get<double>(), s[k].get<double>()) << name << " " << k;
-        EXPECT_NEAR(s["sim_time_s"].get<double>(), 0.5, 1e-9);
+        EXPECT_NEAR(s["sim_time_s"].get<double>(), 2.1, 1e-9);
     }
     expectNoTemporaries(out());
 }
@@ -215,7 +217,7 @@ TEST(CompareDivergence, ADivergedRunIsReportedAndTheOthersAreWritten) {
     EXPECT_EQ(esoc["status"], "diverged");
     EXPECT_NE(esoc["failure"].get<std::string>().find("would cavitate"), std::string::npos) << esoc.dump();
     EXPECT_GT(esoc["failure_time_s"].get<double>(), 0.0);
-    EXPECT_LT(esoc["failure_time_s"].get<double>(), 0.5);
+    EXPECT_LT(esoc["failure_time_s"].get<double>(), 2.1);
     EXPECT_FALSE(fs::exists(d / "o/ESOC/summary.json"));
     for (const char* name : {"OFALuGre", "OFAC", "PI"}) {
         EXPECT_EQ(j["controllers"][name]["status"], "ok") << name;

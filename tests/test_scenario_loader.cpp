@@ -348,10 +348,35 @@ TEST(ScenarioLoader, RunsTooShortToIndexOrTooLargeToRecordAreBadInput) {
     // Output rows: 10^7 samples allowed, but not 4x10^6 rows at 0.5 ms.
     expectContains(errorOf(kScenario, {parseOverride("simulation.duration=2000 s"), parseOverride("simulation.output_interval=0.5 ms")}),
                    {"at most 2000000 output rows"});
-    // The largest runs that are allowed still load.
-    EXPECT_EQ(errorOf(kScenario, {parseOverride("simulation.duration=1 ms")}), "");
+    // The shortest and largest runs that are allowed still load (2 samples need a reference
+    // period of at most 1 ms).
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("simulation.duration=1 ms"), parseOverride("trajectory.frequency=1000 Hz")}), "");
     EXPECT_EQ(errorOf(kScenario, {parseOverride("simulation.duration=2000 s")}), "");
     EXPECT_EQ(errorOf(kScenario, {parseOverride("sensor.delay_samples=99999")}), "");
+}
+
+// The indexes are taken over the reference's last period: a run shorter than one is bad input,
+// naming the duration and what sets the period; one period (as the message shows it) is enough.
+TEST(ScenarioLoader, RunsShorterThanOneReferencePeriodAreBadInput) {
+    EXPECT_EQ(errorOf(with(R"(duration="50 s")", R"(duration="2 s")")),
+              "inline/t.xml:17: <simulation> attribute 'duration': expected at least one reference period 2*pi/w = "
+              "2.00101 s (the indexes are taken over the last period) (<trajectory> attribute 'frequency' at "
+              "inline/t.xml:12 is '3.14 rad/s'), got '2 s'");
+    expectContains(errorOf(kScenario, {parseOverride("simulation.duration=0.1 s")}),
+                   {"--set simulation.duration=0.1 s:", "at least one reference period 2*pi/w = 2.00101 s"});
+    // An override that lengthens the period is blamed for it.
+    expectContains(errorOf(kScenario, {parseOverride("trajectory.frequency=0.1 rad/s")}),
+                   {"--set trajectory.frequency=0.1 rad/s: <simulation> attribute 'duration' at inline/t.xml:17",
+                    "2*pi/w = 62.8319 s", "got '50 s'"});
+    // A constant reference is indexed over its last second.
+    expectContains(errorOf(kScenario, {parseOverride("trajectory.type=constant"), parseOverride("simulation.duration=0.9 s")}),
+                   {"--set simulation.duration=0.9 s:", "at least 1 s", "over the last second",
+                    "<trajectory> attribute 'type'"});
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("trajectory.type=constant"), parseOverride("simulation.duration=1 s")}), "");
+    // Exactly one period, and the period as the message shows it.
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("trajectory.frequency=1 Hz"), parseOverride("simulation.duration=1 s")}), "");
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("simulation.duration=2.00101 s")}), "");
+    expectContains(errorOf(kScenario, {parseOverride("simulation.duration=2.0009 s")}), {"2*pi/w = 2.00101 s"});
 }
 
 // A --set path of thousands of parts is refused before it builds as many nested elements, and a
@@ -612,7 +637,7 @@ TEST(Overrides, ChangeTheValuesOfAnInlineScenario) {
                                           {"plant.friction.sigma0", "1e8"},
                                           {"sensor.noise_std", "2 nm"},
                                           {"trajectory.amplitude", "5 mm"},
-                                          {"simulation.duration", "2 s"},
+                                          {"simulation.duration", "3 s"},
                                           {"plant.end_stops.enabled", "false"},
                                           {"name", "renamed"}});
     EXPECT_EQ(s.controller.samplePeriod_s, 0.25e-3);
@@ -621,7 +646,7 @@ TEST(Overrides, ChangeTheValuesOfAnInlineScenario) {
     EXPECT_EQ(s.plant.actuator.lugre.sigma0_N_per_m, 1e8);
     EXPECT_EQ(s.sensor.noiseStd_m, 2e-9);
     EXPECT_EQ(s.trajectory.amplitude_m, 5e-3);
-    EXPECT_EQ(s.simulation.duration_s, 2.0);
+    EXPECT_EQ(s.simulation.duration_s, 3.0);
     EXPECT_FALSE(s.plant.actuator.endStops.enabled);
     EXPECT_EQ(s.name, "renamed");
 }
