@@ -62,9 +62,28 @@ struct ActuatorParameters {
 
     double halfStroke_m() const { return 0.5 * stroke_m; }
     double midVolume_m3() const { return 0.5 * totalVolume_m3; }
+    // Chamber volumes at stroke s [m^3]: V1 = Vt/2 + A s, V2 = Vt/2 - A s; the reduced plant keeps
+    // Vt/2 on each side at every stroke.
+    double chamber1Volume_m3(double s_m) const {
+        return hydraulics == HydraulicsModel::TwoChamber ? midVolume_m3() + area_m2 * s_m : midVolume_m3();
+    }
+    double chamber2Volume_m3(double s_m) const {
+        return hydraulics == HydraulicsModel::TwoChamber ? midVolume_m3() - area_m2 * s_m : midVolume_m3();
+    }
     // Small-signal hydraulic natural frequency at mid-stroke [rad/s] for a load of massKg.
     double hydraulicNaturalFrequency(double mass_kg) const {
         return std::sqrt(4.0 * bulkModulus_Pa * area_m2 * area_m2 / (totalVolume_m3 * mass_kg));
+    }
+    // The same at stroke s: sqrt(be A^2 (1/V1 + 1/V2) / M) [rad/s].
+    double hydraulicNaturalFrequency(double mass_kg, double s_m) const {
+        const double inverseVolumes = 1.0 / chamber1Volume_m3(s_m) + 1.0 / chamber2Volume_m3(s_m);
+        return std::sqrt(bulkModulus_Pa * area_m2 * area_m2 * inverseVolumes / mass_kg);
+    }
+    // Rod speed at the saturated command with no load [m/s]: both chambers at (Ps + Pr)/2, so each
+    // land drops (Ps - Pr)/2 (PLANT.md "Derived figures": about 0.42 m/s).
+    double noLoadSpeed_m_per_s() const {
+        return valve.flowGainPerLand() * (valve.maxInput_V / valve.ratedInput_V) *
+               std::sqrt(0.5 * (supplyPressure_Pa - returnPressure_Pa)) / area_m2;
     }
 };
 

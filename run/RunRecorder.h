@@ -21,14 +21,15 @@ public:
     RunRecorder(const ScenarioSpec& spec, bool showProgress);
 
     bool record(const SampleRecord& r, const Controller& c) override;
-    // Stop the run when the integrator takes more than kMaxStepsPerSample attempted steps a sample
-    // over a window of kStepWindow samples: a plant too stiff for it (a tiny mass, a huge bulk
-    // modulus or contact stiffness) would otherwise run for hours. Counted, not timed, so a run
-    // stops at the same sample on every machine.
+    // Stop the run when the integrator takes more than kMaxStepsPerSample (spec/ScenarioSpec.h,
+    // whose bound loading checks the plant's time scales against) attempted steps a sample over a
+    // window of kStepWindow samples: a plant too stiff for it that loading cannot foresee (stiff
+    // only at times, or through the error control) would otherwise run for hours. Counted, not
+    // timed, so a run stops at the same sample on every machine.
     void watch(const SimTK::Integrator& integrator) { integrator_ = &integrator; }
     // Stop the run once it has taken maxWall_s of wall time (checked every 200 samples).
     void limitWallTime(double maxWall_s);
-    static constexpr long kMaxStepsPerSample = 1000, kStepWindow = 200;
+    static constexpr long kStepWindow = 200;
     // The budget between two samples, which runScenario gives the integrator as its internal step
     // limit (a plant far too stiff never reaches the next sample for record() to see it).
     static constexpr int kMaxStepsBetweenSamples = 100000;

@@ -64,6 +64,35 @@ struct SimulationSpec {
     std::uint64_t seed = 1;           // sensor noise
 };
 
+// The integrator's work budget: a run stops (run/RunRecorder) when its integrator attempts more
+// steps than this per sample, on average over a window of samples, and loading refuses a plant
+// whose fastest time scale would need more (plantTimeScales, stepsPerSample).
+constexpr long kMaxStepsPerSample = 1000;
+
+// The plant's fast time scales, as rates [1/s or rad/s] at its initial state; 0 where the plant
+// has no such dynamics. An implicit integrator steps over the decaying ones and is held back only
+// by the oscillations, marked (osc.).
+struct PlantTimeScales {
+    double hydraulic_rad_per_s = 0;   // osc.: sqrt(be A^2 (1/V1 + 1/V2) / M) at the initial stroke
+    double valve_rad_per_s = 0;       // the spool: omega_v (order 1: 1/tau = omega_v); 0 for order 0
+    double endStop_rad_per_s = 0;     // osc.: sqrt(k/M) in contact; 0 without end stops
+    // LuGre: N(v) = sigma0 v / g_s(v), at most sigma0 v / (fc tanh(b3 v)) (g_s >= fc tanh(b3 v)),
+    // taken at the no-load speed, the fastest the rod moves; at most the bristle rate cap.
+    double bristle_per_s = 0;
+    double bristleUncapped_per_s = 0; // that bound without the cap
+    double preSliding_rad_per_s = 0;  // osc., LuGre: sqrt(sigma0/M), the bristles as a spring at rest
+    double viscous_per_s = 0;         // sigma2/M, which acts at every speed (LuGre and viscous)
+    double leakage_per_s = 0;         // the pressures' decay: be (Ci (1/V1 + 1/V2) + Ce / min(V1, V2))
+    double load_rad_per_s = 0;        // osc. (forced): a sine load's frequency
+};
+PlantTimeScales plantTimeScales(const PlantSpec& p);
+
+// Explicit Runge-Kutta schemes are stable for |rate h| up to about 2.5 (on the negative real axis;
+// less for oscillations), so a sample of Ts needs at least about rate Ts / 2.5 steps.
+constexpr double kExplicitStabilityLimit = 2.5;
+inline double stepsPerSample(double rate, double samplePeriod_s) { return rate * samplePeriod_s / kExplicitStabilityLimit; }
+inline bool isImplicit(IntegratorType t) { return t == IntegratorType::CPodes; }
+
 struct ScenarioSpec {
     std::string name;                 // from the file name unless the file gives one
     std::string sourceFile;
