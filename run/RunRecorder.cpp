@@ -20,7 +20,7 @@ RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress)
 
 std::string RunRecorder::tooStiff(const ScenarioSpec& spec) {
     return std::string("the plant is too stiff for ") + toString(spec.simulation.integrator) +
-           " at this accuracy (check masses, bulk modulus, stiffnesses and the bristle rate cap)";
+           " at this accuracy (check masses, bulk modulus, stiffnesses, damping and the bristle rate cap)";
 }
 
 void RunRecorder::limitWallTime(double maxWall_s) {

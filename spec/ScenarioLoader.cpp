@@ -10,11 +10,15 @@
 #include <cstdint>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace hydrosim {
 
@@ -138,73 +142,102 @@ std::unique_ptr<Document> parseDocument(const std::string& text, const std::stri
 
 // ---- plant ----------------------------------------------------------------------------------
 
+// Stiffness fields are bounded where a rigid-body plant stops making sense: 1e12 N/m is a steel
+// bar 5 m2 in section and 1 m long (EA/L), beyond any end cap, rod or contact of a bench; as a
+// bristle stiffness it makes the deflection fc/sigma0 at a Coulomb level of 100 N an atom's size.
+const Range kStiffnessRange = Range::between(0.0, false, 1e12, true);
+// Frequencies likewise: the fastest servo valves reach 1-2 kHz, and a load above 1e5 rad/s
+// (16 kHz) excites the structure a rigid body does not have (an ideal valve is order="0").
+const Range kFrequencyRange = Range::between(0.0, false, 1e5, true);
+
 // The identified curve g_s and bristle stiffness: the plant's <friction> and a controller's
-// <nominal_friction> both carry it, with the same checks.
-void readStribeckCurve(ElementReader& e, LuGreParameters& f) {
+// <nominal_friction> both carry it, with the same checks. Returns fc and sigma0 as read.
+std::pair<Field, Field> readStribeckCurve(ElementReader& e, LuGreParameters& f) {
     const Range positive = Range::positive(), nonNegative = Range::nonNegative();
     const Field fs = e.quantity("fs", D::Force, f.fs_N);
     const Field fc = e.quantity("fc", D::Force, f.fc_N, positive);
     const Field b1 = e.quantity("b1", D::InverseVelocity, f.b1_s_per_m);
     const Field b2 = e.quantity("b2", D::InverseVelocity, f.b2_s_per_m, nonNegative);
     e.quantity("b3", D::InverseVelocity, f.b3_s_per_m, positive);
-    e.quantity("sigma0", D::Stiffness, f.sigma0_N_per_m, positive);
+    const Field sigma0 = e.quantity("sigma0", D::Stiffness, f.sigma0_N_per_m, kStiffnessRange);
     if (!(f.fs_N >= f.fc_N)) failContradiction(fs, {fc}, "a force >= fc = " + formatQuantity(f.fc_N, D::Force));
     if (!(f.b1_s_per_m >= f.b2_s_per_m))
         failContradiction(b1, {b2}, "an inverse velocity >= b2 = " + formatQuantity(f.b2_s_per_m, D::InverseVelocity));
+    return {fc, sigma0};
 }
 
+// The plant's fields as read, for the scenario's checks against it: the trajectory amplitude
+// against the stroke, the time scales against the sample period.
+struct PlantFields {
+    Field mass, initialStroke, area, stroke, volume, bulkModulus, ps, pr;
+    Field ratedFlow, valveFrequency, fc, sigma0, sigma2, bristleRateCap;
+    Field stopStiffness, internalLeakage, externalLeakage, loadFrequency;
+};
+
 // Reads the children of a plant root (a plant file's <plant>, or the inline <plant> of a scenario).
-// stroke is returned for the scenario's check of the trajectory amplitude against it.
-PlantSpec readPlant(ElementReader& r, Field& stroke) {
+PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
     PlantSpec p;
     ActuatorParameters& a = p.actuator;
     LuGreParameters& f = a.lugre;
+    ValveParameters& v = a.valve;
+    ExternalLoadSpec& l = p.externalLoad;
     auto absent = [&r](const char* element, const char* attribute, double value, D d) {
         return r.absentField(element, attribute, formatQuantity(value, d));
     };
-    Field initialStroke = absent("mechanics", "initial_stroke", p.initialStroke_m, D::Length);
-    Field area = absent("cylinder", "area", a.area_m2, D::Area);
-    Field volume = absent("cylinder", "total_volume", a.totalVolume_m3, D::Volume);
-    Field ps = absent("supply", "Ps", a.supplyPressure_Pa, D::Pressure);
-    Field pr = absent("supply", "Pr", a.returnPressure_Pa, D::Pressure);
-    stroke = absent("cylinder", "stroke", a.stroke_m, D::Length);
+    pf.mass = absent("mechanics", "mass", p.mass_kg, D::Mass);
+    pf.initialStroke = absent("mechanics", "initial_stroke", p.initialStroke_m, D::Length);
+    pf.area = absent("cylinder", "area", a.area_m2, D::Area);
+    pf.stroke = absent("cylinder", "stroke", a.stroke_m, D::Length);
+    pf.volume = absent("cylinder", "total_volume", a.totalVolume_m3, D::Volume);
+    pf.bulkModulus = absent("fluid", "bulk_modulus", a.bulkModulus_Pa, D::Pressure);
+    pf.ps = absent("supply", "Ps", a.supplyPressure_Pa, D::Pressure);
+    pf.pr = absent("supply", "Pr", a.returnPressure_Pa, D::Pressure);
+    pf.ratedFlow = absent("valve", "rated_flow", v.ratedFlow_m3_per_s, D::Flow);
+    pf.valveFrequency = absent("valve", "natural_frequency", v.naturalFrequency_rad_per_s, D::AngularFrequency);
+    pf.fc = absent("friction", "fc", f.fc_N, D::Force);
+    pf.sigma0 = absent("friction", "sigma0", f.sigma0_N_per_m, D::Stiffness);
+    pf.sigma2 = absent("friction", "sigma2", f.sigma2_Ns_per_m, D::Damping);
+    pf.bristleRateCap = absent("friction", "bristle_rate_cap", a.bristleRateCap_per_s, D::Rate);
+    pf.stopStiffness = absent("end_stops", "stiffness", a.endStops.stiffness_N_per_m, D::Stiffness);
+    pf.internalLeakage = absent("leakage", "internal", a.internalLeakage_m3_per_s_Pa, D::Leakage);
+    pf.externalLeakage = absent("leakage", "external", a.externalLeakage_m3_per_s_Pa, D::Leakage);
+    pf.loadFrequency = absent("external_load", "frequency", l.frequency_rad_per_s, D::AngularFrequency);
     const Range positive = Range::positive(), nonNegative = Range::nonNegative();
 
     r.child("mechanics", [&](ElementReader& e) {
-        e.quantity("mass", D::Mass, p.mass_kg, positive);
-        initialStroke = e.quantity("initial_stroke", D::Length, p.initialStroke_m);
+        pf.mass = e.quantity("mass", D::Mass, p.mass_kg, positive);
+        pf.initialStroke = e.quantity("initial_stroke", D::Length, p.initialStroke_m);
     });
     r.child("cylinder", [&](ElementReader& e) {
         e.choice("model",
                  {{"two_chamber", HydraulicsModel::TwoChamber}, {"load_pressure", HydraulicsModel::LoadPressure}},
                  a.hydraulics);
-        area = e.quantity("area", D::Area, a.area_m2, positive);
-        stroke = e.quantity("stroke", D::Length, a.stroke_m, positive);
-        volume = e.quantity("total_volume", D::Volume, a.totalVolume_m3, positive);
+        pf.area = e.quantity("area", D::Area, a.area_m2, positive);
+        pf.stroke = e.quantity("stroke", D::Length, a.stroke_m, positive);
+        pf.volume = e.quantity("total_volume", D::Volume, a.totalVolume_m3, positive);
     });
     // Physical ranges: mineral oils have 1.4-1.8 GPa, water 2.2 GPa (10 GPa bounds any liquid);
     // servo hydraulics run at up to 42 MPa, rarely 70 (100 MPa bounds them).
     r.child("fluid", [&](ElementReader& e) {
-        e.quantity("bulk_modulus", D::Pressure, a.bulkModulus_Pa, Range::between(0.0, false, 1e10, true));
+        pf.bulkModulus = e.quantity("bulk_modulus", D::Pressure, a.bulkModulus_Pa, Range::between(0.0, false, 1e10, true));
     });
     r.child("supply", [&](ElementReader& e) {
-        ps = e.quantity("Ps", D::Pressure, a.supplyPressure_Pa, Range::between(-INFINITY, false, 1e8, true));
-        pr = e.quantity("Pr", D::Pressure, a.returnPressure_Pa, Range::between(0.0, true, 1e8, true));
+        pf.ps = e.quantity("Ps", D::Pressure, a.supplyPressure_Pa, Range::between(-INFINITY, false, 1e8, true));
+        pf.pr = e.quantity("Pr", D::Pressure, a.returnPressure_Pa, Range::between(0.0, true, 1e8, true));
     });
     r.child("valve", [&](ElementReader& e) {
-        ValveParameters& v = a.valve;
         e.integer("order", v.order, 0, 2);
-        e.quantity("rated_flow", D::Flow, v.ratedFlow_m3_per_s, positive);
+        pf.ratedFlow = e.quantity("rated_flow", D::Flow, v.ratedFlow_m3_per_s, positive);
         e.quantity("rated_drop", D::Pressure, v.ratedDrop_Pa, positive);
         e.quantity("rated_input", D::Voltage, v.ratedInput_V, positive);
         e.quantity("max_input", D::Voltage, v.maxInput_V, positive);
-        e.quantity("natural_frequency", D::AngularFrequency, v.naturalFrequency_rad_per_s, positive);
+        pf.valveFrequency = e.quantity("natural_frequency", D::AngularFrequency, v.naturalFrequency_rad_per_s, kFrequencyRange);
         e.quantity("damping_ratio", D::Dimensionless, v.dampingRatio, positive);
         e.quantity("laminar_drop", D::Pressure, v.laminarDrop_Pa, positive);
     });
     r.child("leakage", [&](ElementReader& e) {
-        e.quantity("internal", D::Leakage, a.internalLeakage_m3_per_s_Pa, nonNegative);
-        e.quantity("external", D::Leakage, a.externalLeakage_m3_per_s_Pa, nonNegative);
+        pf.internalLeakage = e.quantity("internal", D::Leakage, a.internalLeakage_m3_per_s_Pa, nonNegative);
+        pf.externalLeakage = e.quantity("external", D::Leakage, a.externalLeakage_m3_per_s_Pa, nonNegative);
     });
     // Parameters of the models not chosen are still read and checked, so that switching the model
     // with --set never turns a valid file into an invalid one.
@@ -212,29 +245,31 @@ PlantSpec readPlant(ElementReader& r, Field& stroke) {
         e.choice("model",
                  {{"lugre", FrictionModel::LuGre}, {"viscous", FrictionModel::Viscous}, {"none", FrictionModel::None}},
                  a.friction);
-        readStribeckCurve(e, f);
+        std::tie(pf.fc, pf.sigma0) = readStribeckCurve(e, f);
         e.quantity("sigma1", D::Damping, f.sigma1_Ns_per_m, nonNegative);
-        e.quantity("sigma2", D::Damping, f.sigma2_Ns_per_m, nonNegative);
-        e.quantity("bristle_rate_cap", D::Rate, a.bristleRateCap_per_s, positive, /*allowInfinity=*/true);
+        pf.sigma2 = e.quantity("sigma2", D::Damping, f.sigma2_Ns_per_m, nonNegative);
+        pf.bristleRateCap = e.quantity("bristle_rate_cap", D::Rate, a.bristleRateCap_per_s, positive, /*allowInfinity=*/true);
     });
     r.child("end_stops", [&](ElementReader& e) {
         e.boolean("enabled", a.endStops.enabled);
-        e.quantity("stiffness", D::Stiffness, a.endStops.stiffness_N_per_m, positive);
+        pf.stopStiffness = e.quantity("stiffness", D::Stiffness, a.endStops.stiffness_N_per_m, kStiffnessRange);
         e.quantity("damping", D::InverseVelocity, a.endStops.damping_s_per_m, nonNegative);
     });
     r.child("external_load", [&](ElementReader& e) {
-        ExternalLoadSpec& l = p.externalLoad;
         e.choice("type",
                  {{"none", ExternalLoadType::None},
                   {"constant", ExternalLoadType::Constant},
                   {"sine", ExternalLoadType::Sine}},
                  l.type);
         e.quantity("force", D::Force, l.force_N);
-        Field w = e.quantity("frequency", D::AngularFrequency, l.frequency_rad_per_s, nonNegative);
+        pf.loadFrequency = e.quantity("frequency", D::AngularFrequency, l.frequency_rad_per_s,
+                                      Range::between(0.0, true, kFrequencyRange.high, true));
         if (l.type == ExternalLoadType::Sine && !(l.frequency_rad_per_s > 0))
-            fail(w, "an angular frequency > 0 rad/s for <external_load type=\"sine\">");
+            fail(pf.loadFrequency, "an angular frequency > 0 rad/s for <external_load type=\"sine\">");
     });
 
+    const Field &volume = pf.volume, &area = pf.area, &stroke = pf.stroke, &ps = pf.ps, &pr = pf.pr,
+                &initialStroke = pf.initialStroke;
     if (!(a.totalVolume_m3 > a.area_m2 * a.stroke_m))
         failContradiction(volume, {area, stroke},
                           "a volume > area*stroke = " + formatQuantity(a.area_m2 * a.stroke_m, D::Volume) +
@@ -362,6 +397,127 @@ Field readController(ElementReader& r, ControllerSpec& c) {
     return ts;
 }
 
+// ---- time scales ----------------------------------------------------------------------------
+
+std::string formatNumber(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return buf;
+}
+
+// One of the plant's time scales (PlantTimeScales) and the fields it comes from, each with the
+// factor by which its value changes the steps a sample from the default plant's (PLANT.md, Ts =
+// 0.5 ms): the largest factor names the field to blame, the others that raised it are context.
+struct Cause {
+    const Field* field;
+    double factor;
+};
+struct TimeScale {
+    std::string what;
+    double rate;
+    D dimension;
+    bool oscillation;   // what an implicit integrator must follow too
+    std::vector<Cause> causes;
+};
+
+// A plant whose fastest time scale would take the integrator more steps a sample than the run
+// may take (kMaxStepsPerSample) is refused here, naming why, rather than stopped by the budget
+// after a while (or, beyond 10^5 steps between two samples, before its first samples). The steps
+// are stability's lower bound for an explicit scheme, rate Ts / 2.5: a plant below it may still
+// exceed the budget at run time (stiff only at times, or through the error control).
+void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& ts, const Field& integrator) {
+    const PlantSpec p0;
+    const ActuatorParameters &a = s.plant.actuator, &a0 = p0.actuator;
+    const LuGreParameters &l = a.lugre, &l0 = a0.lugre;
+    const PlantTimeScales t = plantTimeScales(s.plant), t0 = plantTimeScales(p0);
+    const double Ts = s.controller.samplePeriod_s, Ts0 = ControllerSpec{}.samplePeriod_s;
+    const double M0_M = p0.mass_kg / s.plant.mass_kg;
+    // x / x0 for a value whose default may be 0 (then any positive value is all the cause).
+    auto ratio = [](double x, double x0) { return x0 > 0 ? x / x0 : x > 0 ? INFINITY : 1.0; };
+    // 1/V1 + 1/V2 at the initial stroke, relative to its mid-stroke value 4/Vt.
+    const double s0 = s.plant.initialStroke_m;
+    const double inverseVolumes = 1.0 / a.chamber1Volume_m3(s0) + 1.0 / a.chamber2Volume_m3(s0);
+    const double offMid = inverseVolumes * a.totalVolume_m3 / 4.0;
+    const double Vt0_Vt = a0.totalVolume_m3 / a.totalVolume_m3, be = a.bulkModulus_Pa / a0.bulkModulus_Pa;
+
+    std::vector<TimeScale> scales;
+    scales.push_back({"the hydraulic natural frequency sqrt(be A^2 (1/V1 + 1/V2)/M) at the initial stroke",
+                      t.hydraulic_rad_per_s, D::AngularFrequency, true,
+                      {{&f.mass, std::sqrt(M0_M)}, {&f.bulkModulus, std::sqrt(be)}, {&f.area, a.area_m2 / a0.area_m2},
+                       {&f.volume, std::sqrt(Vt0_Vt)}, {&f.initialStroke, std::sqrt(offMid)}}});
+    // Order 2 rings unless critically damped; order 1 only decays.
+    scales.push_back({a.valve.order == 1 ? "the valve's rate 1/tau = natural_frequency" : "the valve's natural frequency",
+                      t.valve_rad_per_s, D::AngularFrequency, a.valve.order == 2 && a.valve.dampingRatio < 1,
+                      {{&f.valveFrequency, ratio(a.valve.naturalFrequency_rad_per_s, a0.valve.naturalFrequency_rad_per_s)}}});
+    scales.push_back({"the end-stop contact frequency sqrt(k/M)", t.endStop_rad_per_s, D::AngularFrequency, true,
+                      {{&f.stopStiffness, std::sqrt(ratio(a.endStops.stiffness_N_per_m, a0.endStops.stiffness_N_per_m))},
+                       {&f.mass, std::sqrt(M0_M)}}});
+    if (t.bristle_per_s < t.bristleUncapped_per_s) {
+        scales.push_back({"the bristle relaxation rate N(v) = sigma0 v/g_s(v) capped at bristle_rate_cap", t.bristle_per_s,
+                          D::Rate, false,
+                          {{&f.bristleRateCap, ratio(a.bristleRateCap_per_s, a0.bristleRateCap_per_s)}, {&f.sigma0, 0.0}}});
+    } else {
+        // Uncapped, relative to the default plant's capped rate: the cap's own share is what
+        // lifting it gives the default curve (t0's uncapped over capped rate).
+        const double v = a.noLoadSpeed_m_per_s(), v0 = a0.noLoadSpeed_m_per_s();
+        scales.push_back({"the bristle relaxation rate N(v) = sigma0 v/g_s(v) at the no-load speed v = " + formatNumber(v) +
+                              " m/s, uncapped (bristle_rate_cap is above it; bounded by sigma0 v/(fc tanh(b3 v)))",
+                          t.bristle_per_s, D::Rate, false,
+                          {{&f.bristleRateCap, t0.bristleUncapped_per_s / t0.bristle_per_s},
+                           {&f.sigma0, l.sigma0_N_per_m / l0.sigma0_N_per_m},
+                           {&f.fc, l0.fc_N / l.fc_N},
+                           {&f.ratedFlow, v / v0}}});
+    }
+    scales.push_back({"the pre-sliding frequency sqrt(sigma0/M) of the bristles", t.preSliding_rad_per_s,
+                      D::AngularFrequency, true,
+                      {{&f.sigma0, std::sqrt(l.sigma0_N_per_m / l0.sigma0_N_per_m)}, {&f.mass, std::sqrt(M0_M)}}});
+    scales.push_back({"the viscous friction's rate sigma2/M", t.viscous_per_s, D::Rate, false,
+                      {{&f.sigma2, ratio(l.sigma2_Ns_per_m, l0.sigma2_Ns_per_m)}, {&f.mass, M0_M}}});
+    {
+        // The leakage coefficients' share, apart from the volumes and the bulk modulus.
+        const double internal = a.internalLeakage_m3_per_s_Pa * inverseVolumes;
+        const double external = a.externalLeakage_m3_per_s_Pa /
+                                std::min(a.chamber1Volume_m3(s0), a.chamber2Volume_m3(s0));
+        const double coefficients = ratio((internal + external) / inverseVolumes, a0.internalLeakage_m3_per_s_Pa);
+        scales.push_back({"the pressures' decay rate through the leakage be (Ci (1/V1 + 1/V2) + Ce/min(V1, V2))",
+                          t.leakage_per_s, D::Rate, false,
+                          {{internal >= external ? &f.internalLeakage : &f.externalLeakage, coefficients},
+                           {&f.bulkModulus, be}, {&f.volume, Vt0_Vt}, {&f.initialStroke, offMid}}});
+    }
+    scales.push_back({"the external sine load's frequency", t.load_rad_per_s, D::AngularFrequency, true,
+                      {{&f.loadFrequency, INFINITY}}});
+
+    const bool implicit = isImplicit(s.simulation.integrator);
+    const TimeScale* fastest = nullptr;
+    double steps = 0;
+    for (const TimeScale& scale : scales) {
+        const double n = stepsPerSample(scale.rate, Ts);
+        if ((scale.oscillation || !implicit) && n > steps) {
+            steps = n;
+            fastest = &scale;
+        }
+    }
+    if (!(steps > kMaxStepsPerSample)) return;
+
+    std::vector<Cause> causes = fastest->causes;
+    causes.push_back({&ts, Ts / Ts0});
+    const auto blamed = std::max_element(causes.begin(), causes.end(),
+                                         [](const Cause& x, const Cause& y) { return x.factor < y.factor; });
+    std::vector<Field> context;
+    for (const Cause& c : causes)
+        if (&c != &*blamed && (c.factor > 1 || c.field == &ts)) context.push_back(*c.field);
+    context.push_back(integrator);
+    const char* name = toString(s.simulation.integrator);
+    failContradiction(*blamed->field, context,
+                      std::string("a plant whose fastest ") + (implicit ? "oscillation " : "time scale ") + name +
+                          " can follow in at most " + std::to_string(kMaxStepsPerSample) +
+                          " steps per sample (the run's budget), but " + fastest->what + " is " +
+                          formatNumber(fastest->rate) + " " + siUnit(fastest->dimension) + ", which would need " +
+                          formatNumber(steps) + " steps per sample of Ts = " + formatQuantity(Ts, D::Time) +
+                          (implicit ? " (rate*Ts/2.5: about 2.5 rad of the oscillation a step)"
+                                    : " (rate*Ts/2.5: an explicit step is stable up to rate*step = 2.5)"));
+}
+
 // 10^7 samples: 5000 s at 2 kHz, 320 MB of samples; 2x10^6 rows: 2000 s at 1 ms, about 400 MB.
 constexpr double kMaxSamples = 1e7, kMaxOutputRows = 2e6;
 
@@ -385,12 +541,13 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
                    ": give <scenario name=\"...\">");
     }
 
-    Field stroke, amplitude, trajectoryType, frequency, ts, outputInterval, duration, delay;
+    PlantFields pf;
+    Field amplitude, trajectoryType, frequency, ts, outputInterval, duration, integrator, delay;
     r.requiredChild("plant", [&](ElementReader& e) {
         std::string file;
         const Field fileField = e.text("file", file);
         if (!plantDoc) {
-            s.plant = readPlant(e, stroke);
+            s.plant = readPlant(e, pf);
             s.plant.sourceFile = s.sourceFile;
             return;
         }
@@ -398,7 +555,7 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
             fail(fileField, "either file= or inline plant elements, not both (<" + std::string(c->Name()) + "> at " +
                                 e.origin().locate(*c) + ")");
         ElementReader plant(*plantDoc->dom.RootElement(), plantDoc->origin);
-        s.plant = readPlant(plant, stroke);
+        s.plant = readPlant(plant, pf);
         plant.finish();
         s.plant.sourceFile = plantDoc->origin.fileName();
     });
@@ -421,13 +578,13 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     r.requiredChild("simulation", [&](ElementReader& e) {
         SimulationSpec& m = s.simulation;
         duration = e.quantity("duration", D::Time, m.duration_s, Range::positive());
-        e.choice("integrator",
-                 {{toString(I::RungeKuttaMerson), I::RungeKuttaMerson},
-                  {toString(I::RungeKutta3), I::RungeKutta3},
-                  {toString(I::RungeKutta2), I::RungeKutta2},
-                  {toString(I::CPodes), I::CPodes},
-                  {toString(I::Verlet), I::Verlet}},
-                 m.integrator);
+        integrator = e.choice("integrator",
+                              {{toString(I::RungeKuttaMerson), I::RungeKuttaMerson},
+                               {toString(I::RungeKutta3), I::RungeKutta3},
+                               {toString(I::RungeKutta2), I::RungeKutta2},
+                               {toString(I::CPodes), I::CPodes},
+                               {toString(I::Verlet), I::Verlet}},
+                              m.integrator);
         e.quantity("accuracy", D::Dimensionless, m.accuracy, Range::between(0.0, false, 0.1, true));
         outputInterval = e.quantity("output_interval", D::Time, m.outputInterval_s, Range::positive());
         e.integer("seed", m.seed, 0, LLONG_MAX);
@@ -436,7 +593,7 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
 
     const double halfStroke = s.plant.actuator.halfStroke_m();
     if (!(std::abs(s.trajectory.amplitude_m) < halfStroke))
-        failContradiction(amplitude, {stroke},
+        failContradiction(amplitude, {pf.stroke},
                           "|amplitude| < stroke/2 = " + formatQuantity(halfStroke, D::Length) + " of the plant");
     const double Ts = s.controller.samplePeriod_s, interval = s.simulation.outputInterval_s;
     const double samples = std::round(interval / Ts);
@@ -468,6 +625,7 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
                                                           " output rows (duration / output_interval)");
     if (s.sensor.delaySamples >= runSamples)
         failContradiction(delay, {duration, ts}, "fewer delay samples than the run has samples (duration / Ts)");
+    checkTimeScales(s, pf, ts, integrator);
     return s;
 }
 
@@ -586,8 +744,8 @@ PlantSpec loadPlant(const std::string& file) {
 PlantSpec parsePlant(const std::string& xmlText, const std::string& fileNameForMessages) {
     const auto doc = parseDocument(xmlText, fileNameForMessages, "plant");
     ElementReader reader(doc->root(), doc->origin);
-    Field stroke;
-    PlantSpec p = readPlant(reader, stroke);
+    PlantFields fields;
+    PlantSpec p = readPlant(reader, fields);
     reader.finish();
     p.sourceFile = fileNameForMessages;
     return p;

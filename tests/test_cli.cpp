@@ -155,23 +155,36 @@ TEST(Cli, DivergenceStopsWithExitCode3AndNoOutputs) {
     EXPECT_FALSE(fs::exists(d / "o/summary.json"));
 }
 
-// A plant far too stiff for the explicit integrator stops with exit 3 and says why, instead of
-// running for hours: a 1e-9 kg load never reaches the second sample (more than 10^5 steps between
-// two samples); a 0.1 g load reaches samples, but at more than 1000 steps each.
+// A plant whose fastest time scale no explicit step budget can follow is bad input, found at load
+// time (before, a 1e-9 kg load ran until it hit the run-time budget): exit 2, naming the field.
+TEST(Cli, APlantTooFastForTheStepBudgetIsBadInput) {
+    const fs::path d = scratch("fast");
+    for (const char* mass : {"1e-9", "1e-4"})
+        expectBadInput(runHydrosim("run " + kNormal + " --out " + (d / "o").string() + " --set plant.mechanics.mass=" + mass, d),
+                       d / "o", {std::string("--set plant.mechanics.mass=") + mass, "at most 1000 steps per sample",
+                                 "sigma2/M", "rk3"});
+}
+
+// What loading cannot foresee stops at run time with exit 3 and says why, instead of running for
+// hours: a 2 g load passes the load-time check (its fastest steady time scale, sigma2/M = 2e6 1/s,
+// needs 400 steps a sample) but at rest its bristles damp it at (sigma1 + sigma2)/M = 2e7 1/s,
+// more than 1000 steps each sample; a bristle damping sigma1 of 1e11 N*s/m (at rest only, so not
+// checked at load) never lets it reach its second sample (more than 10^5 steps between two).
 TEST(Cli, APlantTooStiffForTheIntegratorStopsWithExitCode3) {
     const fs::path d = scratch("stiff");
-    const Result tiny = runHydrosim("run " + kNormal + " --out " + (d / "a").string() +
-                                        " --set plant.mechanics.mass=1e-9 --set simulation.duration=2.1", d);
-    EXPECT_EQ(tiny.exitCode, 3) << tiny.err;
-    EXPECT_NE(tiny.err.find("more than 100000 steps between two samples"), std::string::npos) << tiny.err;
-    EXPECT_NE(tiny.err.find("too stiff for rk3"), std::string::npos) << tiny.err;
+    const Result damped = runHydrosim("run " + kNormal + " --out " + (d / "a").string() +
+                                          " --set plant.friction.sigma1=1e11 --set simulation.duration=2.1", d);
+    EXPECT_EQ(damped.exitCode, 3) << damped.err;
+    EXPECT_NE(damped.err.find("more than 100000 steps between two samples"), std::string::npos) << damped.err;
+    EXPECT_NE(damped.err.find("too stiff for rk3"), std::string::npos) << damped.err;
     const Result light = runHydrosim("run " + kNormal + " --out " + (d / "b").string() +
-                                         " --set plant.mechanics.mass=1e-4 --set simulation.duration=2.1", d);
+                                         " --set plant.mechanics.mass=2e-3 --set simulation.duration=2.1", d);
     EXPECT_EQ(light.exitCode, 3) << light.err;
     EXPECT_NE(light.err.find("beyond its budget of 1000 a sample over 200 samples"), std::string::npos) << light.err;
     EXPECT_FALSE(fs::exists(d / "b/timeseries.csv"));
     // One line each, without SimTK's source locations.
     EXPECT_EQ(std::count(light.err.begin(), light.err.end(), '\n'), 1) << light.err;
+    EXPECT_EQ(std::count(damped.err.begin(), damped.err.end(), '\n'), 1) << damped.err;
 }
 
 // A path that is not UTF-8 cannot go into JSON as it is: it is written with U+FFFD in its place,

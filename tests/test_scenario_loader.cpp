@@ -164,6 +164,19 @@ TEST(ShippedScenarios, SlowPiDiffersOnlyInTheFrequency) {
     EXPECT_EQ(slow.simulation.duration_s, normal.simulation.duration_s);
 }
 
+// Every shipped scenario passes the load-time checks, the time scales against the step budget
+// and the run's length against the reference period among them.
+TEST(ShippedScenarios, EveryScenarioLoads) {
+    int count = 0;
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(kSourceDir) / "scenarios")) {
+        if (e.path().extension() != ".xml" || e.path().parent_path().filename() == "models") continue;
+        EXPECT_EQ(loadErrorOf(e.path()), "") << e.path();
+        ++count;
+    }
+    EXPECT_GE(count, 16);
+    EXPECT_NO_THROW(loadPlant(kSourceDir + "/scenarios/models/bench_default.xml"));
+}
+
 // The file and the struct defaults are both PLANT.md: they must agree to the last bit.
 TEST(ShippedScenarios, BenchDefaultPlantEqualsTheStructDefaults) {
     const PlantSpec p = loadPlant(kSourceDir + "/scenarios/models/bench_default.xml");
@@ -409,6 +422,139 @@ TEST(ScenarioLoader, SupplyPressureAndBulkModulusHavePhysicalUpperBounds) {
     expectContains(errorOf(kScenario, {parseOverride("plant.supply.Pr=2e8")}), {"--set plant.supply.Pr=2e8", "in [0, 1e+08] Pa"});
     expectContains(errorOf(kScenario, {parseOverride("plant.fluid.bulk_modulus=1e15")}), {"--set plant.fluid.bulk_modulus=1e15", "in (0, 1e+10] Pa"});
     EXPECT_EQ(errorOf(kScenario, {parseOverride("plant.supply.Ps=100 MPa"), parseOverride("plant.fluid.bulk_modulus=1e10")}), "");
+}
+
+// Stiffnesses and frequencies end where a rigid-body bench stops being one (1e12 N/m, 1e5 rad/s).
+TEST(ScenarioLoader, StiffnessesAndFrequenciesHavePhysicalUpperBounds) {
+    const std::vector<std::pair<std::string, const char*>> cases = {
+        {"plant.end_stops.stiffness=1e15 N/m", "in (0, 1e+12] N/m"},
+        {"plant.friction.sigma0=1e15", "in (0, 1e+12] N/m"},
+        {"plant.valve.natural_frequency=1e6 rad/s", "in (0, 100000] rad/s"},
+        {"plant.external_load.frequency=1e12 rad/s", "in [0, 100000] rad/s"}};
+    for (const auto& [set, expected] : cases)
+        expectContains(errorOf(kScenario, {parseOverride(set)}), {("--set " + set + ":").c_str(), expected});
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("plant.end_stops.stiffness=1e12"), parseOverride("plant.friction.sigma0=1e12"),
+                                  parseOverride("plant.valve.natural_frequency=1e5")}),
+              "");
+}
+
+// The plant's fast time scales (sqrt(k/M), rates) PLANT.md's plant has, far below what a sample
+// of 0.5 ms can take in 1000 explicit steps of rate*step <= 2.5.
+TEST(ScenarioLoader, TheDefaultPlantsTimeScalesAreFarBelowTheStepBudget) {
+    const PlantSpec p;
+    const PlantTimeScales t = plantTimeScales(p);
+    EXPECT_NEAR(t.hydraulic_rad_per_s, p.actuator.hydraulicNaturalFrequency(p.mass_kg), 1e-9);
+    EXPECT_NEAR(t.hydraulic_rad_per_s, 426.5, 0.1);   // PLANT.md: about 426 rad/s
+    EXPECT_NEAR(t.valve_rad_per_s, 2 * M_PI * 120, 1e-9);
+    EXPECT_NEAR(t.endStop_rad_per_s, std::sqrt(2e8 / 30.0), 1e-9);
+    EXPECT_NEAR(p.actuator.noLoadSpeed_m_per_s(), 0.418, 1e-3);   // PLANT.md: about 0.42 m/s
+    EXPECT_NEAR(t.bristleUncapped_per_s, 2.4e8 * p.actuator.noLoadSpeed_m_per_s() / 100.0, 1.0);
+    EXPECT_EQ(t.bristle_per_s, 5000.0);
+    EXPECT_NEAR(t.preSliding_rad_per_s, std::sqrt(2.4e8 / 30.0), 1e-9);
+    EXPECT_NEAR(t.viscous_per_s, 4000.0 / 30.0, 1e-9);
+    EXPECT_NEAR(t.leakage_per_s, 2e8 * 7e-12 * 4.0 / 1.2e-4, 1e-12);
+    EXPECT_EQ(t.load_rad_per_s, 0.0);
+    for (const double rate : {t.hydraulic_rad_per_s, t.valve_rad_per_s, t.endStop_rad_per_s, t.bristle_per_s,
+                              t.preSliding_rad_per_s, t.viscous_per_s, t.leakage_per_s})
+        EXPECT_LE(stepsPerSample(rate, 0.5e-3), 1.0) << rate;
+    // Exact LuGre (README's --set plant.friction.bristle_rate_cap=inf) is 200 steps a sample.
+    EXPECT_NEAR(stepsPerSample(t.bristleUncapped_per_s, 0.5e-3), 200.7, 0.1);
+    EXPECT_EQ(errorOf(kScenario, {parseOverride("plant.friction.bristle_rate_cap=inf")}), "");
+}
+
+// A plant whose fastest time scale would take more than the run's budget of steps a sample is
+// refused at load, naming the scale and the field most responsible (the one farthest from the
+// default plant), instead of running into the budget (or 10^5 steps before its first sample).
+TEST(ScenarioLoader, PlantsTooFastForTheStepBudgetAreBadInput) {
+    const auto set = [](std::initializer_list<const char*> sets) {
+        std::vector<Override> o;
+        for (const char* s : sets) o.push_back(parseOverride(s));
+        return errorOf(kScenario, o);
+    };
+    const char* budget = "a plant whose fastest time scale rk_merson can follow in at most 1000 steps per sample";
+    // Through the mass: sigma2/M is the fastest with friction, the hydraulic frequency without.
+    expectContains(set({"plant.mechanics.mass=1e-9 kg"}),
+                   {"--set plant.mechanics.mass=1e-9 kg:", budget, "the viscous friction's rate sigma2/M is 4e+12 1/s",
+                    "would need 8e+08 steps per sample of Ts = 0.0005 s", "<controller> attribute 'Ts' at inline/t.xml:13",
+                    "got '1e-9 kg'"});
+    expectContains(set({"plant.mechanics.mass=1e-9 kg", "plant.friction.model=none", "plant.end_stops.enabled=false"}),
+                   {"--set plant.mechanics.mass=1e-9 kg:",
+                    "the hydraulic natural frequency sqrt(be A^2 (1/V1 + 1/V2)/M) at the initial stroke is 7.39e+07 rad/s",
+                    "would need 1.48e+04 steps"});
+    // The stiffest liquid in a chamber of 1e-12 m3 at the start (1 nm from the cap, 1e-12 m3 dead
+    // volume): the initial stroke moved the frequency most, and the message names the others.
+    const std::string stiffOil =
+        set({"plant.fluid.bulk_modulus=1e10", "plant.cylinder.total_volume=7.9620641e-5 m3",
+             "plant.mechanics.initial_stroke=43.999999 mm", "plant.leakage.internal=0"});
+    expectContains(stiffOil, {"--set plant.mechanics.initial_stroke=43.999999 mm:", "the hydraulic natural frequency",
+                              "is 1.39e+07 rad/s", "<fluid> attribute 'bulk_modulus' at --set plant.fluid.bulk_modulus=1e10",
+                              "<cylinder> attribute 'total_volume'"});
+    // The same chamber with the default leakage empties faster than it rings.
+    expectContains(set({"plant.fluid.bulk_modulus=1e10", "plant.cylinder.total_volume=7.9620641e-5 m3",
+                        "plant.mechanics.initial_stroke=43.999999 mm"}),
+                   {"--set plant.mechanics.initial_stroke=43.999999 mm:", "through the leakage"});
+    expectContains(set({"plant.leakage.internal=1e-3"}), {"--set plant.leakage.internal=1e-3:", "through the leakage", "6.67e+09 1/s"});
+    expectContains(set({"plant.leakage.external=1e-3"}), {"--set plant.leakage.external=1e-3:", "through the leakage"});
+    // End stops: 1e12 N/m (the bound) on a 10 g load; the stiffness is the larger cause.
+    expectContains(set({"plant.end_stops.stiffness=1e12", "plant.mechanics.mass=10 g"}),
+                   {"--set plant.end_stops.stiffness=1e12:", "the end-stop contact frequency sqrt(k/M) is 1e+07 rad/s",
+                    "<mechanics> attribute 'mass' at --set plant.mechanics.mass=10 g"});
+    EXPECT_EQ(set({"plant.end_stops.stiffness=1e12", "plant.mechanics.mass=10 g", "plant.end_stops.enabled=false"}), "");
+    // Bristles: exact LuGre with sigma0 at its bound relaxes at up to sigma0 v/fc at the no-load
+    // speed; capped, the cap is the rate.
+    expectContains(set({"plant.friction.sigma0=1e12", "plant.friction.bristle_rate_cap=inf"}),
+                   {"--set plant.friction.sigma0=1e12:", "the bristle relaxation rate N(v) = sigma0 v/g_s(v) at the no-load speed v = 0.418 m/s, uncapped",
+                    "is 4.18e+09 1/s", "<friction> attribute 'bristle_rate_cap' at --set plant.friction.bristle_rate_cap=inf is 'inf'"});
+    expectContains(set({"plant.friction.sigma0=1e12", "plant.friction.bristle_rate_cap=1e7"}),
+                   {"--set plant.friction.bristle_rate_cap=1e7:", "capped at bristle_rate_cap is 1e+07 1/s", "2e+03 steps"});
+    EXPECT_EQ(set({"plant.friction.sigma0=1e12"}), "");   // capped at the default 5000 1/s
+    EXPECT_EQ(set({"plant.friction.sigma0=1e12", "plant.friction.model=viscous", "plant.friction.bristle_rate_cap=inf"}), "");
+    // The sample period multiplies every scale: exact LuGre at 10 ms, the default plant at 1 s.
+    expectContains(set({"plant.friction.bristle_rate_cap=inf", "controller.Ts=10 ms", "simulation.output_interval=10 ms"}),
+                   {"--set plant.friction.bristle_rate_cap=inf:", "uncapped", "4.02e+03 steps per sample of Ts = 0.01 s"});
+    expectContains(set({"controller.Ts=1 s", "simulation.output_interval=1 s"}),
+                   {"--set controller.Ts=1 s:", "capped at bristle_rate_cap is 5e+03 1/s", "2e+03 steps per sample of Ts = 1 s"});
+    // The valve and a sine load at their bounds, sampled at 20 Hz.
+    expectContains(set({"plant.valve.natural_frequency=1e5", "controller.Ts=50 ms", "simulation.output_interval=50 ms"}),
+                   {"--set plant.valve.natural_frequency=1e5:", "the valve's natural frequency is 1e+05 rad/s", "2e+03 steps"});
+    expectContains(set({"plant.valve.natural_frequency=1e5", "plant.valve.order=1", "controller.Ts=50 ms",
+                        "simulation.output_interval=50 ms"}),
+                   {"--set plant.valve.natural_frequency=1e5:", "the valve's rate 1/tau = natural_frequency"});
+    EXPECT_EQ(set({"plant.valve.natural_frequency=1e5", "plant.valve.order=0", "controller.Ts=50 ms",
+                   "simulation.output_interval=50 ms"}),
+              "");
+    expectContains(set({"plant.external_load.type=sine", "plant.external_load.force=10 N", "plant.external_load.frequency=1e5",
+                        "controller.Ts=50 ms", "simulation.output_interval=50 ms"}),
+                   {"--set plant.external_load.frequency=1e5:", "the external sine load's frequency is 1e+05 rad/s"});
+    // Written in the file, the field is named at its line.
+    expectContains(errorOf(with(R"(mass="30 kg")", R"(mass="1e-6 g")")),
+                   {"inline/t.xml:3: <mechanics> attribute 'mass': expected a plant whose fastest time scale", "got '1e-6 g'"});
+}
+
+// An implicit integrator steps over decaying time scales: only the oscillations (hydraulic, end
+// stops, pre-sliding bristles, an underdamped valve, a sine load) are held against the budget.
+TEST(ScenarioLoader, ForCpodesOnlyTheOscillationsCount) {
+    const auto cpodes = [](std::initializer_list<const char*> sets) {
+        std::vector<Override> o{parseOverride("simulation.integrator=cpodes")};
+        for (const char* s : sets) o.push_back(parseOverride(s));
+        return errorOf(kScenario, o);
+    };
+    EXPECT_EQ(cpodes({"plant.friction.sigma0=1e12", "plant.friction.bristle_rate_cap=inf"}), "");
+    EXPECT_EQ(cpodes({"plant.leakage.internal=1e-3"}), "");
+    EXPECT_EQ(cpodes({"plant.mechanics.mass=1e-4 kg"}), "");   // sigma2/M = 4e7 1/s decays
+    expectContains(cpodes({"plant.mechanics.mass=1e-9 kg"}),
+                   {"--set plant.mechanics.mass=1e-9 kg:", "a plant whose fastest oscillation cpodes can follow",
+                    "the pre-sliding frequency sqrt(sigma0/M)", "about 2.5 rad of the oscillation a step",
+                    "<simulation> attribute 'integrator' at --set simulation.integrator=cpodes"});
+    expectContains(cpodes({"plant.end_stops.stiffness=1e12", "plant.mechanics.mass=10 g"}),
+                   {"--set plant.end_stops.stiffness=1e12:", "the end-stop contact frequency"});
+    expectContains(cpodes({"plant.external_load.type=sine", "plant.external_load.frequency=1e5", "controller.Ts=50 ms",
+                           "simulation.output_interval=50 ms"}),
+                   {"the external sine load's frequency"});
+    // A first-order valve only decays; a second-order one at damping ratio 0.7 rings.
+    const char* slow[] = {"plant.valve.natural_frequency=1e5", "controller.Ts=50 ms", "simulation.output_interval=50 ms"};
+    expectContains(cpodes({slow[0], slow[1], slow[2]}), {"the valve's natural frequency"});
+    EXPECT_EQ(cpodes({slow[0], slow[1], slow[2], "plant.valve.order=1"}), "");
 }
 
 // Messages are one line, in words, with quoted values cut to a readable length.
