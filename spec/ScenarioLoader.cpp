@@ -422,9 +422,10 @@ struct TimeScale {
 
 // A plant whose fastest time scale would take the integrator more steps a sample than the run
 // may take (kMaxStepsPerSample) is refused here, naming why, rather than stopped by the budget
-// after a while (or, beyond 10^5 steps between two samples, before its first samples). The steps
-// are stability's lower bound for an explicit scheme, rate Ts / 2.5: a plant below it may still
-// exceed the budget at run time (stiff only at times, or through the error control).
+// after a while (or, beyond 10^5 steps between two samples, before it reaches a sample). The
+// steps are stability's lower bound for an explicit scheme, rate Ts / 2.5, so what is refused
+// could not run; a plant below it may still exceed the budget at run time (stiff only at times,
+// such as the bristle damping (sigma1 + sigma2)/M at rest, or through the error control).
 void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& ts, const Field& integrator) {
     const PlantSpec p0;
     const ActuatorParameters &a = s.plant.actuator, &a0 = p0.actuator;
@@ -455,7 +456,7 @@ void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& t
     if (t.bristle_per_s < t.bristleUncapped_per_s) {
         scales.push_back({"the bristle relaxation rate N(v) = sigma0 v/g_s(v) capped at bristle_rate_cap", t.bristle_per_s,
                           D::Rate, false,
-                          {{&f.bristleRateCap, ratio(a.bristleRateCap_per_s, a0.bristleRateCap_per_s)}, {&f.sigma0, 0.0}}});
+                          {{&f.bristleRateCap, ratio(a.bristleRateCap_per_s, a0.bristleRateCap_per_s)}}});
     } else {
         // Uncapped, relative to the default plant's capped rate: the cap's own share is what
         // lifting it gives the default curve (t0's uncapped over capped rate).
@@ -508,14 +509,16 @@ void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& t
         if (&c != &*blamed && (c.factor > 1 || c.field == &ts)) context.push_back(*c.field);
     context.push_back(integrator);
     const char* name = toString(s.simulation.integrator);
+    const std::string limit = formatNumber(kExplicitStabilityLimit);
     failContradiction(*blamed->field, context,
                       std::string("a plant whose fastest ") + (implicit ? "oscillation " : "time scale ") + name +
                           " can follow in at most " + std::to_string(kMaxStepsPerSample) +
                           " steps per sample (the run's budget), but " + fastest->what + " is " +
                           formatNumber(fastest->rate) + " " + siUnit(fastest->dimension) + ", which would need " +
                           formatNumber(steps) + " steps per sample of Ts = " + formatQuantity(Ts, D::Time) +
-                          (implicit ? " (rate*Ts/2.5: about 2.5 rad of the oscillation a step)"
-                                    : " (rate*Ts/2.5: an explicit step is stable up to rate*step = 2.5)"));
+                          " (rate*Ts/" + limit +
+                          (implicit ? ": about " + limit + " rad of the oscillation a step)"
+                                    : ": an explicit step is stable up to rate*step = " + limit + ")"));
 }
 
 // 10^7 samples: 5000 s at 2 kHz, 320 MB of samples; 2x10^6 rows: 2000 s at 1 ms, about 400 MB.

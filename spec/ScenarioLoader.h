@@ -34,7 +34,8 @@ ScenarioSpec loadScenario(const std::string& file, const std::vector<Override>& 
 // of fileNameForMessages.
 ScenarioSpec parseScenario(const std::string& xmlText, const std::string& fileNameForMessages,
                            const std::vector<Override>& overrides = {});
-// A plant model file (root <plant>).
+// A plant model file (root <plant>). Its time scales are checked only in a scenario, against the
+// scenario's sample period and integrator.
 PlantSpec loadPlant(const std::string& file);
 // As loadPlant on text already read.
 PlantSpec parsePlant(const std::string& xmlText, const std::string& fileNameForMessages);

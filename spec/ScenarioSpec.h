@@ -74,7 +74,7 @@ constexpr long kMaxStepsPerSample = 1000;
 // by the oscillations, marked (osc.).
 struct PlantTimeScales {
     double hydraulic_rad_per_s = 0;   // osc.: sqrt(be A^2 (1/V1 + 1/V2) / M) at the initial stroke
-    double valve_rad_per_s = 0;       // the spool: omega_v (order 1: 1/tau = omega_v); 0 for order 0
+    double valve_rad_per_s = 0;       // the spool: omega_v (order 1: 1/tau); osc. for order 2 with zeta < 1
     double endStop_rad_per_s = 0;     // osc.: sqrt(k/M) in contact; 0 without end stops
     // LuGre: N(v) = sigma0 v / g_s(v), at most sigma0 v / (fc tanh(b3 v)) (g_s >= fc tanh(b3 v)),
     // taken at the no-load speed, the fastest the rod moves; at most the bristle rate cap.
