@@ -219,7 +219,8 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
     // Physical ranges: mineral oils have 1.4-1.8 GPa, water 2.2 GPa (10 GPa bounds any liquid);
     // servo hydraulics run at up to 42 MPa, rarely 70 (100 MPa bounds them).
     r.child("fluid", [&](ElementReader& e) {
-        pf.bulkModulus = e.quantity("bulk_modulus", D::Pressure, a.bulkModulus_Pa, Range::between(0.0, false, 1e10, true));
+        pf.bulkModulus =
+            e.quantity("bulk_modulus", D::Pressure, a.bulkModulus_Pa, Range::between(0.0, false, 1e10, true));
     });
     r.child("supply", [&](ElementReader& e) {
         pf.ps = e.quantity("Ps", D::Pressure, a.supplyPressure_Pa, Range::between(-INFINITY, false, 1e8, true));
@@ -231,7 +232,8 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
         e.quantity("rated_drop", D::Pressure, v.ratedDrop_Pa, positive);
         e.quantity("rated_input", D::Voltage, v.ratedInput_V, positive);
         e.quantity("max_input", D::Voltage, v.maxInput_V, positive);
-        pf.valveFrequency = e.quantity("natural_frequency", D::AngularFrequency, v.naturalFrequency_rad_per_s, kFrequencyRange);
+        pf.valveFrequency =
+            e.quantity("natural_frequency", D::AngularFrequency, v.naturalFrequency_rad_per_s, kFrequencyRange);
         e.quantity("damping_ratio", D::Dimensionless, v.dampingRatio, positive);
         e.quantity("laminar_drop", D::Pressure, v.laminarDrop_Pa, positive);
     });
@@ -248,7 +250,8 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
         std::tie(pf.fc, pf.sigma0) = readStribeckCurve(e, f);
         e.quantity("sigma1", D::Damping, f.sigma1_Ns_per_m, nonNegative);
         pf.sigma2 = e.quantity("sigma2", D::Damping, f.sigma2_Ns_per_m, nonNegative);
-        pf.bristleRateCap = e.quantity("bristle_rate_cap", D::Rate, a.bristleRateCap_per_s, positive, /*allowInfinity=*/true);
+        pf.bristleRateCap =
+            e.quantity("bristle_rate_cap", D::Rate, a.bristleRateCap_per_s, positive, /*allowInfinity=*/true);
     });
     r.child("end_stops", [&](ElementReader& e) {
         e.boolean("enabled", a.endStops.enabled);
@@ -447,27 +450,29 @@ void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& t
                       {{&f.mass, std::sqrt(M0_M)}, {&f.bulkModulus, std::sqrt(be)}, {&f.area, a.area_m2 / a0.area_m2},
                        {&f.volume, std::sqrt(Vt0_Vt)}, {&f.initialStroke, std::sqrt(offMid)}}});
     // Order 2 rings unless critically damped; order 1 only decays.
-    scales.push_back({a.valve.order == 1 ? "the valve's rate 1/tau = natural_frequency" : "the valve's natural frequency",
-                      t.valve_rad_per_s, D::AngularFrequency, a.valve.order == 2 && a.valve.dampingRatio < 1,
-                      {{&f.valveFrequency, ratio(a.valve.naturalFrequency_rad_per_s, a0.valve.naturalFrequency_rad_per_s)}}});
+    const ValveParameters &v = a.valve, &v0 = a0.valve;
+    scales.push_back({v.order == 1 ? "the valve's rate 1/tau = natural_frequency" : "the valve's natural frequency",
+                      t.valve_rad_per_s, D::AngularFrequency, v.order == 2 && v.dampingRatio < 1,
+                      {{&f.valveFrequency, ratio(v.naturalFrequency_rad_per_s, v0.naturalFrequency_rad_per_s)}}});
     scales.push_back({"the end-stop contact frequency sqrt(k/M)", t.endStop_rad_per_s, D::AngularFrequency, true,
                       {{&f.stopStiffness, std::sqrt(ratio(a.endStops.stiffness_N_per_m, a0.endStops.stiffness_N_per_m))},
                        {&f.mass, std::sqrt(M0_M)}}});
     if (t.bristle_per_s < t.bristleUncapped_per_s) {
-        scales.push_back({"the bristle relaxation rate N(v) = sigma0 v/g_s(v) capped at bristle_rate_cap", t.bristle_per_s,
-                          D::Rate, false,
+        scales.push_back({"the bristle relaxation rate N(v) = sigma0 v/g_s(v) capped at bristle_rate_cap",
+                          t.bristle_per_s, D::Rate, false,
                           {{&f.bristleRateCap, ratio(a.bristleRateCap_per_s, a0.bristleRateCap_per_s)}}});
     } else {
         // Uncapped, relative to the default plant's capped rate: the cap's own share is what
         // lifting it gives the default curve (t0's uncapped over capped rate).
-        const double v = a.noLoadSpeed_m_per_s(), v0 = a0.noLoadSpeed_m_per_s();
-        scales.push_back({"the bristle relaxation rate N(v) = sigma0 v/g_s(v) at the no-load speed v = " + formatNumber(v) +
+        const double speed = a.noLoadSpeed_m_per_s(), speed0 = a0.noLoadSpeed_m_per_s();
+        scales.push_back({"the bristle relaxation rate N(v) = sigma0 v/g_s(v) at the no-load speed v = " +
+                              formatNumber(speed) +
                               " m/s, uncapped (bristle_rate_cap is above it; bounded by sigma0 v/(fc tanh(b3 v)))",
                           t.bristle_per_s, D::Rate, false,
                           {{&f.bristleRateCap, t0.bristleUncapped_per_s / t0.bristle_per_s},
                            {&f.sigma0, l.sigma0_N_per_m / l0.sigma0_N_per_m},
                            {&f.fc, l0.fc_N / l.fc_N},
-                           {&f.ratedFlow, v / v0}}});
+                           {&f.ratedFlow, speed / speed0}}});
     }
     scales.push_back({"the pre-sliding frequency sqrt(sigma0/M) of the bristles", t.preSliding_rad_per_s,
                       D::AngularFrequency, true,
@@ -492,7 +497,8 @@ void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& t
     const TimeScale* fastest = nullptr;
     double steps = 0;
     for (const TimeScale& scale : scales) {
-        const double n = stepsPerSample(scale.rate, Ts);
+        // NaN only from a chamber that rounding leaves empty at the initial stroke: not runnable.
+        const double n = std::isnan(scale.rate) ? INFINITY : stepsPerSample(scale.rate, Ts);
         if ((scale.oscillation || !implicit) && n > steps) {
             steps = n;
             fastest = &scale;
@@ -615,10 +621,12 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     const double period = s.trajectory.period_s();
     if (!(s.simulation.duration_s >= period * (1 - 1e-5))) {
         if (s.trajectory.type == TrajectoryType::AtanSine)
-            failContradiction(duration, {frequency}, "at least one reference period 2*pi/w = " + formatQuantity(period, D::Time) +
-                                                         " (the indexes are taken over the last period)");
-        failContradiction(duration, {trajectoryType}, "at least " + formatQuantity(period, D::Time) +
-                                                          " (the indexes of a constant reference are taken over the last second)");
+            failContradiction(duration, {frequency},
+                              "at least one reference period 2*pi/w = " + formatQuantity(period, D::Time) +
+                                  " (the indexes are taken over the last period)");
+        failContradiction(duration, {trajectoryType},
+                          "at least " + formatQuantity(period, D::Time) +
+                              " (the indexes of a constant reference are taken over the last second)");
     }
     if (runSamples > kMaxSamples)
         failContradiction(duration, {ts}, "at most " + std::to_string(long(kMaxSamples)) +

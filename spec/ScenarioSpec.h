@@ -90,7 +90,9 @@ PlantTimeScales plantTimeScales(const PlantSpec& p);
 // Explicit Runge-Kutta schemes are stable for |rate h| up to about 2.5 (on the negative real axis;
 // less for oscillations), so a sample of Ts needs at least about rate Ts / 2.5 steps.
 constexpr double kExplicitStabilityLimit = 2.5;
-inline double stepsPerSample(double rate, double samplePeriod_s) { return rate * samplePeriod_s / kExplicitStabilityLimit; }
+inline double stepsPerSample(double rate, double samplePeriod_s) {
+    return rate * samplePeriod_s / kExplicitStabilityLimit;
+}
 inline bool isImplicit(IntegratorType t) { return t == IntegratorType::CPodes; }
 
 struct ScenarioSpec {
