@@ -28,7 +28,7 @@ RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vecto
 
 std::string RunRecorder::tooStiff(const ScenarioSpec& spec) {
     return std::string("the plant is too stiff for ") + toString(spec.simulation.integrator) +
-           " at this accuracy (check masses, bulk modulus, stiffnesses and the bristle rate cap)";
+           " at this accuracy (check masses, bulk modulus, stiffnesses, damping and the bristle rate cap)";
 }
 
 void RunRecorder::limitWallTime(double maxWall_s, std::chrono::steady_clock::time_point start) {
