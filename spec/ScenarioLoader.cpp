@@ -594,7 +594,9 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
                                {toString(I::CPodes), I::CPodes},
                                {toString(I::Verlet), I::Verlet}},
                               m.integrator);
-        e.quantity("accuracy", D::Dimensionless, m.accuracy, Range::between(0.0, false, 0.1, true));
+        // Below 1e-14 no integrator can meet the accuracy in double precision (CPodes then prints
+        // its own complaints on stderr, rk3 shrinks its step to nothing).
+        e.quantity("accuracy", D::Dimensionless, m.accuracy, Range::between(1e-14, true, 0.1, true));
         outputInterval = e.quantity("output_interval", D::Time, m.outputInterval_s, Range::positive());
         e.integer("seed", m.seed, 0, LLONG_MAX);
     });

@@ -681,7 +681,11 @@ TEST(ScenarioLoader, BooleanIsTrueOrFalse) {
 
 TEST(ScenarioLoader, AccuracyAndIntegratorAreChecked) {
     expectContains(errorOf(with(R"(accuracy="1e-5")", R"(accuracy="0.5")")),
-                   {"inline/t.xml:17:", "'accuracy'", "in (0, 0.1]"});
+                   {"inline/t.xml:17:", "'accuracy'", "in [1e-14, 0.1]"});
+    // Finer than double precision holds: refused, not left to the integrator to fail on.
+    expectContains(errorOf(with(R"(accuracy="1e-5")", R"(accuracy="1e-300")")),
+                   {"inline/t.xml:17:", "'accuracy'", "in [1e-14, 0.1]", "'1e-300'"});
+    EXPECT_EQ(errorOf(with(R"(accuracy="1e-5")", R"(accuracy="1e-14")")), "");
     expectContains(errorOf(with(R"(integrator="rk_merson")", R"(integrator="euler")")),
                    {"inline/t.xml:17:", "'integrator'", "rk_merson, rk3, rk2, cpodes, verlet", "'euler'"});
 }
