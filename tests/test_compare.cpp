@@ -252,6 +252,25 @@ TEST(CompareBadInput, ABadOverrideWritesNothing) {
     }
 }
 
+// An unusable output folder is found before any of the four runs (the default scenarios take
+// 50 s each: these cases return at once), exit 2 with one line naming the path.
+TEST(CompareBadInput, AnUnusableOutputFolderIsBadInputBeforeAnyRun) {
+    const fs::path d = scratch("badout");
+    std::ofstream(d / "file") << "x";
+    fs::create_directories(d / "taken/PI/summary.json");
+    for (const auto& [out, why] : std::vector<std::pair<std::string, std::string>>{
+             {(d / "file").string(), "Not a directory"},
+             {(d / "file/sub").string(), "Not a directory"},
+             {(d / "taken").string(), "PI/summary.json is not one of hydrosim's outputs"}}) {
+        const Result r = runHydrosim("compare normal --out '" + out + "'", d);
+        EXPECT_EQ(r.exitCode, 2) << out << ": " << r.err;
+        EXPECT_NE(r.err.find(why), std::string::npos) << out << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(r.out.find("comparing"), std::string::npos) << "runs started for " << out;
+    }
+    EXPECT_TRUE(fs::is_directory(d / "taken/PI/summary.json"));
+}
+
 TEST(CompareBadInput, MissingFilesAndBadArgumentsWriteNothing) {
     const fs::path d = scratch("badargs");
     fs::create_directories(d / "scenarios");
