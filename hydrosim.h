@@ -18,6 +18,7 @@
 #include <hydrosim/forces/HydraulicActuator.h>
 
 #include <hydrosim/model/AtanSineTrajectory.h>
+#include <hydrosim/model/TableTrajectory.h>
 #include <hydrosim/model/BenchSystem.h>
 #include <hydrosim/model/ControllerEventHandler.h>
 

@@ -2,6 +2,7 @@
 hydrosim_layer(model
   SOURCES
     AtanSineTrajectory.cpp
+    TableTrajectory.cpp
     BenchSystem.cpp
     ReferenceTrajectory.cpp
     ControllerEventHandler.cpp

@@ -3,6 +3,7 @@
 #include <hydrosim/control/ESOController.h>
 #include <hydrosim/control/PIController.h>
 #include <hydrosim/model/AtanSineTrajectory.h>
+#include <hydrosim/model/TableTrajectory.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -34,6 +35,10 @@ std::unique_ptr<ReferenceTrajectory> makeReference(const TrajectorySpec& spec) {
         return std::make_unique<AtanSineTrajectory>(spec.amplitude_m, spec.frequency_rad_per_s, spec.rampTimeConstant_s);
     case TrajectoryType::Constant:
         return std::make_unique<FunctionReference>(std::make_shared<Function::Constant>(spec.amplitude_m, 1));
+    case TrajectoryType::Sine:
+        return std::make_unique<FunctionReference>(
+            std::make_shared<Function::Sinusoid>(spec.amplitude_m, spec.frequency_rad_per_s, spec.phase_rad));
+    case TrajectoryType::Table: return std::make_unique<TableTrajectory>(spec.tableTimes_s, spec.tableValues_m);
     }
     throw std::logic_error("makeReference: unknown trajectory type");
 }

@@ -306,6 +306,52 @@ std::unique_ptr<Document> loadReferencedPlant(const XMLElement& plant, const Xml
 
 // ---- scenario -------------------------------------------------------------------------------
 
+// A reference table: CSV rows "t,x" in s and m (a first line that is not numbers is a header),
+// at least 6 (a quintic spline's points), times strictly increasing from t >= 0. Errors name the
+// table file and line, after the attribute that names it.
+void readTrajectoryTable(const Field& f, const std::string& path, TrajectorySpec& t) {
+    std::string text, why;
+    if (!readFile(path, text, why)) fail(f, "a readable CSV file (" + path + ": " + why + ")");
+    t.tableFile = path;
+    t.tableTimes_s.clear();
+    t.tableValues_m.clear();
+    auto bad = [&](std::size_t line, const std::string& what) {
+        fail(f, "a table of t [s], x [m] rows (" + path + ":" + std::to_string(line) + ": " + what + ")");
+    };
+    constexpr std::size_t kMaxRows = 1000000;
+    std::size_t lineNo = 0;
+    for (std::size_t begin = 0; begin < text.size();) {
+        const std::size_t end = std::min(text.find('\n', begin), text.size());
+        std::string line = trim(text.substr(begin, end - begin));
+        begin = end + 1;
+        ++lineNo;
+        if (line.empty()) continue;
+        const std::size_t comma = line.find(',');
+        if (comma == std::string::npos || line.find(',', comma + 1) != std::string::npos) {
+            if (lineNo == 1 && t.tableTimes_s.empty()) continue;  // a header
+            bad(lineNo, "expected two comma-separated numbers, got " + shownText(line));
+        }
+        double tt = 0, x = 0;
+        try {
+            tt = parseQuantity(line.substr(0, comma), D::Time);
+            x = parseQuantity(line.substr(comma + 1), D::Length);
+        } catch (const QuantityError& q) {
+            if (lineNo == 1 && t.tableTimes_s.empty()) continue;  // a header such as "t,x"
+            bad(lineNo, std::string("expected ") + q.what() + ", got " + shownText(line));
+        }
+        if (tt < 0) bad(lineNo, "a time must not be negative");
+        if (!t.tableTimes_s.empty() && !(tt > t.tableTimes_s.back()))
+            bad(lineNo, "times must increase strictly");
+        if (t.tableTimes_s.size() == kMaxRows) bad(lineNo, "more than " + std::to_string(kMaxRows) + " rows");
+        t.tableTimes_s.push_back(tt);
+        t.tableValues_m.push_back(x);
+    }
+    if (t.tableTimes_s.size() < 6)
+        fail(f, "a table of at least 6 rows, for its quintic spline (" + path + " has " +
+                    std::to_string(t.tableTimes_s.size()) + ")");
+}
+
+
 // A controller type: its type= name, which is also the name of its gains element. Adding a
 // controller is one row here and one gains reader.
 struct ControllerKind {
@@ -572,11 +618,25 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
         TrajectorySpec& t = s.trajectory;
         trajectoryType = e.choice("type",
                                   {{toString(TrajectoryType::AtanSine), TrajectoryType::AtanSine},
-                                   {toString(TrajectoryType::Constant), TrajectoryType::Constant}},
+                                   {toString(TrajectoryType::Constant), TrajectoryType::Constant},
+                                   {toString(TrajectoryType::Sine), TrajectoryType::Sine},
+                                   {toString(TrajectoryType::Table), TrajectoryType::Table}},
                                   t.type, /*required=*/true);
+        // The shape attributes are read for every type, and ignored by those they do not shape,
+        // so that --set trajectory.type=... can switch a file's type; a table's file is not.
         amplitude = e.quantity("amplitude", D::Length, t.amplitude_m);
         frequency = e.quantity("frequency", D::AngularFrequency, t.frequency_rad_per_s, Range::positive());
         e.quantity("ramp_time_constant", D::Time, t.rampTimeConstant_s, Range::positive());
+        e.quantity("phase", D::Angle, t.phase_rad, Range::between(-2 * M_PI, true, 2 * M_PI, true));
+        std::string file;
+        const Field f = e.text("file", file);
+        if (t.type == TrajectoryType::Table) {
+            if (!f.present) fail(f, "a CSV file of t [s], x [m] rows for <trajectory type=\"table\">");
+            readTrajectoryTable(f, resolveBeside(e.origin().fileName(), file), t);
+            amplitude = f;
+        } else if (f.present) {
+            fail(f, "no file: only <trajectory type=\"table\"> reads one");
+        }
     });
     r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller); });
     r.child("sensor", [&](ElementReader& e) {
@@ -603,9 +663,11 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     r.finish();
 
     const double halfStroke = s.plant.actuator.halfStroke_m();
-    if (!(std::abs(s.trajectory.amplitude_m) < halfStroke))
+    if (!(s.trajectory.peak_m() < halfStroke))
         failContradiction(amplitude, {pf.stroke},
-                          "|amplitude| < stroke/2 = " + formatQuantity(halfStroke, D::Length) + " of the plant");
+                          std::string(s.trajectory.type == TrajectoryType::Table ? "a table whose |x| stays"
+                                                                                  : "|amplitude|") +
+                              " < stroke/2 = " + formatQuantity(halfStroke, D::Length) + " of the plant");
     const double Ts = s.controller.samplePeriod_s, interval = s.simulation.outputInterval_s;
     const double samples = std::round(interval / Ts);
     if (samples < 1 || std::abs(interval - samples * Ts) > 1e-9 * interval)
@@ -622,7 +684,11 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     // the period with, so that the value it names is accepted.
     const double period = s.trajectory.period_s();
     if (!(s.simulation.duration_s >= period * (1 - 1e-5))) {
-        if (s.trajectory.type == TrajectoryType::AtanSine)
+        if (s.trajectory.type == TrajectoryType::Table)
+            failContradiction(duration, {amplitude},
+                              "at least the table's span " + formatQuantity(period, D::Time) +
+                                  " (the indexes are taken over it)");
+        if (s.trajectory.type == TrajectoryType::AtanSine || s.trajectory.type == TrajectoryType::Sine)
             failContradiction(duration, {frequency},
                               "at least one reference period 2*pi/w = " + formatQuantity(period, D::Time) +
                                   " (the indexes are taken over the last period)");

@@ -7,10 +7,19 @@ namespace hydrosim {
 
 double TrajectorySpec::period_s() const {
     switch (type) {
-    case TrajectoryType::AtanSine: return 2.0 * M_PI / frequency_rad_per_s;
+    case TrajectoryType::AtanSine:
+    case TrajectoryType::Sine: return 2.0 * M_PI / frequency_rad_per_s;
     case TrajectoryType::Constant: return 1.0;
+    case TrajectoryType::Table: return tableTimes_s.empty() ? 1.0 : tableTimes_s.back() - tableTimes_s.front();
     }
     return 1.0;
+}
+
+double TrajectorySpec::peak_m() const {
+    if (type != TrajectoryType::Table) return std::abs(amplitude_m);
+    double peak = 0;
+    for (double x : tableValues_m) peak = std::max(peak, std::abs(x));
+    return peak;
 }
 
 PlantTimeScales plantTimeScales(const PlantSpec& p) {
@@ -60,6 +69,8 @@ const char* toString(TrajectoryType t) {
     switch (t) {
     case TrajectoryType::AtanSine: return "atan_sine";
     case TrajectoryType::Constant: return "constant";
+    case TrajectoryType::Sine: return "sine";
+    case TrajectoryType::Table: return "table";
     }
     return "?";
 }

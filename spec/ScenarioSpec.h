@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hydrosim {
 
@@ -31,6 +32,8 @@ struct PlantSpec {
 enum class TrajectoryType {
     AtanSine,   // x1d = A atan(sin(w t)) (1 - exp(-t/tau)) / (pi/4)   (paper Sect. 4)
     Constant,   // x1d = A
+    Sine,       // x1d = A sin(w t + phase)
+    Table,      // x1d from a CSV table (t, x), interpolated by a quintic spline; held beyond its ends
 };
 
 struct TrajectorySpec {
@@ -38,8 +41,14 @@ struct TrajectorySpec {
     double amplitude_m = 0.01;
     double frequency_rad_per_s = 3.14;
     double rampTimeConstant_s = 1.0;
-    // Period over which the tracking indexes are taken [s]; for Constant the whole last second.
+    double phase_rad = 0.0;                // Sine
+    std::string tableFile;                 // Table: the CSV file as resolved
+    std::vector<double> tableTimes_s, tableValues_m;  // Table: strictly increasing times
+    // Period over which the tracking indexes are taken [s]: 2 pi / w (AtanSine, Sine), the
+    // table's span (Table), the whole last second (Constant).
     double period_s() const;
+    // The largest |x1d| the reference reaches [m] (for a table, of its points).
+    double peak_m() const;
 };
 
 enum class ControllerType { OFALuGre, OFAC, ESOC, PI };

@@ -46,7 +46,7 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
-constexpr int kDimensions = int(hydrosim::Dimension::VoltPerAcceleration) + 1;
+constexpr int kDimensions = int(hydrosim::Dimension::Angle) + 1;
 
 } // namespace
 

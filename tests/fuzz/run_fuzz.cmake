@@ -29,10 +29,10 @@ foreach(f IN LISTS scenarios)
 endforeach()
 set(quantities "0.5" "5 mm" "1.2e-3 m2" "30 cm3" "10 l/min" "21 MPa" "0.5 ms" "30 kg" "2 kN" "1e7 N/m"
     "300 N*s/m" "0.01 s/m" "3.14 rad/s" "10 V" "1e-13 m3/(s*Pa)" "5000 1/s" "1000 V/m" "100 V/(m*s)"
-    "2 m/s2" "1e4 1/s2" "1e-5 V*s2/m")
+    "2 m/s2" "1e4 1/s2" "1e-5 V*s2/m" "30 deg")
 set(d 0)
 foreach(q IN LISTS quantities)
-  math(EXPR code "21 + ${d}")
+  math(EXPR code "22 + ${d}")
   string(ASCII ${code} selector)
   file(WRITE "${seeds}/quantity-${d}" "2${selector}${q}")
   math(EXPR d "${d} + 1")
