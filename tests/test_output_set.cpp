@@ -7,9 +7,11 @@
 
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/OutputSet.h>
+#include <hydrosim/report/TimeseriesWriter.h>
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <sys/resource.h>
 
 namespace fs = std::filesystem;
@@ -156,4 +158,58 @@ TEST(OutputSet, PeakMemoryDoesNotGrowWithTheDuration) {
     const std::string csv = slurp(d / "50/timeseries.csv");
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 50001);
     EXPECT_LT(longRun - shortRun, 4.0) << "peak " << shortRun << " MiB for 5 s, " << longRun << " MiB for 50 s";
+}
+
+// A disk that fills up during the run (/dev/full takes no byte): the writer says so, the run is
+// told to stop (row() returns false), and close() throws with the reason, instead of a truncated
+// timeseries.csv that looks complete.
+TEST(OutputSet, AFullDiskStopsTheTimeseriesWithItsReason) {
+    hydrosim::TimeseriesWriter w("/dev/full");
+    w.begin({"sig"}, 0, 1);
+    hydrosim::SampleRecord r;
+    const double signal = 1;
+    bool refused = false;
+    for (int i = 0; i < 100000 && !refused; ++i) refused = !w.row(r, &signal);
+    EXPECT_TRUE(refused) << "100000 rows accepted by a full disk";
+    try {
+        w.close();
+        ADD_FAILURE() << "close() did not throw";
+    } catch (const hydrosim::OutputError& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write /dev/full: No space left on device"), std::string::npos) << e.what();
+    }
+}
+
+// The same when the limit is met after many rows, in the writer thread (a file size limit of
+// 200 kB, about 1000 rows): the rows before it were written, and no more.
+TEST(OutputSet, AFileSizeLimitMidRunStopsTheTimeseriesWithItsReason) {
+    const fs::path d = scratch("fsize");
+    std::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing the process
+    rlimit old{};
+    getrlimit(RLIMIT_FSIZE, &old);
+    rlimit small = old;
+    small.rlim_cur = 200000;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    std::string what;
+    bool refused = false;
+    {
+        hydrosim::TimeseriesWriter w(d / "timeseries.csv");
+        w.begin({"sig"}, 0, 1);
+        hydrosim::SampleRecord r;
+        r.plant.P1_Pa = 1.234567891e6;
+        const double signal = 0.1234567891;
+        for (int i = 0; i < 200000 && !refused; ++i) {
+            r.t_s = i * 1e-3;
+            refused = !w.row(r, &signal);
+        }
+        try {
+            w.close();
+        } catch (const hydrosim::OutputError& e) {
+            what = e.what();
+        }
+    }
+    setrlimit(RLIMIT_FSIZE, &old);
+    EXPECT_TRUE(refused);
+    EXPECT_NE(what.find("File too large"), std::string::npos) << what;
+    EXPECT_LE(fs::file_size(d / "timeseries.csv"), 200000u);
+    EXPECT_GT(fs::file_size(d / "timeseries.csv"), 100000u);
 }
