@@ -4,5 +4,6 @@ hydrosim_layer(spec
     ScenarioSpec.cpp
     Units.cpp
     XmlSchema.cpp
+    XmlFile.cpp
     ScenarioLoader.cpp
   PUBLIC hydrosim::control hydrosim::physics tinyxml2::tinyxml2)

@@ -1,6 +1,7 @@
 #include <hydrosim/spec/ScenarioLoader.h>
 
 #include <hydrosim/spec/Units.h>
+#include <hydrosim/spec/XmlFile.h>
 #include <hydrosim/spec/XmlSchema.h>
 
 #include <tinyxml2.h>
@@ -33,98 +34,9 @@ struct Document {
     XMLElement& root() { return *dom.RootElement(); }
 };
 
-// Scenario and plant files are small text files: anything else (a device such as /dev/zero that
-// never ends, a FIFO that blocks, a huge file) is refused before it is opened or read whole.
-constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
-
-bool readFile(const std::string& path, std::string& text, std::string& why) {
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (ec || !fs::exists(st)) {
-        why = ec ? ec.message() : std::strerror(ENOENT);
-        return false;
-    }
-    if (fs::is_directory(st)) {
-        why = "is a directory";
-        return false;
-    }
-    if (!fs::is_regular_file(st)) {
-        why = "is not a regular file (a device, pipe or socket)";
-        return false;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        why = std::strerror(errno);
-        return false;
-    }
-    // Read in chunks up to one byte past the limit: the memory follows the file's real length
-    // (a file may grow after the status check), never the limit's 16 MiB.
-    text.clear();
-    char chunk[1 << 16];
-    while (text.size() <= kMaxFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
-        text.append(chunk, std::size_t(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-        why = "is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB, more than any scenario or plant file";
-        return false;
-    }
-    return true;
-}
-
-// tinyxml2's error codes, as what to look for in the file.
-std::string xmlErrorInWords(tinyxml2::XMLError e) {
-    using namespace tinyxml2;
-    switch (e) {
-    case XML_ERROR_PARSING_ELEMENT: return "an element is malformed (a missing '>' or '/>', or a bad name)";
-    case XML_ERROR_PARSING_ATTRIBUTE:
-        return "an attribute is malformed (a missing '=' or quote, or a '<' in its value)";
-    case XML_ERROR_PARSING_TEXT: return "text between elements is malformed (a stray '<' or '&')";
-    case XML_ERROR_PARSING_CDATA: return "a CDATA section is not closed";
-    case XML_ERROR_PARSING_COMMENT: return "a comment is not closed ('-->' is missing)";
-    case XML_ERROR_PARSING_DECLARATION: return "the <?xml ...?> declaration is malformed";
-    case XML_ERROR_PARSING_UNKNOWN: return "a '<!' construct that is not a comment or CDATA";
-    case XML_ERROR_EMPTY_DOCUMENT: return "the file holds no element (it is empty or only whitespace and comments)";
-    case XML_ERROR_MISMATCHED_ELEMENT: return "an element is closed by another element's end tag, or not at all";
-    case XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested too deeply";
-    default: return std::string("the XML cannot be read (") + XMLDocument::ErrorIDToName(e) + ")";
-    }
-}
-
-int lineAt(const std::string& text, std::size_t offset) {
-    return 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(offset), '\n'));
-}
-
-// What tinyxml2 would pass silently: a NUL byte ends its strings (so "5&#0; nm" read as "5", and
-// anything after a NUL in the file was ignored), and it decodes character references to code
-// points XML does not allow. The file must be UTF-8, which UTF-16 is not.
-void checkCharacters(const std::string& text, const XmlOrigin& origin) {
-    if (text.size() >= 2 && ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff')))
-        throw InputError(origin.fileName() + ": is UTF-16; scenario and plant files are read as UTF-8 (or ASCII) XML");
-    if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
-        throw InputError(origin.at(lineAt(text, nul)) + ": a NUL byte at offset " + std::to_string(nul) +
-                         ", which XML does not allow");
-    for (std::size_t at = text.find("&#"); at != std::string::npos; at = text.find("&#", at + 2)) {
-        const std::size_t end = text.find(';', at);
-        if (end == std::string::npos || end - at > 12) continue;  // malformed: tinyxml2 reports it
-        const bool hex = text[at + 2] == 'x';
-        const std::string digits = text.substr(at + (hex ? 3 : 2), end - at - (hex ? 3 : 2));
-        if (digits.empty() || digits.find_first_not_of(hex ? "0123456789abcdefABCDEF" : "0123456789") != std::string::npos)
-            continue;
-        const unsigned long c = std::stoul(digits, nullptr, hex ? 16 : 10);
-        const bool allowed = c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) ||
-                             (c >= 0xE000 && c <= 0xFFFD) || (c >= 0x10000 && c <= 0x10FFFF);
-        if (!allowed)
-            throw InputError(origin.at(lineAt(text, at)) + ": the character reference '" + text.substr(at, end - at + 1) +
-                             "' is not a character XML allows");
-    }
-}
-
 std::unique_ptr<Document> parseDocument(const std::string& text, const std::string& fileName, const char* rootName) {
     auto doc = std::make_unique<Document>(fileName);
-    checkCharacters(text, doc->origin);
-    if (doc->dom.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-        throw InputError(doc->origin.at(doc->dom.ErrorLineNum()) + ": malformed XML: " + xmlErrorInWords(doc->dom.ErrorID()));
-    if (!doc->dom.RootElement())  // only a declaration, comments or whitespace: valid to tinyxml2
-        throw InputError(fileName + ": malformed XML: " + xmlErrorInWords(tinyxml2::XML_ERROR_EMPTY_DOCUMENT));
+    parseXml(doc->dom, text, doc->origin);
     const XMLElement& root = doc->root();
     if (std::strcmp(root.Name(), rootName) != 0)
         throw InputError(doc->origin.at(root.GetLineNum()) + ": expected the root element <" + rootName + ">, got <" +
@@ -262,7 +174,7 @@ std::unique_ptr<Document> loadReferencedPlant(const XMLElement& plant, const Xml
     if (file.empty()) fail(f, "the name of a plant file");
     const std::string path = resolveBeside(scenario.fileName(), file);
     std::string text, why;
-    if (!readFile(path, text, why)) fail(f, "a readable plant file (" + path + ": " + why + ")");
+    if (!readInputFile(path, text, why)) fail(f, "a readable plant file (" + path + ": " + why + ")");
     return parseDocument(text, path, "plant");
 }
 
@@ -562,13 +474,13 @@ ScenarioSpec parseScenario(const std::string& xmlText, const std::string& fileNa
 
 ScenarioSpec loadScenario(const std::string& file, const std::vector<Override>& overrides) {
     std::string text, why;
-    if (!readFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
+    if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
     return parseScenario(text, file, overrides);
 }
 
 PlantSpec loadPlant(const std::string& file) {
     std::string text, why;
-    if (!readFile(file, text, why)) throw InputError(file + ": cannot read the plant file: " + why);
+    if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the plant file: " + why);
     return parsePlant(text, file);
 }
 
