@@ -42,11 +42,12 @@ else()
 endif()
 hydrosim_find(tinyxml2)
 hydrosim_find(nlohmann_json 3)
+hydrosim_find(urdfdom)   # Debian's liburdfdom-dev, for mechanism/ (URDF files)
 
 # Headers are included as <hydrosim/LAYER/NAME.h> inside the project as outside it: the build
 # tree's include folder holds hydrosim/LAYER as links to the source folders, and config.h.
 set(HYDROSIM_BUILD_INCLUDE_DIR "${PROJECT_BINARY_DIR}/include")
-set(HYDROSIM_LAYERS physics control forces model spec run report)
+set(HYDROSIM_LAYERS physics control forces model spec mechanism run report)
 file(MAKE_DIRECTORY "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim")
 foreach(layer IN LISTS HYDROSIM_LAYERS)
   file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${layer}" "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/${layer}" SYMBOLIC)
@@ -89,26 +90,35 @@ if(TARGET SimTKsimbody)
     add_subdirectory(model)
   endif()
 endif()
-set(HYDROSIM_SIMBODY_NDEBUG_VALUE 0)
-if(HYDROSIM_SIMBODY_NDEBUG)
-  set(HYDROSIM_SIMBODY_NDEBUG_VALUE 1)
-endif()
-configure_file(cmake/config.h.in "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/config.h" @ONLY)
 if(TARGET hydrosim_control AND TARGET tinyxml2::tinyxml2)
   add_subdirectory(spec)
+endif()
+set(HYDROSIM_MECHANISM_TARGET)
+if(TARGET hydrosim_model AND TARGET hydrosim_spec AND TARGET urdfdom::urdfdom_model)
+  add_subdirectory(mechanism)
+  set(HYDROSIM_MECHANISM_TARGET hydrosim::mechanism)
 endif()
 if(TARGET hydrosim_model AND TARGET hydrosim_spec)
   add_subdirectory(run)
   if(TARGET nlohmann_json::nlohmann_json)
     add_subdirectory(report)
     # Everything a consumer needs: the force element, controllers, the Simbody adapter, scenario
-    # loading, running and outputs.
-    hydrosim_layer(hydrosim PUBLIC hydrosim::report hydrosim::run hydrosim::spec hydrosim::model
-                   hydrosim::forces hydrosim::control hydrosim::physics)
+    # loading, running and outputs, URDF mechanisms (in a subproject only if urdfdom is there).
+    hydrosim_layer(hydrosim PUBLIC hydrosim::report hydrosim::run ${HYDROSIM_MECHANISM_TARGET} hydrosim::spec
+                   hydrosim::model hydrosim::forces hydrosim::control hydrosim::physics)
   endif()
 endif()
+set(HYDROSIM_SIMBODY_NDEBUG_VALUE 0)
+if(HYDROSIM_SIMBODY_NDEBUG)
+  set(HYDROSIM_SIMBODY_NDEBUG_VALUE 1)
+endif()
+set(HYDROSIM_HAS_MECHANISM_VALUE 0)
+if(TARGET hydrosim_mechanism)
+  set(HYDROSIM_HAS_MECHANISM_VALUE 1)
+endif()
+configure_file(cmake/config.h.in "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/config.h" @ONLY)
 if(NOT TARGET hydrosim_hydrosim)
-  message(STATUS "hydrosim: dependencies missing (Eigen3, Simbody, tinyxml2, nlohmann_json); "
+  message(STATUS "hydrosim: dependencies missing (Eigen3, Simbody, tinyxml2, nlohmann_json, urdfdom); "
                  "only some layers are available")
 endif()
 

@@ -24,6 +24,10 @@
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 
+#if HYDROSIM_HAS_MECHANISM
+#include <hydrosim/mechanism/UrdfMechanism.h>
+#endif
+
 #include <hydrosim/run/ScenarioSystem.h>
 #include <hydrosim/run/Simulation.h>
 

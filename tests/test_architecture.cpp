@@ -19,9 +19,10 @@ TEST(Architecture, EveryLayerIncludesOnlyTheLayersBelowIt) {
         {"forces", {"forces", "physics", "config.h"}},
         {"model", {"model", "forces", "control", "physics"}},
         {"spec", {"spec", "control", "physics"}},
+        {"mechanism", {"mechanism", "model", "forces", "spec", "control", "physics"}},
         {"run", {"run", "model", "spec", "forces", "control", "physics"}},
         {"report", {"report", "run", "model", "spec", "forces", "control", "physics"}},
-        {"apps", {"hydrosim.h", "report", "run", "model", "spec", "forces", "control", "physics"}},
+        {"apps", {"hydrosim.h", "report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
     };
     const std::set<std::string> simbodyFree = {"physics", "control", "spec"};
     const std::regex include(R"(^\s*#\s*include\s*<(hydrosim/([^/>]+)|Simbody\.h|SimTK[^>]*)[^>]*>)");

@@ -1,0 +1,142 @@
+#pragma once
+// A mechanism described by a URDF file (ROS's Unified Robot Description Format, version 1.0),
+// read with urdfdom and built as Simbody MobilizedBodies in a SimbodyMatterSubsystem.
+//
+// Units: URDF's, which are SI: lengths m, angles rad, masses kg, inertias kg m^2; q and u of a
+// joint are rad and rad/s for rotations, m and m/s for translations.
+//
+// What is read: <robot name> with its <link>s and <joint>s. A link's <inertial> (<origin xyz rpy>,
+// <mass value>, <inertia ixx ixy ixz iyy iyz izz>); a joint's type, <origin xyz rpy>,
+// <parent link>, <child link> and <axis xyz> (default 1 0 0). <visual>, <collision>, <material>,
+// <limit> (which urdfdom requires on revolute and prismatic joints), <safety_controller>,
+// <calibration> and other elements are accepted and not modelled: joint limits are not enforced
+// (in hydrosim the cylinders' end stops bound the motion). <dynamics> with a non-zero damping or
+// friction and <mimic> are refused, since ignoring them would change the physics silently.
+//
+// Conventions:
+//   - Ground. A root link named "world" is Ground (it must have no <inertial>). Any other root
+//     link is welded to Ground at the Ground origin, its frame Ground's: a fixed base. A floating
+//     base is an explicit `floating` joint from "world". Gravity is not part of the file: add a
+//     Force::Gravity to the system.
+//   - Frames, exactly as URDF defines them: a joint's <origin xyz rpy> is the pose of the joint
+//     frame J in the parent link's frame P; the child link's frame coincides with J at q = 0;
+//     <axis> is given in J (normalised here). rpy are fixed-axis roll (x), pitch (y), yaw (z):
+//     R = Rz(yaw) Ry(pitch) Rx(roll).
+//   - Mobilizers: revolute and continuous -> MobilizedBody::Pin, prismatic -> Slider, fixed ->
+//     Weld, floating -> Free, planar -> Planar. The mobilizer's own axis (Pin and Planar: z,
+//     Slider: x) is turned onto the URDF axis by the smallest rotation that does it (a half turn
+//     about J's x when the axis is J's -z, or about J's z when it is J's -x), the same rotation on
+//     the inboard frame F (in P) and on the outboard frame M (in the child), so F = M at q = 0 and
+//     q = 0 is URDF's zero. A positive q turns about (right-hand rule) or moves along +axis.
+//   - Coordinates. Pin, Slider: one q (angle, displacement) and one u. Planar: q = (angle about
+//     the axis, then translations along the plane's two axes: J's x and y turned by the same
+//     smallest rotation, so J's own x and y for an axis along J's z), u their rates. Free
+//     (Simbody's default quaternion mode): q = (quaternion w x y z of the child frame in J, then
+//     the child origin in J), u = (angular velocity in J, velocity of the child origin in J): 7 q
+//     and 6 u; MobilizedBody::setQToFitTransform sets a pose. Weld: none.
+//   - Mass: <inertial><origin xyz rpy> is the centre of mass and the orientation of the inertia
+//     frame in the link frame; the inertia is about the centre of mass in that frame. It is turned
+//     into the link frame (R I R^T) and shifted to the link origin for Simbody's MassProperties.
+//     Every link but the root must have an <inertial> with mass > 0 and a physically valid
+//     inertia (positive definite, principal moments satisfying the triangle inequalities), except
+//     a link under a fixed joint without <inertial>, which is massless by design (a frame).
+//   - Order: links and joints in tree order, depth first from the root, children in the order of
+//     their joints in the file; the MobilizedBodies are added in that order.
+//
+// Every error in the file is an InputError with a one-line message naming the file, the line and
+// the element: "FILE:LINE: <joint name='j'> attribute 'type': expected ..., got '...'".
+#include <hydrosim/forces/SimbodyAbi.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hydrosim {
+
+enum class UrdfJointType { Revolute, Continuous, Prismatic, Fixed, Floating, Planar };
+
+// URDF's name of a joint type: "revolute", ...
+const char* urdfJointTypeName(UrdfJointType type);
+
+struct UrdfLink {
+    std::string name;
+    int line = 0;                 // of its <link> element
+    std::string parentJoint;      // "" for the root
+    bool massless = false;        // the root, or a link without <inertial> under a fixed joint
+    // In the link frame, about the link origin (Simbody's convention); zero when massless.
+    SimTK::MassProperties massProperties{0, SimTK::Vec3(0), SimTK::Inertia(0)};
+};
+
+struct UrdfJoint {
+    std::string name;
+    int line = 0;                 // of its <joint> element
+    UrdfJointType type = UrdfJointType::Fixed;
+    std::string parentLink, childLink;
+    SimTK::Transform X_PJ;        // the joint frame in the parent link frame (<origin>)
+    SimTK::UnitVec3 axis{1, 0, 0};// in the joint frame, normalised (unused by fixed and floating)
+    int numQ = 0, numU = 0;       // coordinates and speeds of its mobilizer (Free: 7 and 6)
+};
+
+class UrdfMechanism {
+public:
+    // Reads and validates a URDF file; InputError for any problem (also an unreadable file).
+    static UrdfMechanism load(const std::string& file);
+    // As load, on text already read; fileNameForMessages names it in messages.
+    static UrdfMechanism parse(const std::string& xmlText, const std::string& fileNameForMessages);
+
+    const std::string& name() const { return name_; }          // <robot name>
+    const std::string& fileName() const { return fileName_; }
+    const std::string& rootLink() const { return links_.front().name; }
+    bool rootIsGround() const { return links_.front().name == "world"; }
+
+    const std::vector<UrdfLink>& links() const { return links_; }     // tree order, root first
+    const std::vector<UrdfJoint>& joints() const { return joints_; }  // tree order
+    // By name; InputError naming the file, the <robot> element and the names there are.
+    const UrdfLink& link(const std::string& name) const;
+    const UrdfJoint& joint(const std::string& name) const;
+    std::vector<std::string> jointNames() const;                      // tree order
+
+    // Adds one MobilizedBody per link but a "world" root (which is Ground) to matter, once: to
+    // build the same file into several systems, copy the UrdfMechanism before calling this.
+    // std::logic_error if called twice.
+    void addTo(SimTK::SimbodyMatterSubsystem& matter);
+    bool isAdded() const { return !bodies_.empty(); }
+
+    // After addTo (std::logic_error before). The link's MobilizedBody; Ground for a "world" root.
+    const SimTK::MobilizedBody& body(const std::string& link) const;
+    SimTK::MobilizedBody& updBody(const std::string& link);
+    // The MobilizedBody a joint moves: its child link's.
+    const SimTK::MobilizedBody& jointBody(const std::string& joint) const;
+
+    // A joint's coordinates and speeds in a state realized to at least Stage::Model.
+    SimTK::QIndex firstQIndex(const SimTK::State& s, const std::string& joint) const;
+    SimTK::UIndex firstUIndex(const SimTK::State& s, const std::string& joint) const;
+    int numQ(const SimTK::State& s, const std::string& joint) const;
+    int numU(const SimTK::State& s, const std::string& joint) const;
+    // One-coordinate joints (revolute, continuous, prismatic); InputError for any other.
+    void setQ(SimTK::State& s, const std::string& joint, double q) const;
+    double getQ(const SimTK::State& s, const std::string& joint) const;
+    void setU(SimTK::State& s, const std::string& joint, double u) const;
+    double getU(const SimTK::State& s, const std::string& joint) const;
+    // Any joint: all its q (or u); InputError if the length is not the joint's numQ (numU).
+    void setQ(SimTK::State& s, const std::string& joint, const SimTK::Vector& q) const;
+    SimTK::Vector getQVector(const SimTK::State& s, const std::string& joint) const;
+    void setU(SimTK::State& s, const std::string& joint, const SimTK::Vector& u) const;
+    SimTK::Vector getUVector(const SimTK::State& s, const std::string& joint) const;
+
+private:
+    UrdfMechanism() = default;
+    int linkIndex(const std::string& name) const;
+    int jointIndex(const std::string& name) const;
+    const SimTK::MobilizedBody& bodyOf(int linkIndex) const;
+    const UrdfJoint& oneCoordinateJoint(const std::string& name) const;
+
+    std::string name_, fileName_;
+    int robotLine_ = 0;
+    std::vector<UrdfLink> links_;
+    std::vector<UrdfJoint> joints_;
+    std::map<std::string, int> linkIndex_, jointIndex_;
+    std::vector<SimTK::MobilizedBody> bodies_;   // per link, after addTo
+};
+
+} // namespace hydrosim
