@@ -43,6 +43,14 @@ const std::array<UrdfJointType, 6> kJointTypes = {UrdfJointType::Revolute, UrdfJ
 
 std::string inQuotes(const std::string& text) { return "'" + shownText(text) + "'"; }
 
+// urdfdom's messages on one line, whole up to 600 characters (they quote the file's text).
+std::string oneLine(std::string text) {
+    for (char& c : text)
+        if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    if (text.size() > 600) text = text.substr(0, 600) + "... (" + std::to_string(text.size()) + " characters)";
+    return text;
+}
+
 // "a, b, c" for messages, at most 20 names.
 std::string nameList(const std::vector<std::string>& names) {
     if (names.empty()) return "none";
@@ -405,7 +413,7 @@ UrdfMechanism UrdfMechanism::parse(const std::string& xmlText, const std::string
         std::string what;
         for (const std::string& m : errors) what += (what.empty() ? "" : "; ") + m;
         throw InputError(blamedElement(src, errors) + ": urdfdom cannot read it: " +
-                         shownText(what.empty() ? std::string("no reason given") : what));
+                         oneLine(what.empty() ? std::string("no reason given") : what));
     }
 
     UrdfMechanism m;

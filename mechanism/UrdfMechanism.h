@@ -62,7 +62,7 @@ struct UrdfLink {
     std::string name;
     int line = 0;                 // of its <link> element
     std::string parentJoint;      // "" for the root
-    bool massless = false;        // the root, or a link without <inertial> under a fixed joint
+    bool massless = false;        // no <inertial>: the root, or a link under a fixed joint
     // In the link frame, about the link origin (Simbody's convention); zero when massless.
     SimTK::MassProperties massProperties{0, SimTK::Vec3(0), SimTK::Inertia(0)};
 };
