@@ -2,7 +2,8 @@
 # configures it): it has its own flags and cache variables and the NDEBUG setting opposite to the
 # Simbody's, finds no tinyxml2, nlohmann_json, CLI11 or GTest, and links hydrosim::control and
 # hydrosim::forces only. Configuring fails if hydrosim changes any of the parent's cache variables
-# or flags, or defines executables or tests.
+# or flags, or defines executables or tests. With -DONLY_URDFDOM_MISSING=ON (and urdfdom disabled)
+# it only checks that every layer but hydrosim::mechanism is there.
 cmake_minimum_required(VERSION 3.25)
 project(hydrosim_as_subproject LANGUAGES CXX)
 
@@ -28,7 +29,21 @@ endforeach()
 if(NOT "${CMAKE_CXX_FLAGS}|${CMAKE_CXX_FLAGS_RELEASE}|${CMAKE_CXX_FLAGS_DEBUG}|${CMAKE_BUILD_TYPE}" STREQUAL flags_before)
   message(FATAL_ERROR "hydrosim changed the parent's flags")
 endif()
-foreach(t hydrosim hydrosim-bench hydrosim_tests hydrosim::spec)
+if(ONLY_URDFDOM_MISSING)
+  # A parent with every dependency but urdfdom: only hydrosim::mechanism is missing (configured,
+  # not built).
+  foreach(t hydrosim::physics hydrosim::control hydrosim::forces hydrosim::model hydrosim::spec hydrosim::run
+            hydrosim::report hydrosim::hydrosim)
+    if(NOT TARGET ${t})
+      message(FATAL_ERROR "hydrosim as a subproject without urdfdom lacks ${t}, which does not need it")
+    endif()
+  endforeach()
+  if(TARGET hydrosim::mechanism)
+    message(FATAL_ERROR "hydrosim as a subproject defined hydrosim::mechanism without urdfdom")
+  endif()
+  return()
+endif()
+foreach(t hydrosim hydrosim-bench hydrosim_tests hydrosim::spec hydrosim::mechanism)
   if(TARGET ${t})
     message(FATAL_ERROR "hydrosim as a subproject defined ${t}, which needs what the parent does not have or want")
   endif()
