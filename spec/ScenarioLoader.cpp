@@ -223,7 +223,7 @@ std::unique_ptr<Document> loadReferencedPlant(const XMLElement& plant, const Xml
 // table file and line, after the attribute that names it.
 void readTrajectoryTable(const Field& f, const std::string& path, TrajectorySpec& t) {
     std::string text, why;
-    if (!readFile(path, text, why)) fail(f, "a readable CSV file (" + path + ": " + why + ")");
+    if (!readInputFile(path, text, why)) fail(f, "a readable CSV file (" + path + ": " + why + ")");
     t.tableFile = path;
     t.tableTimes_s.clear();
     t.tableValues_m.clear();
