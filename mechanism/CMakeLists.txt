@@ -1,4 +1,4 @@
 # Mechanisms from URDF files: read with urdfdom (the lines for messages with tinyxml2), built as
 # Simbody MobilizedBodies. urdfdom stays out of the headers: consumers link it, never include it.
-hydrosim_layer(mechanism SOURCES UrdfMechanism.cpp KinematicMap.cpp PUBLIC hydrosim::model hydrosim::forces hydrosim::spec)
+hydrosim_layer(mechanism SOURCES UrdfMechanism.cpp KinematicMap.cpp StaticForces.cpp PUBLIC hydrosim::model hydrosim::forces hydrosim::spec)
 target_link_libraries(hydrosim_mechanism PRIVATE urdfdom::urdfdom_model)

@@ -1,0 +1,34 @@
+#pragma once
+// The actuator forces that hold a mechanism at rest at its pose (MECHANISMS.md "Static initial
+// pressures"): with J = dl/du (each actuator's length rate per mobility, from Simbody's station
+// Jacobians) and f the generalized forces of everything else applied at rest (gravity, other
+// forces at the state's velocity, usually zero), the actuator forces F (extending positive, along
+// the line from the barrel pin to the rod eye) solve J^T F = -f. With more actuators than
+// mobilities the least-norm F among those that hold the pose; with fewer, or actuators that
+// cannot push against the load's direction, there is none: std::runtime_error saying how far off
+// the best F is. The friction at rest is zero (MECHANISMS.md); the cylinders then get their
+// pressures from F (HydraulicActuator::setChamberPressures, or the single-rod static state).
+#include <hydrosim/forces/SimbodyAbi.h>
+
+#include <vector>
+
+namespace hydrosim {
+
+// A point fixed on a body, in the body's frame [m].
+struct BodyStation {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 point;
+};
+
+struct ActuatorMount {
+    BodyStation barrel, rod;   // the force extends the distance rod - barrel
+};
+
+// F [N] per mount at the state s. The system's forces at s are taken as they are, less what the
+// actuators themselves apply there, appliedNow_N per mount (zero for cylinders at equal pressure
+// and areas, at rest mid-stroke), so the actuators may be part of the system.
+std::vector<double> staticActuatorForces(const SimTK::MultibodySystem& system, const SimTK::State& s,
+                                         const std::vector<ActuatorMount>& mounts,
+                                         const std::vector<double>& appliedNow_N);
+
+} // namespace hydrosim
