@@ -4,12 +4,15 @@
 //   x3' = g(u, x3) u - c1 x2 - c2 x3 + d2
 //   c1 = 4 A^2 be / (M Vt)  [1/s^2],  c2 = 4 be Ct / Vt  [1/s]
 //   g(u, x3) = (4 A be kt / (M Vt)) sqrt(Ps - sign(u) x3 M / A)   [m/(s^3 V)]
-// These are the parameters the paper calls known; a controller gets its own copy (nominal values),
-// so a plant that differs from them exercises the controller's robustness.
+// The paper's cylinder is double-rod (equal areas A): so is this model, and it refuses an actuator
+// with a single-rod cylinder (std::invalid_argument). These are the parameters the paper calls
+// known; a controller gets its own copy (nominal values), so a plant that differs from them
+// exercises the controller's robustness.
 #include <hydrosim/physics/ActuatorParameters.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace hydrosim {
 
@@ -22,7 +25,11 @@ struct HydraulicDesignModel {
           // The reduced model's Ct of a two-chamber plant with external leakage (PLANT.md).
           leakage_m3_per_s_Pa(a.internalLeakage_m3_per_s_Pa + 0.5 * a.externalLeakage_m3_per_s_Pa),
           flowGain_m3_per_s_V_sqrtPa(a.valve.paperFlowGain()),
-          supplyPressure_Pa(a.supplyPressure_Pa - a.returnPressure_Pa) {}
+          supplyPressure_Pa(a.supplyPressure_Pa - a.returnPressure_Pa) {
+        if (!a.doubleRod())
+            throw std::invalid_argument("HydraulicDesignModel: the design model is the double-rod (equal-area) "
+                                        "cylinder's; a single-rod cylinder has none yet");
+    }
 
     double mass_kg = 30.0;
     double area_m2 = 904.78e-6;

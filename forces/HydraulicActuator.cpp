@@ -17,10 +17,21 @@ void require(bool ok, const std::string& what) {
 }
 
 void validate(const ActuatorParameters& p, double midLength) {
-    require(p.area_m2 > 0, "area must be > 0 m^2");
     require(p.stroke_m > 0, "stroke must be > 0 m");
-    require(p.totalVolume_m3 > p.area_m2 * p.stroke_m,
-            "total volume must exceed the swept volume area*stroke (a chamber would empty)");
+    if (p.doubleRod()) {
+        require(p.area_m2 > 0, "area must be > 0 m^2");
+        require(p.totalVolume_m3 > p.area_m2 * p.stroke_m,
+                "total volume must exceed the swept volume area*stroke (a chamber would empty)");
+    } else {
+        require(p.capArea_m2 > 0, "single-rod cap-side area A1 must be > 0 m^2");
+        require(p.annulusArea_m2 > 0 && p.annulusArea_m2 <= p.capArea_m2,
+                "single-rod annulus area A2 must be > 0 m^2 and <= the cap-side area A1");
+        require(p.capDeadVolume_m3 > 0 && p.rodDeadVolume_m3 > 0,
+                "single-rod dead volumes V01, V02 must be > 0 m^3 (a chamber would empty at an end of the stroke)");
+        require(p.hydraulics == HydraulicsModel::TwoChamber,
+                "the reduced load-pressure plant is the double-rod cylinder's: a single-rod cylinder needs the "
+                "two-chamber plant");
+    }
     require(p.bulkModulus_Pa > 0, "bulk modulus must be > 0 Pa");
     require(p.supplyPressure_Pa > p.returnPressure_Pa, "supply pressure must exceed return pressure");
     require(p.internalLeakage_m3_per_s_Pa >= 0 && p.externalLeakage_m3_per_s_Pa >= 0,
@@ -62,7 +73,9 @@ public:
                           const ActuatorParameters& p, HydraulicActuator::ExternalLoad load)
         : forces_(forces), barrel_(barrel), rod_(rod), barrelStation_(barrelStation), rodStation_(rodStation),
           midLength_(midLength), p_(p), friction_(p.lugre), load_(std::move(load)),
-          kq_(p.valve.flowGainPerLand()), frictionScale_(p.lugre.fc_N / p.lugre.sigma0_N_per_m) {
+          kq_(p.valve.flowGainPerLand()), frictionScale_(p.lugre.fc_N / p.lugre.sigma0_N_per_m),
+          A1_(p.area1_m2()), A2_(p.area2_m2()), Arod_(A1_ - A2_), V1mid_(p.chamber1MidVolume_m3()),
+          V2mid_(p.chamber2MidVolume_m3()) {
         int n = 0;
         if (p_.hydraulics == HydraulicsModel::TwoChamber) { iP1_ = n++; iP2_ = n++; }
         else iPL_ = n++;
@@ -75,10 +88,12 @@ public:
     const ActuatorParameters& params() const { return p_; }
 
     void realizeTopology(State& s) const override {
-        // The default state is the PLANT.md initial state: at rest, P1 = P2 = (Ps+Pr)/2, z = 0,
-        // spool centred, command 0.
+        // The default state is the PLANT.md initial state: at rest, P1 A1 = P2 A2 with
+        // P1 + P2 = Ps + Pr (double rod: P1 = P2 = (Ps+Pr)/2), z = 0, spool centred, command 0.
         Vector z0(nz_, 0.0);
-        if (iP1_ >= 0) z0[iP1_] = z0[iP2_] = 0.5 * (p_.supplyPressure_Pa + p_.returnPressure_Pa) / p_.supplyPressure_Pa;
+        double P1, P2;
+        staticPressures(0.0, P1, P2);
+        if (iP1_ >= 0) { z0[iP1_] = P1 / p_.supplyPressure_Pa; z0[iP2_] = P2 / p_.supplyPressure_Pa; }
         z0Index_ = forces_.allocateZ(s, z0);
         commandIndex_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Real>(0.0));
         // One evaluation per realization: valid from Stage::Velocity until the time, q, u, a Z
@@ -100,10 +115,25 @@ public:
         return Value<ActuatorEvaluation>::downcast(s.getCacheEntry(sub, evaluationIndex_));
     }
 
+    // The static chamber pressures for a pressure force F = P1 A1 - P2 A2 [N] with
+    // P1 + P2 = Ps + Pr (MECHANISMS.md "Static initial pressures"): P1,2 = (Ps + Pr)/2 +- d,
+    // d = (F - (Ps + Pr)(A1 - A2)/2) / (A1 + A2). For the double rod at F = 0, d = 0 exactly.
+    void staticPressures(double F, double& P1, double& P2) const {
+        const double sum = p_.supplyPressure_Pa + p_.returnPressure_Pa;
+        const double d = (F - 0.5 * sum * Arod_) / (A1_ + A2_);
+        P1 = 0.5 * sum + d;
+        P2 = 0.5 * sum - d;
+    }
+
     // Initial-state writers (the state's Z is live from Stage::Model).
-    void setRest(State& s) const {
-        setPressures(s, 0.5 * (p_.supplyPressure_Pa + p_.returnPressure_Pa),
-                     0.5 * (p_.supplyPressure_Pa + p_.returnPressure_Pa));
+    void setStatic(State& s, double F) const {
+        if (iP1_ >= 0) {
+            double P1, P2;
+            staticPressures(F, P1, P2);
+            setPressures(s, P1, P2);
+        } else {
+            forces_.updZ(s)[z0Index_ + iPL_] = F / A1_ / p_.supplyPressure_Pa;  // PL A = F
+        }
         if (iZ_ >= 0) setBristle(s, 0.0);
         if (iXv_ >= 0) setSpool(s, 0.0, 0.0);
         setCommand(s, 0.0);
@@ -152,7 +182,7 @@ public:
 
         const Vector& zs = forces_.getZ(s);
         const double* z = &zs[z0Index_];
-        const double Ps = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa, A = p_.area_m2;
+        const double Ps = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa, A1 = A1_, A2 = A2_;
         const double be = p_.bulkModulus_Pa, Ci = p_.internalLeakage_m3_per_s_Pa, Ce = p_.externalLeakage_m3_per_s_Pa;
         const ValveParameters& vp = p_.valve;
         const double dpl = vp.laminarDrop_Pa;
@@ -170,15 +200,16 @@ public:
             else         { Q1 = kq_ * xv * signedRoot(P1 - Pr, dpl); Q2 = kq_ * xv * signedRoot(Ps - P2, dpl); }
             r.P1_Pa = P1; r.P2_Pa = P2; r.loadPressure_Pa = P1 - P2;
             r.Q1_m3_per_s = Q1; r.Q2_m3_per_s = Q2; r.loadFlow_m3_per_s = 0.5 * (Q1 + Q2);
+            // P1 A1 - P2 A2, written so that the double rod (A_rod = 0) gives (P1 - P2) A exactly.
+            r.pressureForce_N = r.loadPressure_Pa * A2 + P1 * Arod_;
             if (zdot) {
                 // A floor keeps a non-physical state (rod through the cap) from dividing by zero;
                 // the simulation's range check reports such a state.
-                const double Vmin = 1e-3 * p_.midVolume_m3();
-                const double V1 = std::max(p_.midVolume_m3() + A * x, Vmin);
-                const double V2 = std::max(p_.midVolume_m3() - A * x, Vmin);
+                const double V1 = std::max(V1mid_ + A1 * x, 1e-3 * V1mid_);
+                const double V2 = std::max(V2mid_ - A2 * x, 1e-3 * V2mid_);
                 const double leak = Ci * (P1 - P2);
-                zdot[iP1_] = be / V1 * (Q1 - A * v - leak - Ce * P1) / Ps;
-                zdot[iP2_] = be / V2 * (-Q2 + A * v + leak - Ce * P2) / Ps;
+                zdot[iP1_] = be / V1 * (Q1 - A1 * v - leak - Ce * P1) / Ps;
+                zdot[iP2_] = be / V2 * (-Q2 + A2 * v + leak - Ce * P2) / Ps;
             }
         } else {
             // Reduced plant: P1 + P2 = Ps + Pr, each land sees half of Ps - Pr -+ PL.
@@ -187,9 +218,10 @@ public:
             const double QL = kq_ * xv * signedRoot(landDrop, dpl);
             r.P1_Pa = 0.5 * (Ps + Pr + PL); r.P2_Pa = 0.5 * (Ps + Pr - PL); r.loadPressure_Pa = PL;
             r.Q1_m3_per_s = r.Q2_m3_per_s = r.loadFlow_m3_per_s = QL;
+            r.pressureForce_N = PL * A1;  // double rod only: A1 = A2 = A
             if (zdot) {
                 const double Ct = Ci + 0.5 * Ce;
-                zdot[iPL_] = 4.0 * be / p_.totalVolume_m3 * (-A * v - Ct * PL + QL) / Ps;
+                zdot[iPL_] = 4.0 * be / p_.totalVolume_m3 * (-A1 * v - Ct * PL + QL) / Ps;
             }
         }
 
@@ -231,7 +263,7 @@ public:
         }
         r.endStopForce_N = Fstop;
         r.externalForce_N = load_ ? load_(s.getTime()) : 0.0;
-        r.actuatorForce_N = r.loadPressure_Pa * A - r.frictionForce_N - Fstop + r.externalForce_N;
+        r.actuatorForce_N = r.pressureForce_N - r.frictionForce_N - Fstop + r.externalForce_N;
     }
 
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override {
@@ -255,6 +287,8 @@ private:
     HydraulicActuator::ExternalLoad load_;
     double kq_;             // per-land flow gain [m^3/(s sqrt(Pa))]
     double frictionScale_;  // z [m] per unit of the stored bristle state
+    // The cylinder (ActuatorParameters): A1, A2, A1 - A2 [m^2]; chamber volumes at mid-stroke [m^3].
+    double A1_, A2_, Arod_, V1mid_, V2mid_;
     int iP1_ = -1, iP2_ = -1, iPL_ = -1, iZ_ = -1, iXv_ = -1, iXvRate_ = -1, nz_ = 0;
     mutable ZIndex z0Index_;
     mutable DiscreteVariableIndex commandIndex_;
@@ -277,7 +311,8 @@ void HydraulicActuator::setCommand(State& s, double u) const { impl().setCommand
 void HydraulicActuator::setChamberPressures(State& s, double P1, double P2) const { impl().setPressures(s, P1, P2); }
 void HydraulicActuator::setBristle(State& s, double z) const { impl().setBristle(s, z); }
 void HydraulicActuator::setSpool(State& s, double xv, double rate) const { impl().setSpool(s, xv, rate); }
-void HydraulicActuator::setRestState(State& s) const { impl().setRest(s); }
+void HydraulicActuator::setRestState(State& s) const { impl().setStatic(s, 0.0); }
+void HydraulicActuator::setStaticState(State& s, double F) const { impl().setStatic(s, F); }
 double HydraulicActuator::getCommand(const State& s) const { return impl().command(s); }
 double HydraulicActuator::getStroke(const State& s) const { return impl().stroke(s); }
 double HydraulicActuator::getStrokeRate(const State& s) const { return getReadout(s).strokeRate_m_per_s; }

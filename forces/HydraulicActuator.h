@@ -1,20 +1,24 @@
 #pragma once
-// Electro-hydraulic servo actuator as a Simbody force element (PLANT.md).
+// Electro-hydraulic servo actuator as a Simbody force element (PLANT.md; the cylinder in general
+// as MECHANISMS.md "Single-rod (differential) cylinder", of which PLANT.md's double rod is the
+// case A1 = A2 = A, V1mid = V2mid = Vt/2).
 //
 // Acts between a station on one body (the barrel) and a station on another (the rod end), along
 // the line between them; stroke s = |p_rod - p_barrel| - midLength, so s = 0 at mid-stroke.
-//   mechanics     force on the rod end along the line  F = PL A - Ff - F_stop + Fe   (paper Eq. 1)
-//   two chambers  P1' = (be/V1)(Q1 - A s' - Ci(P1-P2) - Ce P1),  V1 = Vt/2 + A s
-//                 P2' = (be/V2)(-Q2 + A s' + Ci(P1-P2) - Ce P2), V2 = Vt/2 - A s
-//   reduced plant (Vt/4be) PL' = -A s' - Ct PL + QL               (paper Eq. 4-5)
-//   valve         Q = kq xv sroot(dp) per land (physics/OrificeFlow.h);
+//   mechanics     force on the rod end along the line, extending positive
+//                   F = P1 A1 - P2 A2 - Ff - F_stop + Fe            (double rod: PL A - ..., paper Eq. 1)
+//   two chambers  P1' = (be/V1)(Q1 - A1 s' - Ci(P1-P2) - Ce P1),  V1 = V01 + A1 (S/2 + s) = V1mid + A1 s
+//                 P2' = (be/V2)(-Q2 + A2 s' + Ci(P1-P2) - Ce P2), V2 = V02 + A2 (S/2 - s) = V2mid - A2 s
+//                 (chamber 1 on the cap side; double rod V1,2 = Vt/2 +- A s)
+//   reduced plant (Vt/4be) PL' = -A s' - Ct PL + QL               (paper Eq. 4-5; double rod only)
+//   valve         Q = kq xv sroot(dp) per land (physics/OrificeFlow.h), the same kq on both lands;
 //                 xv'' = wv^2 (u/u_r - xv) - 2 zv wv xv'  (order 2), xv' = wv (u/u_r - xv) (order 1)
 //   friction      modified LuGre, paper Eq. 2-3 (physics/LuGreFriction.h)
 //   end stops     Hunt-Crossley contact beyond +-stroke/2
 //
 // Continuous states (Z variables of the GeneralForceSubsystem, stored scaled so that Simbody's
 // default unit error weights give a uniform relative accuracy):
-//   P1/Ps, P2/Ps          two-chamber plant        [-]   (P1, P2 in Pa)
+//   P1/Ps, P2/Ps          two-chamber plant        [-]   (P1 cap side, P2 rod side, in Pa)
 //   PL/Ps                 load-pressure plant      [-]
 //   z sigma0/fc           LuGre only               [-]   (z in m)
 //   xv                    valve order >= 1         [-]   (normalised spool position)
@@ -38,6 +42,7 @@ struct ActuatorReadout {
     double command_V = 0, spool = 0;
     double bristle_m = 0, bristleRate_m_per_s = 0, frictionForce_N = 0;
     double endStopForce_N = 0, externalForce_N = 0;
+    double pressureForce_N = 0;  // P1 A1 - P2 A2 (reduced plant: PL A), extending positive
     double actuatorForce_N = 0;  // net force on the rod end along the line (extending positive)
 };
 
@@ -62,7 +67,14 @@ public:
     void setChamberPressures(SimTK::State& s, double P1_Pa, double P2_Pa) const;  // PL = P1-P2 for the reduced plant
     void setBristle(SimTK::State& s, double z_m) const;
     void setSpool(SimTK::State& s, double xv, double xvRate_per_s = 0) const;
-    // At rest: P1 = P2 = Ps/2 (PL = 0), z = 0, spool centred, command 0.
+    // At rest with the pressures static for a pressure force F [N] (MECHANISMS.md "Static
+    // initial pressures"): P1 A1 - P2 A2 = F and P1 + P2 = Ps + Pr (reduced plant: PL A = F);
+    // z = 0, spool centred, command 0. F balances the other forces on the rod end along the line
+    // at rest (friction at rest is zero): -Fe for an external load Fe, the rod's share of gravity.
+    // With the valve closed (spool and command 0, no leakage) the rod then stays at rest; internal
+    // leakage Ci drives a single-rod cylinder's P1 - P2 towards 0 at the rate be Ci (1/V1 + 1/V2).
+    void setStaticState(SimTK::State& s, double pressureForce_N) const;
+    // setStaticState(s, 0): P1 A1 = P2 A2 (double rod: P1 = P2 = (Ps + Pr)/2, PL = 0).
     void setRestState(SimTK::State& s) const;
 
     // Readouts; need a state realized to Stage::Velocity.

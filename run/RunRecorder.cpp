@@ -132,7 +132,8 @@ bool RunRecorder::check(const SampleRecord& r) {
             return fail(r.t_s, buf);
         }
     }
-    if (std::abs(p.stroke_m) * a.area_m2 >= a.midVolume_m3()) {
+    // V1 = V1mid + A1 s, V2 = V2mid - A2 s (double rod: Vt/2 +- A s), whatever the hydraulics model.
+    if (!(a.geometricVolume1_m3(p.stroke_m) > 0 && a.geometricVolume2_m3(p.stroke_m) > 0)) {
         std::snprintf(buf, sizeof buf, "stroke %.4g mm empties a chamber (end stops %s)", p.stroke_m * 1e3,
                       a.endStops.enabled ? "failed to hold the rod" : "are disabled");
         return fail(r.t_s, buf);
