@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <tuple>
@@ -170,9 +171,94 @@ std::pair<Field, Field> readStribeckCurve(ElementReader& e, LuGreParameters& f) 
 // against the stroke, the time scales against the sample period.
 struct PlantFields {
     Field mass, initialStroke, area, stroke, volume, bulkModulus, ps, pr;
+    // The cylinder's type and hydraulics model; a single rod's cap-side and rod-side areas (bore
+    // and rod, or area1 and area2) and dead volumes.
+    Field cylinderType, hydraulics, area1, area2, deadVolumeCap, deadVolumeRod;
     Field ratedFlow, valveFrequency, fc, sigma0, sigma2, bristleRateCap;
     Field stopStiffness, internalLeakage, externalLeakage, loadFrequency;
 };
+
+// <cylinder>: the hydraulics model, and the cylinder, double rod (area, stroke, total_volume; the
+// default) or single rod (stroke, bore and rod or area1 and area2, dead_volume_cap and
+// dead_volume_rod). The attributes of the other type are refused, not ignored: a file that
+// names both types' geometry says two different things.
+void readCylinder(ElementReader& e, ActuatorParameters& a, PlantFields& pf) {
+    const Range positive = Range::positive();
+    pf.hydraulics = e.choice(
+        "model", {{"two_chamber", HydraulicsModel::TwoChamber}, {"load_pressure", HydraulicsModel::LoadPressure}},
+        a.hydraulics);
+    pf.cylinderType = e.choice(
+        "type", {{"double_rod", CylinderType::DoubleRod}, {"single_rod", CylinderType::SingleRod}}, a.cylinder);
+    const char* doubleRodOnly[] = {"area", "total_volume"};
+    const char* singleRodOnly[] = {"bore", "rod", "area1", "area2", "dead_volume_cap", "dead_volume_rod"};
+    const std::string type = a.doubleRod() ? "double_rod" : "single_rod";
+    const std::string geometry = a.doubleRod()
+                                     ? "area, stroke and total_volume"
+                                     : "stroke, bore and rod (or area1 and area2), dead_volume_cap and dead_volume_rod";
+    // Consumes the other type's attributes (as text, unparsed) and refuses any that is there.
+    auto refuse = [&](const char* const* names, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            std::string ignored;
+            const Field f = e.text(names[i], ignored);
+            if (f.present)
+                failContradiction(f, {pf.cylinderType},
+                                  std::string("no ") + names[i] + " on a " + type + " cylinder, which is given by " +
+                                      geometry);
+        }
+    };
+    if (a.doubleRod()) {
+        pf.area = e.quantity("area", D::Area, a.area_m2, positive);
+        pf.stroke = e.quantity("stroke", D::Length, a.stroke_m, positive);
+        pf.volume = e.quantity("total_volume", D::Volume, a.totalVolume_m3, positive);
+        refuse(singleRodOnly, std::size(singleRodOnly));
+        return;
+    }
+    pf.stroke = e.quantity("stroke", D::Length, a.stroke_m, positive);
+    refuse(doubleRodOnly, std::size(doubleRodOnly));
+    if (a.hydraulics == HydraulicsModel::LoadPressure)
+        failContradiction(pf.hydraulics, {pf.cylinderType},
+                          "two_chamber: the reduced load_pressure plant (paper Eq. 4-5) is the double-rod cylinder's");
+    auto required = [&](const Field& f, const std::string& why) {
+        if (!f.present) throw InputError(f.where + ": " + f.name() + " is required for a single_rod cylinder" + why);
+    };
+    double bore = 0, rod = 0, area1 = 0, area2 = 0;
+    const Field boreField = e.quantity("bore", D::Length, bore, positive);
+    const Field rodField = e.quantity("rod", D::Length, rod, positive);
+    const Field area1Field = e.quantity("area1", D::Area, area1, positive);
+    const Field area2Field = e.quantity("area2", D::Area, area2, positive);
+    const bool diameters = boreField.present || rodField.present, areas = area1Field.present || area2Field.present;
+    if (diameters && areas)
+        failContradiction(area1Field.present ? area1Field : area2Field, {boreField.present ? boreField : rodField},
+                          "the areas given one way only: bore and rod, or area1 and area2, not both");
+    if (!areas) {
+        const std::string why = " (its areas are given by bore and rod, or by area1 and area2)";
+        required(boreField, why);
+        required(rodField, why);
+        if (!(rod < bore))
+            failContradiction(rodField, {boreField}, "a diameter < bore = " + formatQuantity(bore, D::Length));
+        a.capArea_m2 = ActuatorParameters::circleArea_m2(bore);
+        a.annulusArea_m2 = a.capArea_m2 - ActuatorParameters::circleArea_m2(rod);
+        pf.area1 = boreField;
+        pf.area2 = rodField;
+    } else {
+        const std::string why = " (area1 the cap side's, area2 the rod side's annulus)";
+        required(area1Field, why);
+        required(area2Field, why);
+        if (!(area2 <= area1))
+            failContradiction(area2Field, {area1Field},
+                              "an annulus area <= area1 = " + formatQuantity(area1, D::Area) +
+                                  " (the rod side's area is the cap side's less the rod's)");
+        a.capArea_m2 = area1;
+        a.annulusArea_m2 = area2;
+        pf.area1 = area1Field;
+        pf.area2 = area2Field;
+    }
+    pf.deadVolumeCap = e.quantity("dead_volume_cap", D::Volume, a.capDeadVolume_m3, positive);
+    pf.deadVolumeRod = e.quantity("dead_volume_rod", D::Volume, a.rodDeadVolume_m3, positive);
+    const std::string why = " (the chamber's volume with the rod at that end of the stroke, lines included)";
+    required(pf.deadVolumeCap, why);
+    required(pf.deadVolumeRod, why);
+}
 
 // Reads the children of a plant root (a plant file's <plant>, or the inline <plant> of a scenario).
 PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
@@ -189,6 +275,8 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
     pf.area = absent("cylinder", "area", a.area_m2, D::Area);
     pf.stroke = absent("cylinder", "stroke", a.stroke_m, D::Length);
     pf.volume = absent("cylinder", "total_volume", a.totalVolume_m3, D::Volume);
+    pf.cylinderType = r.absentField("cylinder", "type", "'double_rod'");
+    pf.hydraulics = r.absentField("cylinder", "model", "'two_chamber'");
     pf.bulkModulus = absent("fluid", "bulk_modulus", a.bulkModulus_Pa, D::Pressure);
     pf.ps = absent("supply", "Ps", a.supplyPressure_Pa, D::Pressure);
     pf.pr = absent("supply", "Pr", a.returnPressure_Pa, D::Pressure);
@@ -208,14 +296,7 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
         pf.mass = e.quantity("mass", D::Mass, p.mass_kg, positive);
         pf.initialStroke = e.quantity("initial_stroke", D::Length, p.initialStroke_m);
     });
-    r.child("cylinder", [&](ElementReader& e) {
-        e.choice("model",
-                 {{"two_chamber", HydraulicsModel::TwoChamber}, {"load_pressure", HydraulicsModel::LoadPressure}},
-                 a.hydraulics);
-        pf.area = e.quantity("area", D::Area, a.area_m2, positive);
-        pf.stroke = e.quantity("stroke", D::Length, a.stroke_m, positive);
-        pf.volume = e.quantity("total_volume", D::Volume, a.totalVolume_m3, positive);
-    });
+    r.child("cylinder", [&](ElementReader& e) { readCylinder(e, a, pf); });
     // Physical ranges: mineral oils have 1.4-1.8 GPa, water 2.2 GPa (10 GPa bounds any liquid);
     // servo hydraulics run at up to 42 MPa, rarely 70 (100 MPa bounds them).
     r.child("fluid", [&](ElementReader& e) {
@@ -273,7 +354,8 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
 
     const Field &volume = pf.volume, &area = pf.area, &stroke = pf.stroke, &ps = pf.ps, &pr = pf.pr,
                 &initialStroke = pf.initialStroke;
-    if (!(a.totalVolume_m3 > a.area_m2 * a.stroke_m))
+    // A single rod's dead volumes are > 0, so neither chamber empties within the stroke.
+    if (a.doubleRod() && !(a.totalVolume_m3 > a.area_m2 * a.stroke_m))
         failContradiction(volume, {area, stroke},
                           "a volume > area*stroke = " + formatQuantity(a.area_m2 * a.stroke_m, D::Volume) +
                               ", else a chamber empties at an end of the stroke");
@@ -377,11 +459,13 @@ const ControllerKind kControllers[] = {
     {ControllerType::PI, readPIGains},
 };
 
-Field readController(ElementReader& r, ControllerSpec& c) {
+// Returns the Ts field; typeField (if given) receives the type field.
+Field readController(ElementReader& r, ControllerSpec& c, Field* typeField = nullptr) {
     std::vector<std::string> names;
     for (const auto& k : kControllers) names.emplace_back(toString(k.type));
     int index = -1;
     const Field type = r.choiceIndex("type", names, index, /*required=*/true);
+    if (typeField) *typeField = type;
     const ControllerKind& chosen = kControllers[index];
     c.type = chosen.type;
     c.arc.frictionCompensation = c.type != ControllerType::OFAC;
@@ -441,14 +525,41 @@ void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& t
     // 1/V1 + 1/V2 at the initial stroke, relative to its mid-stroke value 4/Vt.
     const double s0 = s.plant.initialStroke_m;
     const double inverseVolumes = 1.0 / a.chamber1Volume_m3(s0) + 1.0 / a.chamber2Volume_m3(s0);
-    const double offMid = inverseVolumes * a.totalVolume_m3 / 4.0;
-    const double Vt0_Vt = a0.totalVolume_m3 / a.totalVolume_m3, be = a.bulkModulus_Pa / a0.bulkModulus_Pa;
+    const double be = a.bulkModulus_Pa / a0.bulkModulus_Pa;
+    // The geometry's shares: areas, volumes at mid-stroke, and the initial stroke's offset from it.
+    // Double rod: A/A0, Vt0/Vt and the inverse volumes relative to 4/Vt. Single rod, for the
+    // frequency (A1^2/V1 + A2^2/V2): the mean square area (A1^2 + A2^2)/2 over A0^2, the inverse
+    // volume that weighs the squares at mid-stroke over 4/Vt0 (blamed on the stiffer chamber's
+    // dead volume), the initial stroke's change of the sum; for the leakage (1/V1 + 1/V2) the same
+    // with unit weights (blamed on the smaller chamber's dead volume).
+    const Field* areaField = &f.area;
+    const Field *volumeField = &f.volume, *leakVolumeField = &f.volume;
+    double areaShare, volumeShare, offMid, leakVolumeShare, leakOffMid;
+    if (a.doubleRod()) {
+        areaShare = a.area_m2 / a0.area_m2;
+        volumeShare = leakVolumeShare = a0.totalVolume_m3 / a.totalVolume_m3;
+        offMid = leakOffMid = inverseVolumes * a.totalVolume_m3 / 4.0;
+    } else {
+        const double A1 = a.area1_m2(), A2 = a.area2_m2(), V1 = a.chamber1MidVolume_m3(), V2 = a.chamber2MidVolume_m3();
+        const double meanSquare = 0.5 * (A1 * A1 + A2 * A2), stiffness = A1 * A1 / V1 + A2 * A2 / V2;
+        const double inverseMid = 1.0 / V1 + 1.0 / V2, inverse0 = 4.0 / a0.totalVolume_m3;
+        areaShare = std::sqrt(meanSquare) / a0.area_m2;
+        volumeShare = stiffness / meanSquare / inverse0;
+        offMid = (A1 * A1 / a.chamber1Volume_m3(s0) + A2 * A2 / a.chamber2Volume_m3(s0)) / stiffness;
+        leakVolumeShare = inverseMid / inverse0;
+        leakOffMid = inverseVolumes / inverseMid;
+        areaField = &f.area1;
+        volumeField = A1 * A1 / V1 >= A2 * A2 / V2 ? &f.deadVolumeCap : &f.deadVolumeRod;
+        leakVolumeField = V1 <= V2 ? &f.deadVolumeCap : &f.deadVolumeRod;
+    }
 
     std::vector<TimeScale> scales;
-    scales.push_back({"the hydraulic natural frequency sqrt(be A^2 (1/V1 + 1/V2)/M) at the initial stroke",
+    scales.push_back({a.doubleRod()
+                          ? "the hydraulic natural frequency sqrt(be A^2 (1/V1 + 1/V2)/M) at the initial stroke"
+                          : "the hydraulic natural frequency sqrt(be (A1^2/V1 + A2^2/V2)/M) at the initial stroke",
                       t.hydraulic_rad_per_s, D::AngularFrequency, true,
-                      {{&f.mass, std::sqrt(M0_M)}, {&f.bulkModulus, std::sqrt(be)}, {&f.area, a.area_m2 / a0.area_m2},
-                       {&f.volume, std::sqrt(Vt0_Vt)}, {&f.initialStroke, std::sqrt(offMid)}}});
+                      {{&f.mass, std::sqrt(M0_M)}, {&f.bulkModulus, std::sqrt(be)}, {areaField, areaShare},
+                       {volumeField, std::sqrt(volumeShare)}, {&f.initialStroke, std::sqrt(offMid)}}});
     // Order 2 rings unless critically damped; order 1 only decays.
     const ValveParameters &v = a.valve, &v0 = a0.valve;
     scales.push_back({v.order == 1 ? "the valve's rate 1/tau = natural_frequency" : "the valve's natural frequency",
@@ -488,7 +599,7 @@ void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& t
         scales.push_back({"the pressures' decay rate through the leakage be (Ci (1/V1 + 1/V2) + Ce/min(V1, V2))",
                           t.leakage_per_s, D::Rate, false,
                           {{internal >= external ? &f.internalLeakage : &f.externalLeakage, coefficients},
-                           {&f.bulkModulus, be}, {&f.volume, Vt0_Vt}, {&f.initialStroke, offMid}}});
+                           {&f.bulkModulus, be}, {leakVolumeField, leakVolumeShare}, {&f.initialStroke, leakOffMid}}});
     }
     scales.push_back({"the external sine load's frequency", t.load_rad_per_s, D::AngularFrequency, true,
                       {{&f.loadFrequency, INFINITY}}});
@@ -578,7 +689,8 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
         frequency = e.quantity("frequency", D::AngularFrequency, t.frequency_rad_per_s, Range::positive());
         e.quantity("ramp_time_constant", D::Time, t.rampTimeConstant_s, Range::positive());
     });
-    r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller); });
+    Field controllerType;
+    r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller, &controllerType); });
     r.child("sensor", [&](ElementReader& e) {
         e.quantity("quantization", D::Length, s.sensor.quantization_m, Range::nonNegative());
         e.quantity("noise_std", D::Length, s.sensor.noiseStd_m, Range::nonNegative());
@@ -602,6 +714,10 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     });
     r.finish();
 
+    if (!s.plant.actuator.doubleRod() && s.controller.type != ControllerType::PI)
+        failContradiction(controllerType, {pf.cylinderType},
+                          "PI for a single_rod cylinder: OFALuGre, OFAC and ESOC are designed on the double-rod "
+                          "cylinder's model (control/HydraulicDesignModel.h), which has no single-rod form yet");
     const double halfStroke = s.plant.actuator.halfStroke_m();
     if (!(std::abs(s.trajectory.amplitude_m) < halfStroke))
         failContradiction(amplitude, {pf.stroke},

@@ -73,7 +73,7 @@ constexpr long kMaxStepsPerSample = 1000;
 // has no such dynamics. An implicit integrator steps over the decaying ones and is held back only
 // by the oscillations, marked (osc.).
 struct PlantTimeScales {
-    double hydraulic_rad_per_s = 0;   // osc.: sqrt(be A^2 (1/V1 + 1/V2) / M) at the initial stroke
+    double hydraulic_rad_per_s = 0;   // osc.: sqrt(be (A1^2/V1 + A2^2/V2) / M) at the initial stroke
     double valve_rad_per_s = 0;       // the spool: omega_v (order 1: 1/tau); osc. for order 2 with zeta < 1
     double endStop_rad_per_s = 0;     // osc.: sqrt(k/M) in contact; 0 without end stops
     // LuGre: N(v) = sigma0 v / g_s(v), at most sigma0 v / (fc tanh(b3 v)) (g_s >= fc tanh(b3 v)),
