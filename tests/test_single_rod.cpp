@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -543,6 +544,34 @@ TEST(SingleRodFiles, BadCylindersAreNamedByFileLineAndAttribute) {
     // Switching the bench's double rod to a single rod with --set: its area is blamed on the --set.
     expectContains(errorOf(scenarioWith(R"(<cylinder area="900 mm2"/>)"), {parseOverride("plant.cylinder.type=single_rod")}),
                    {"--set plant.cylinder.type=single_rod", "no area on a single_rod"});
+}
+
+// The load-time time-scale check takes the single rod's hydraulic frequency
+// sqrt(be (A1^2/V1 + A2^2/V2) / M) and leakage rate be Ci (1/V1 + 1/V2) at the initial stroke.
+TEST(SingleRodFiles, TheTimeScaleCheckUsesBothChambersAreasAndVolumes) {
+    const ScenarioSpec ok = parseScenario(scenarioWith(kC5030), kFile);
+    const PlantTimeScales t = plantTimeScales(ok.plant);
+    const double M = 30, Ci = 7e-12;
+    const double w = std::sqrt(c50::beta_Pa * (c50::A1 * c50::A1 / c50::V1(0) + c50::A2 * c50::A2 / c50::V2(0)) / M);
+    EXPECT_NEAR(t.hydraulic_rad_per_s, w, 1e-12 * w);  // ~405 rad/s
+    const double leak = c50::beta_Pa * Ci * (1 / c50::V1(0) + 1 / c50::V2(0));
+    EXPECT_NEAR(t.leakage_per_s, leak, 1e-12 * leak);
+
+    // 1 nm from the cap with a dead volume of 1e-12 m3 and the stiffest liquid: the chamber rings
+    // far beyond the step budget, and the initial stroke, which moved the frequency most, is blamed.
+    std::vector<Override> o;
+    for (const char* set : {"plant.fluid.bulk_modulus=1e10", "plant.mechanics.initial_stroke=-99.999999 mm",
+                            "plant.leakage.internal=0"})
+        o.push_back(parseOverride(set));
+    const std::string stiff = errorOf(
+        scenarioWith(replaced(kC5030, R"(dead_volume_cap="5e-5 m3")", R"(dead_volume_cap="1e-12 m3")")), o);
+    const double s0 = -0.099999999, V1 = 1e-12 + c50::A1 * (c50::stroke_m / 2 + s0), V2 = c50::V2(s0);
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "is %.3g rad/s",
+                  std::sqrt(1e10 * (c50::A1 * c50::A1 / V1 + c50::A2 * c50::A2 / V2) / M));  // ~6.6e7
+    expectContains(stiff, {"--set plant.mechanics.initial_stroke=-99.999999 mm:",
+                           "the hydraulic natural frequency sqrt(be (A1^2/V1 + A2^2/V2)/M) at the initial stroke",
+                           expected, "<fluid> attribute 'bulk_modulus' at --set plant.fluid.bulk_modulus=1e10"});
 }
 
 // ---- the command line ---------------------------------------------------------------------------
