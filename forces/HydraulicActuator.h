@@ -71,8 +71,11 @@ public:
     // initial pressures"): P1 A1 - P2 A2 = F and P1 + P2 = Ps + Pr (reduced plant: PL A = F);
     // z = 0, spool centred, command 0. F balances the other forces on the rod end along the line
     // at rest (friction at rest is zero): -Fe for an external load Fe, the rod's share of gravity.
-    // With the valve closed (spool and command 0, no leakage) the rod then stays at rest; internal
-    // leakage Ci drives a single-rod cylinder's P1 - P2 towards 0 at the rate be Ci (1/V1 + 1/V2).
+    // With the valve closed (spool and command 0) and no leakage the rod then stays at rest. The
+    // valve model has no null leakage, so internal leakage Ci (P1 - P2) is not balanced: a single
+    // rod, whose static P1 != P2, creeps (the C50/30 with the bench's Ci at F = 0: ~10 mm/s out,
+    // both pressures falling) on the time scale 1/(be Ci (1/V1 + 1/V2)) ~ 0.1 s, until a
+    // controller acts.
     void setStaticState(SimTK::State& s, double pressureForce_N) const;
     // setStaticState(s, 0): P1 A1 = P2 A2 (double rod: P1 = P2 = (Ps + Pr)/2, PL = 0).
     void setRestState(SimTK::State& s) const;
