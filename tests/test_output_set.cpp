@@ -144,6 +144,10 @@ TEST(OutputSet, CommitOrNothingInTheLibrary) {
 // timeseries.csv is written as the run goes: ten times the duration, ten times the rows, about
 // the same peak memory (before, every row stayed in memory: some 25 MB more for the longer run).
 TEST(OutputSet, PeakMemoryDoesNotGrowWithTheDuration) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "under AddressSanitizer freed memory stays in its quarantine (up to 256 MB), so resident "
+                    "memory grows with the number of allocations, whatever the program keeps";
+#endif
     const fs::path d = scratch("memory");
     auto peakAfter = [&](const std::string& duration) {
         // Without gnuplot, whose own memory would count too (exit 1: the data are written).
