@@ -1,4 +1,6 @@
 // Scenario/plant XML loading: shipped files, units, every class of bad input, --set overrides.
+#include "LoaderHarness.h"
+
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/Units.h>
 
@@ -53,12 +55,7 @@ std::string with(const std::string& from, const std::string& to) {
 
 // The InputError message of parsing xml, or "" when it parses.
 std::string errorOf(const std::string& xml, const std::vector<Override>& overrides = {}) {
-    try {
-        parseScenario(xml, kFile, overrides);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
+    return hydrosim::testing::loadErrorOf(xml, kFile, overrides);
 }
 
 // The InputError message of loading a scenario file, or "" when it loads.

@@ -10,6 +10,8 @@
 //     bench's timeseries stay byte-identical);
 //   - each chamber's own empty stroke in the run's range check;
 //   - bad plant-file input, named by file, line and attribute (exit code 2 from the command line).
+#include "LoaderHarness.h"
+
 #include "CliHarness.h"
 #include "physics_bench.h"
 
@@ -421,12 +423,7 @@ const std::string kC5030 =
     R"(<cylinder type="single_rod" bore="50 mm" rod="30 mm" stroke="200 mm" dead_volume_cap="5e-5 m3" dead_volume_rod="5e-5 m3"/>)";
 
 std::string errorOf(const std::string& xml, const std::vector<Override>& overrides = {}) {
-    try {
-        parseScenario(xml, kFile, overrides);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
+    return hydrosim::testing::loadErrorOf(xml, kFile, overrides);
 }
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
