@@ -7,6 +7,9 @@
 
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/OutputSet.h>
+#include <hydrosim/report/Plots.h>
+#include <hydrosim/report/RunEnvelopes.h>
+#include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/report/TimeseriesWriter.h>
 
 #include <gtest/gtest.h>
@@ -216,4 +219,35 @@ TEST(OutputSet, AFileSizeLimitMidRunStopsTheTimeseriesWithItsReason) {
     EXPECT_NE(what.find("File too large"), std::string::npos) << what;
     EXPECT_LE(fs::file_size(d / "timeseries.csv"), 200000u);
     EXPECT_GT(fs::file_size(d / "timeseries.csv"), 100000u);
+}
+
+// The two ways to get a run's data agree byte for byte: rows kept in memory and formatted by
+// timeseriesCsv, and rows streamed through TimeseriesWriter; so do the plots' envelopes built
+// from the kept rows and as the run went.
+TEST(OutputSet, StreamedAndInMemoryRunsGiveTheSameFileAndEnvelopes) {
+    const fs::path d = scratch("same");
+    hydrosim::ScenarioSpec spec = hydrosim::loadScenario(kNormal, {hydrosim::parseOverride("simulation.duration=2.1")});
+    const hydrosim::RunResult kept = hydrosim::runScenario(spec);
+    ASSERT_EQ(kept.rows.size(), 2100u);
+
+    hydrosim::TimeseriesWriter csv(d / "timeseries.csv");
+    hydrosim::RunEnvelopes streamed(hydrosim::kPlotWidth_px);
+    hydrosim::RunOptions options;
+    options.rowSinks = {&csv, &streamed};
+    const hydrosim::RunResult r = hydrosim::runScenario(spec, options);
+    csv.close();
+    EXPECT_TRUE(r.rows.empty());
+    EXPECT_EQ(slurp(d / "timeseries.csv"), hydrosim::timeseriesCsv(kept));
+
+    const hydrosim::RunEnvelopes fromRows = hydrosim::RunEnvelopes::of(kept, hydrosim::kPlotWidth_px);
+    EXPECT_EQ(streamed.rows(), fromRows.rows());
+    for (const char* column : {"x1d", "y", "e", "u", "pi_integral_m_s"}) {
+        ASSERT_NE(streamed.column(column), nullptr) << column;
+        const auto a = streamed.column(column)->points(), b = fromRows.column(column)->points();
+        ASSERT_EQ(a.size(), b.size()) << column;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_EQ(a[i].t, b[i].t) << column << " " << i;
+            EXPECT_EQ(a[i].v, b[i].v) << column << " " << i;
+        }
+    }
 }
