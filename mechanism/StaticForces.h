@@ -7,7 +7,7 @@
 // mobilities the least-norm F among those that hold the pose; with fewer, or actuators that
 // cannot push against the load's direction, there is none: std::runtime_error saying how far off
 // the best F is. The friction at rest is zero (MECHANISMS.md); the cylinders then get their
-// pressures from F (HydraulicActuator::setChamberPressures, or the single-rod static state).
+// pressures from F with HydraulicActuator::setStaticState (P1 A1 - P2 A2 = F, P1 + P2 = Ps + Pr).
 #include <hydrosim/forces/SimbodyAbi.h>
 
 #include <vector>

@@ -1,5 +1,5 @@
 // MECHANISMS.md's static start on the hexapod: with the leg forces of staticActuatorForces set as
-// chamber pressures (P1 - P2 = F/A, P1 + P2 = Ps + Pr) and every valve closed, the platform stays
+// chamber pressures (HydraulicActuator::setStaticState) and every valve closed, the platform stays
 // where it is; started at P1 = P2 instead it drops onto its hydraulic springs. Internal leakage is
 // off here: with it, each leg's pressure difference would leak away (the valve has no null
 // leakage to balance it) and the platform would creep down (README "The plant").
@@ -65,10 +65,7 @@ struct Hexapod {
         }
         if (!staticStart) return;
         const std::vector<double> F = staticActuatorForces(system, state, mounts, std::vector<double>(6, 0.0));
-        for (int i = 0; i < 6; ++i) {
-            const double dP = F[std::size_t(i)] / leg.area_m2, sum = leg.supplyPressure_Pa + leg.returnPressure_Pa;
-            legs[std::size_t(i)]->setChamberPressures(state, 0.5 * (sum + dP), 0.5 * (sum - dP));
-        }
+        for (int i = 0; i < 6; ++i) legs[std::size_t(i)]->setStaticState(state, F[std::size_t(i)]);
     }
     const SimTK::MobilizedBody& platform() const { return urdf.body("platform"); }
 };
