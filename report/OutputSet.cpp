@@ -99,8 +99,8 @@ OutputSet::OutputSet(const fs::path& dir, OutputNames own) : dir_(dir) {
     staging_ = parent / ("." + name + ".tmp" + std::to_string(::getpid()));
     fs::remove_all(staging_, ec);
     if (::mkdir(staging_.c_str(), 0755) != 0) throw OutputError(where + std::strerror(errno));
-    for (const std::string& f : own.folders) fs::create_directory(staging_ / f, ec);
-    if (ec) {
+    for (const std::string& f : own.folders) {
+        if (fs::create_directory(staging_ / f, ec); !ec) continue;
         const std::string why = ec.message();
         fs::remove_all(staging_, ec);
         throw OutputError(where + why);
