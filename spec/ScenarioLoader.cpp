@@ -1,5 +1,6 @@
 #include <hydrosim/spec/ScenarioLoader.h>
 
+#include <hydrosim/spec/ScenarioElements.h>
 #include <hydrosim/spec/Units.h>
 #include <hydrosim/spec/XmlFile.h>
 #include <hydrosim/spec/XmlSchema.h>
@@ -31,16 +32,10 @@ namespace {
 
 using D = Dimension;
 
-// A parsed file and where its elements came from. Not movable: the origin keys on element addresses.
-struct Document {
-    explicit Document(std::string fileName) : origin(std::move(fileName)) {}
-    tinyxml2::XMLDocument dom;
-    XmlOrigin origin;
-    XMLElement& root() { return *dom.RootElement(); }
-};
+} // namespace
 
-std::unique_ptr<Document> parseDocument(const std::string& text, const std::string& fileName, const char* rootName) {
-    auto doc = std::make_unique<Document>(fileName);
+std::unique_ptr<XmlDocument> parseXmlDocument(const std::string& text, const std::string& fileName, const char* rootName) {
+    auto doc = std::make_unique<XmlDocument>(fileName);
     parseXml(doc->dom, text, doc->origin);
     const XMLElement& root = doc->root();
     if (std::strcmp(root.Name(), rootName) != 0)
@@ -52,6 +47,8 @@ std::unique_ptr<Document> parseDocument(const std::string& text, const std::stri
                          "> after the root element <" + rootName + ">");
     return doc;
 }
+
+namespace {
 
 // ---- plant ----------------------------------------------------------------------------------
 
@@ -78,17 +75,6 @@ std::pair<Field, Field> readStribeckCurve(ElementReader& e, LuGreParameters& f) 
         failContradiction(b1, {b2}, "an inverse velocity >= b2 = " + formatQuantity(f.b2_s_per_m, D::InverseVelocity));
     return {fc, sigma0};
 }
-
-// The plant's fields as read, for the scenario's checks against it: the trajectory amplitude
-// against the stroke, the time scales against the sample period.
-struct PlantFields {
-    Field mass, initialStroke, area, stroke, volume, bulkModulus, ps, pr;
-    // The cylinder's type and hydraulics model; a single rod's cap-side and rod-side areas (bore
-    // and rod, or area1 and area2) and dead volumes.
-    Field cylinderType, hydraulics, area1, area2, deadVolumeCap, deadVolumeRod;
-    Field ratedFlow, valveFrequency, fc, sigma0, sigma2, bristleRateCap;
-    Field stopStiffness, internalLeakage, externalLeakage, loadFrequency;
-};
 
 // <cylinder>: the hydraulics model, and the cylinder, double rod (area, stroke, total_volume; the
 // default) or single rod (stroke, bore and rod or area1 and area2, dead_volume_cap and
@@ -172,7 +158,8 @@ void readCylinder(ElementReader& e, ActuatorParameters& a, PlantFields& pf) {
     required(pf.deadVolumeRod, why);
 }
 
-// Reads the children of a plant root (a plant file's <plant>, or the inline <plant> of a scenario).
+} // namespace
+
 PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
     PlantSpec p;
     ActuatorParameters& a = p.actuator;
@@ -202,6 +189,7 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
     pf.internalLeakage = absent("leakage", "internal", a.internalLeakage_m3_per_s_Pa, D::Leakage);
     pf.externalLeakage = absent("leakage", "external", a.externalLeakage_m3_per_s_Pa, D::Leakage);
     pf.loadFrequency = absent("external_load", "frequency", l.frequency_rad_per_s, D::AngularFrequency);
+    pf.externalLoadType = r.absentField("external_load", "type", "'none'");
     const Range positive = Range::positive(), nonNegative = Range::nonNegative();
 
     r.child("mechanics", [&](ElementReader& e) {
@@ -252,7 +240,7 @@ PlantSpec readPlant(ElementReader& r, PlantFields& pf) {
         e.quantity("damping", D::InverseVelocity, a.endStops.damping_s_per_m, nonNegative);
     });
     r.child("external_load", [&](ElementReader& e) {
-        e.choice("type",
+        pf.externalLoadType = e.choice("type",
                  {{"none", ExternalLoadType::None},
                   {"constant", ExternalLoadType::Constant},
                   {"sine", ExternalLoadType::Sine}},
@@ -284,9 +272,7 @@ std::string resolveBeside(const std::string& referringFile, const std::string& f
     return p.is_absolute() || dir.empty() ? file : (dir / p).lexically_normal().string();
 }
 
-// The document of <plant file="...">, loaded before validation so that plant.* overrides can be
-// written into it. Null for an inline plant.
-std::unique_ptr<Document> loadReferencedPlant(const XMLElement& plant, const XmlOrigin& scenario) {
+std::unique_ptr<XmlDocument> loadReferencedPlant(const XMLElement& plant, const XmlOrigin& scenario) {
     ElementReader r(plant, scenario);
     std::string file;
     const Field f = r.text("file", file);
@@ -295,22 +281,42 @@ std::unique_ptr<Document> loadReferencedPlant(const XMLElement& plant, const Xml
     const std::string path = resolveBeside(scenario.fileName(), file);
     std::string text, why;
     if (!readInputFile(path, text, why)) fail(f, "a readable plant file (" + path + ": " + why + ")");
-    return parseDocument(text, path, "plant");
+    return parseXmlDocument(text, path, "plant");
 }
+
+PlantSpec readPlantElement(ElementReader& e, const XmlDocument* plantDoc, PlantFields& pf) {
+    std::string file;
+    const Field fileField = e.text("file", file);
+    if (!plantDoc) {
+        PlantSpec p = readPlant(e, pf);
+        p.sourceFile = e.origin().fileName();
+        return p;
+    }
+    if (const XMLElement* c = e.firstChildElement())
+        fail(fileField, "either file= or inline plant elements, not both (<" + std::string(c->Name()) + "> at " +
+                            e.origin().locate(*c) + ")");
+    ElementReader plant(*plantDoc->dom.RootElement(), plantDoc->origin);
+    PlantSpec p = readPlant(plant, pf);
+    plant.finish();
+    p.sourceFile = plantDoc->origin.fileName();
+    return p;
+}
+
+namespace {
 
 // ---- scenario -------------------------------------------------------------------------------
 
 // A reference table: CSV rows "t,x" in s and m (a first line that is not numbers is a header),
 // at least 6 (a quintic spline's points), times strictly increasing from t >= 0. Errors name the
 // table file and line, after the attribute that names it.
-void readTrajectoryTable(const Field& f, const std::string& path, TrajectorySpec& t) {
+void readTrajectoryTable(const Field& f, const std::string& path, TrajectorySpec& t, D value) {
     std::string text, why;
     if (!readInputFile(path, text, why)) fail(f, "a readable CSV file (" + path + ": " + why + ")");
     t.tableFile = path;
     t.tableTimes_s.clear();
     t.tableValues_m.clear();
     auto bad = [&](std::size_t line, const std::string& what) {
-        fail(f, "a table of t [s], x [m] rows (" + path + ":" + std::to_string(line) + ": " + what + ")");
+        fail(f, "a table of t [s], x [" + std::string(siUnit(value)) + "] rows (" + path + ":" + std::to_string(line) + ": " + what + ")");
     };
     constexpr std::size_t kMaxRows = 1000000;
     std::size_t lineNo = 0;
@@ -328,7 +334,7 @@ void readTrajectoryTable(const Field& f, const std::string& path, TrajectorySpec
         double tt = 0, x = 0;
         try {
             tt = parseQuantity(line.substr(0, comma), D::Time);
-            x = parseQuantity(line.substr(comma + 1), D::Length);
+            x = parseQuantity(line.substr(comma + 1), value);
         } catch (const QuantityError& q) {
             if (lineNo == 1 && t.tableTimes_s.empty()) continue;  // a header such as "t,x"
             bad(lineNo, std::string("expected ") + q.what() + ", got " + shownText(line));
@@ -417,8 +423,9 @@ const ControllerKind kControllers[] = {
     {ControllerType::PI, readPIGains},
 };
 
-// Returns the Ts field; typeField (if given) receives the type field.
-Field readController(ElementReader& r, ControllerSpec& c, Field* typeField = nullptr) {
+} // namespace
+
+Field readController(ElementReader& r, ControllerSpec& c, Field* typeField) {
     std::vector<std::string> names;
     for (const auto& k : kControllers) names.emplace_back(toString(k.type));
     int index = -1;
@@ -441,6 +448,61 @@ Field readController(ElementReader& r, ControllerSpec& c, Field* typeField = nul
     }
     return ts;
 }
+
+TrajectoryFields readTrajectory(ElementReader& e, TrajectorySpec& t, D value) {
+    TrajectoryFields f;
+    f.type = e.choice("type",
+                      {{toString(TrajectoryType::AtanSine), TrajectoryType::AtanSine},
+                       {toString(TrajectoryType::Constant), TrajectoryType::Constant},
+                       {toString(TrajectoryType::Sine), TrajectoryType::Sine},
+                       {toString(TrajectoryType::Table), TrajectoryType::Table}},
+                      t.type, /*required=*/true);
+    // The shape attributes are read for every type, and ignored by those they do not shape,
+    // so that --set trajectory.type=... can switch a file's type; a table's file is not.
+    f.amplitude = e.quantity("amplitude", value, t.amplitude_m);
+    f.frequency = e.quantity("frequency", D::AngularFrequency, t.frequency_rad_per_s, Range::positive());
+    e.quantity("ramp_time_constant", D::Time, t.rampTimeConstant_s, Range::positive());
+    e.quantity("phase", D::Angle, t.phase_rad, Range::between(-2 * M_PI, true, 2 * M_PI, true));
+    std::string file;
+    const Field fileField = e.text("file", file);
+    if (t.type == TrajectoryType::Table) {
+        if (!fileField.present)
+            fail(fileField, "a CSV file of t [s], x [" + std::string(siUnit(value)) + "] rows for <" +
+                                e.element().Name() + " type=\"table\">");
+        readTrajectoryTable(fileField, resolveBeside(e.origin().fileName(), file), t, value);
+        f.amplitude = fileField;
+    } else if (fileField.present) {
+        fail(fileField, "no file: only <" + std::string(e.element().Name()) + " type=\"table\"> reads one");
+    }
+    return f;
+}
+
+Field readSensor(ElementReader& e, SensorParameters& s) {
+    e.quantity("quantization", D::Length, s.quantization_m, Range::nonNegative());
+    e.quantity("noise_std", D::Length, s.noiseStd_m, Range::nonNegative());
+    return e.integer("delay_samples", s.delaySamples, 0, INT_MAX);
+}
+
+SimulationFields readSimulation(ElementReader& e, SimulationSpec& m) {
+    using I = IntegratorType;
+    SimulationFields f;
+    f.duration = e.quantity("duration", D::Time, m.duration_s, Range::positive());
+    f.integrator = e.choice("integrator",
+                            {{toString(I::RungeKuttaMerson), I::RungeKuttaMerson},
+                             {toString(I::RungeKutta3), I::RungeKutta3},
+                             {toString(I::RungeKutta2), I::RungeKutta2},
+                             {toString(I::CPodes), I::CPodes},
+                             {toString(I::Verlet), I::Verlet}},
+                            m.integrator);
+    // Below 1e-14 no integrator can meet the accuracy in double precision (CPodes then prints
+    // its own complaints on stderr, rk3 shrinks its step to nothing).
+    e.quantity("accuracy", D::Dimensionless, m.accuracy, Range::between(1e-14, true, 0.1, true));
+    f.outputInterval = e.quantity("output_interval", D::Time, m.outputInterval_s, Range::positive());
+    e.integer("seed", m.seed, 0, LLONG_MAX);
+    return f;
+}
+
+namespace {
 
 // ---- time scales ----------------------------------------------------------------------------
 
@@ -599,8 +661,36 @@ void checkTimeScales(const ScenarioSpec& s, const PlantFields& f, const Field& t
 // 10^7 samples: 5000 s at 2 kHz, 320 MB of samples; 2x10^6 rows: 2000 s at 1 ms, about 400 MB.
 constexpr double kMaxSamples = 1e7, kMaxOutputRows = 2e6;
 
-ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
-    using I = IntegratorType;
+} // namespace
+
+void checkSampling(const SimulationSpec& m, const SimulationFields& f, double Ts, const Field& ts, int delaySamples,
+                   const Field& delay) {
+    const Field &duration = f.duration, &outputInterval = f.outputInterval;
+    const double interval = m.outputInterval_s;
+    const double samples = std::round(interval / Ts);
+    if (samples < 1 || std::abs(interval - samples * Ts) > 1e-9 * interval)
+        failContradiction(outputInterval, {ts},
+                          "an integer multiple of Ts = " + formatQuantity(Ts, D::Time) + " within 1e-9 relative");
+    // A run is recorded in memory (every sample for the indexes, every output row for the files),
+    // so its size is bounded here rather than by an allocation failure after the fact.
+    const double runSamples = m.duration_s / Ts;
+    if (!(runSamples >= 2))
+        failContradiction(duration, {ts}, "at least 2 sample periods Ts = " + formatQuantity(Ts, D::Time) +
+                                              ", so that the run has samples to take indexes over");
+    if (runSamples > kMaxSamples)
+        failContradiction(duration, {ts}, "at most " + std::to_string(long(kMaxSamples)) +
+                                              " controller samples (duration / Ts) in one run");
+    if (m.duration_s / interval > kMaxOutputRows)
+        failContradiction(duration, {outputInterval}, "at most " + std::to_string(long(kMaxOutputRows)) +
+                                                          " output rows (duration / output_interval)");
+    if (delaySamples >= runSamples)
+        failContradiction(delay, {duration, ts}, "fewer delay samples than the run has samples (duration / Ts)");
+}
+
+namespace {
+
+
+ScenarioSpec readScenario(ElementReader& r, const XmlDocument* plantDoc) {
     ScenarioSpec s;
     s.sourceFile = r.origin().fileName();
     s.name = fs::path(s.sourceFile).stem().string();
@@ -620,70 +710,17 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     }
 
     PlantFields pf;
-    Field amplitude, trajectoryType, frequency, ts, outputInterval, duration, integrator, delay;
-    r.requiredChild("plant", [&](ElementReader& e) {
-        std::string file;
-        const Field fileField = e.text("file", file);
-        if (!plantDoc) {
-            s.plant = readPlant(e, pf);
-            s.plant.sourceFile = s.sourceFile;
-            return;
-        }
-        if (const XMLElement* c = e.firstChildElement())
-            fail(fileField, "either file= or inline plant elements, not both (<" + std::string(c->Name()) + "> at " +
-                                e.origin().locate(*c) + ")");
-        ElementReader plant(*plantDoc->dom.RootElement(), plantDoc->origin);
-        s.plant = readPlant(plant, pf);
-        plant.finish();
-        s.plant.sourceFile = plantDoc->origin.fileName();
-    });
-    r.requiredChild("trajectory", [&](ElementReader& e) {
-        TrajectorySpec& t = s.trajectory;
-        trajectoryType = e.choice("type",
-                                  {{toString(TrajectoryType::AtanSine), TrajectoryType::AtanSine},
-                                   {toString(TrajectoryType::Constant), TrajectoryType::Constant},
-                                   {toString(TrajectoryType::Sine), TrajectoryType::Sine},
-                                   {toString(TrajectoryType::Table), TrajectoryType::Table}},
-                                  t.type, /*required=*/true);
-        // The shape attributes are read for every type, and ignored by those they do not shape,
-        // so that --set trajectory.type=... can switch a file's type; a table's file is not.
-        amplitude = e.quantity("amplitude", D::Length, t.amplitude_m);
-        frequency = e.quantity("frequency", D::AngularFrequency, t.frequency_rad_per_s, Range::positive());
-        e.quantity("ramp_time_constant", D::Time, t.rampTimeConstant_s, Range::positive());
-        e.quantity("phase", D::Angle, t.phase_rad, Range::between(-2 * M_PI, true, 2 * M_PI, true));
-        std::string file;
-        const Field f = e.text("file", file);
-        if (t.type == TrajectoryType::Table) {
-            if (!f.present) fail(f, "a CSV file of t [s], x [m] rows for <trajectory type=\"table\">");
-            readTrajectoryTable(f, resolveBeside(e.origin().fileName(), file), t);
-            amplitude = f;
-        } else if (f.present) {
-            fail(f, "no file: only <trajectory type=\"table\"> reads one");
-        }
-    });
+    Field ts, delay;
+    r.requiredChild("plant", [&](ElementReader& e) { s.plant = readPlantElement(e, plantDoc, pf); });
+    TrajectoryFields trajectory;
+    r.requiredChild("trajectory", [&](ElementReader& e) { trajectory = readTrajectory(e, s.trajectory); });
+    const Field &amplitude = trajectory.amplitude, &trajectoryType = trajectory.type, &frequency = trajectory.frequency;
     Field controllerType;
     r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller, &controllerType); });
-    r.child("sensor", [&](ElementReader& e) {
-        e.quantity("quantization", D::Length, s.sensor.quantization_m, Range::nonNegative());
-        e.quantity("noise_std", D::Length, s.sensor.noiseStd_m, Range::nonNegative());
-        delay = e.integer("delay_samples", s.sensor.delaySamples, 0, INT_MAX);
-    });
-    r.requiredChild("simulation", [&](ElementReader& e) {
-        SimulationSpec& m = s.simulation;
-        duration = e.quantity("duration", D::Time, m.duration_s, Range::positive());
-        integrator = e.choice("integrator",
-                              {{toString(I::RungeKuttaMerson), I::RungeKuttaMerson},
-                               {toString(I::RungeKutta3), I::RungeKutta3},
-                               {toString(I::RungeKutta2), I::RungeKutta2},
-                               {toString(I::CPodes), I::CPodes},
-                               {toString(I::Verlet), I::Verlet}},
-                              m.integrator);
-        // Below 1e-14 no integrator can meet the accuracy in double precision (CPodes then prints
-        // its own complaints on stderr, rk3 shrinks its step to nothing).
-        e.quantity("accuracy", D::Dimensionless, m.accuracy, Range::between(1e-14, true, 0.1, true));
-        outputInterval = e.quantity("output_interval", D::Time, m.outputInterval_s, Range::positive());
-        e.integer("seed", m.seed, 0, LLONG_MAX);
-    });
+    r.child("sensor", [&](ElementReader& e) { delay = readSensor(e, s.sensor); });
+    SimulationFields sim;
+    r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, s.simulation); });
+    const Field &duration = sim.duration, &integrator = sim.integrator;
     r.finish();
 
     if (!s.plant.actuator.doubleRod() && s.controller.type != ControllerType::PI)
@@ -696,17 +733,7 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
                           std::string(s.trajectory.type == TrajectoryType::Table ? "a table whose |x| stays"
                                                                                   : "|amplitude|") +
                               " < stroke/2 = " + formatQuantity(halfStroke, D::Length) + " of the plant");
-    const double Ts = s.controller.samplePeriod_s, interval = s.simulation.outputInterval_s;
-    const double samples = std::round(interval / Ts);
-    if (samples < 1 || std::abs(interval - samples * Ts) > 1e-9 * interval)
-        failContradiction(outputInterval, {ts},
-                          "an integer multiple of Ts = " + formatQuantity(Ts, D::Time) + " within 1e-9 relative");
-    // A run is recorded in memory (every sample for the indexes, every output row for the files),
-    // so its size is bounded here rather than by an allocation failure after the fact.
-    const double runSamples = s.simulation.duration_s / Ts;
-    if (!(runSamples >= 2))
-        failContradiction(duration, {ts}, "at least 2 sample periods Ts = " + formatQuantity(Ts, D::Time) +
-                                              ", so that the run has samples to take indexes over");
+    checkSampling(s.simulation, sim, s.controller.samplePeriod_s, ts, s.sensor.delaySamples, delay);
     // The indexes are taken over the reference's last period: a shorter run would give them over
     // part of one, which compares with nothing. 1e-5 relative is the 6 digits the message shows
     // the period with, so that the value it names is accepted.
@@ -724,14 +751,6 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
                           "at least " + formatQuantity(period, D::Time) +
                               " (the indexes of a constant reference are taken over the last second)");
     }
-    if (runSamples > kMaxSamples)
-        failContradiction(duration, {ts}, "at most " + std::to_string(long(kMaxSamples)) +
-                                              " controller samples (duration / Ts) in one run");
-    if (s.simulation.duration_s / interval > kMaxOutputRows)
-        failContradiction(duration, {outputInterval}, "at most " + std::to_string(long(kMaxOutputRows)) +
-                                                          " output rows (duration / output_interval)");
-    if (s.sensor.delaySamples >= runSamples)
-        failContradiction(delay, {duration, ts}, "fewer delay samples than the run has samples (duration / Ts)");
     checkTimeScales(s, pf, ts, integrator);
     return s;
 }
@@ -798,7 +817,7 @@ Override parseOverride(const std::string& text) {
 
 ScenarioSpec parseScenario(const std::string& xmlText, const std::string& fileNameForMessages,
                            const std::vector<Override>& overrides) {
-    const auto scenario = parseDocument(xmlText, fileNameForMessages, "scenario");
+    const auto scenario = parseXmlDocument(xmlText, fileNameForMessages, "scenario");
     XMLElement& root = scenario->root();
 
     // Overrides go into the DOM first, so that they are validated exactly like the file. plant.*
@@ -849,7 +868,7 @@ PlantSpec loadPlant(const std::string& file) {
 }
 
 PlantSpec parsePlant(const std::string& xmlText, const std::string& fileNameForMessages) {
-    const auto doc = parseDocument(xmlText, fileNameForMessages, "plant");
+    const auto doc = parseXmlDocument(xmlText, fileNameForMessages, "plant");
     ElementReader reader(doc->root(), doc->origin);
     PlantFields fields;
     PlantSpec p = readPlant(reader, fields);
