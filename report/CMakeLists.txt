@@ -2,6 +2,7 @@
 hydrosim_layer(report
   SOURCES
     OutputFiles.cpp
+    CsvWriter.cpp
     TimeseriesWriter.cpp
     OutputSet.cpp
     M4Envelope.cpp

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 
@@ -27,22 +28,29 @@ std::string timeseriesHeader(const std::vector<std::string>& signalNames) {
     return out += '\n';
 }
 
-void appendTimeseriesRow(std::string& out, const SampleRecord& s, const double* signals, std::size_t signalCount) {
+void timeseriesValues(const SampleRecord& s, double* out) {
     const ActuatorReadout& p = s.plant;
-    const double v[] = {s.t_s, s.ref.x_m, s.y_m, s.yMeasured_m, s.error_m, s.command_V, p.spool,
-                        p.P1_Pa, p.P2_Pa, p.bristle_m, p.frictionForce_N, s.commandRaw_V,
-                        p.strokeRate_m_per_s, p.Q1_m3_per_s, p.Q2_m3_per_s, p.endStopForce_N};
-    bool first = true;
-    for (double x : v) {
-        if (!first) out += ',';
-        first = false;
-        appendCsvNumber(out, x);
-    }
-    for (std::size_t k = 0; k < signalCount; ++k) {
-        out += ',';
-        appendCsvNumber(out, signals[k]);
+    const double v[kTimeseriesPlantColumns] = {s.t_s, s.ref.x_m, s.y_m, s.yMeasured_m, s.error_m, s.command_V, p.spool,
+                                               p.P1_Pa, p.P2_Pa, p.bristle_m, p.frictionForce_N, s.commandRaw_V,
+                                               p.strokeRate_m_per_s, p.Q1_m3_per_s, p.Q2_m3_per_s, p.endStopForce_N};
+    std::copy(v, v + kTimeseriesPlantColumns, out);
+}
+
+void appendCsvRow(std::string& out, const double* values, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k) {
+        if (k > 0) out += ',';
+        appendCsvNumber(out, values[k]);
     }
     out += '\n';
+}
+
+void appendTimeseriesRow(std::string& out, const SampleRecord& s, const double* signals, std::size_t signalCount) {
+    double v[kTimeseriesPlantColumns];
+    timeseriesValues(s, v);
+    appendCsvRow(out, v, kTimeseriesPlantColumns);
+    if (signalCount == 0) return;
+    out.back() = ',';
+    appendCsvRow(out, signals, signalCount);
 }
 
 std::string timeseriesCsv(const RunResult& r) {

@@ -16,6 +16,11 @@ namespace hydrosim {
 
 // The header line of timeseries.csv and one row of it (both end in a newline).
 std::string timeseriesHeader(const std::vector<std::string>& signalNames);
+// The columns before the controller's signals: t, x1d, y, ..., F_stop; a sample's values of them.
+inline constexpr std::size_t kTimeseriesPlantColumns = 16;
+void timeseriesValues(const SampleRecord& s, double* out);
+// count numbers, comma-separated, then a newline.
+void appendCsvRow(std::string& out, const double* values, std::size_t count);
 void appendTimeseriesRow(std::string& out, const SampleRecord& s, const double* signals, std::size_t signalCount);
 // The whole file from a result whose rows are in memory.
 std::string timeseriesCsv(const RunResult& r);
