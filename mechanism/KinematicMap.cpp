@@ -1,5 +1,6 @@
 #include <hydrosim/mechanism/KinematicMap.h>
 
+#include <algorithm>
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -84,10 +85,12 @@ KinematicMap::KinematicMap(const UrdfMechanism& m) {
         case UrdfJointType::Continuous:
         case UrdfJointType::Prismatic:
             names_.push_back(j.name);
+            angular_.push_back(j.type != UrdfJointType::Prismatic);
             coordinate += 1;
             break;
         case UrdfJointType::Floating:
             for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw"}) names_.push_back(j.name + "." + c);
+            angular_.insert(angular_.end(), {false, false, false, true, true, true});
             coordinate += 6;
             break;
         case UrdfJointType::Fixed: break;
@@ -169,6 +172,11 @@ LengthSample KinematicMap::length(const Station& a, const Station& b, const Coor
     r.lddot_m_per_s2 = l.derivatives()(0).derivatives()(0).value();
     r.ldddot_m_per_s3 = l.derivatives()(0).derivatives()(0).derivatives()(0);
     return r;
+}
+
+int KinematicMap::coordinateIndex(const std::string& name) const {
+    const auto it = std::find(names_.begin(), names_.end(), name);
+    return it == names_.end() ? -1 : int(it - names_.begin());
 }
 
 } // namespace hydrosim

@@ -44,6 +44,10 @@ public:
     std::size_t coordinateCount() const { return names_.size(); }
     // "boom" for a one-coordinate joint; "platform.x", ..., "platform.yaw" for a floating one.
     const std::vector<std::string>& coordinateNames() const { return names_; }
+    // Whether a coordinate is an angle [rad] (else a length [m]).
+    bool isAngle(std::size_t coordinate) const { return angular_.at(coordinate); }
+    // Its index in coordinateNames(); -1 if there is none of that name.
+    int coordinateIndex(const std::string& name) const;
 
     // A station's position in Ground [m] at coordinates q; std::invalid_argument for an unknown
     // link or a wrong number of coordinates.
@@ -68,6 +72,7 @@ private:
     std::vector<Joint> joints_;
     std::map<std::string, int> linkIndex_;
     std::vector<std::string> names_;
+    std::vector<bool> angular_;
 };
 
 } // namespace hydrosim

@@ -4,6 +4,7 @@
 // trajectory or <simulation> means the same and is checked the same wherever it appears.
 // Each reads one element through an ElementReader (spec/XmlSchema.h) and returns the fields a
 // caller needs to blame in a contradiction.
+#include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 #include <hydrosim/spec/XmlSchema.h>
 
@@ -11,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace hydrosim {
 
@@ -24,6 +26,12 @@ struct XmlDocument {
 
 // text parsed (spec/XmlFile.h parseXml), with the root element rootName and nothing after it.
 std::unique_ptr<XmlDocument> parseXmlDocument(const std::string& text, const std::string& fileName, const char* rootName);
+
+// <scenario name=>, by default the file's stem; InputError unless a plain name (isPlainName).
+std::string readScenarioName(ElementReader& r);
+// Letters, digits and . _ + - only, at most 100, not starting with '.': safe as a folder, a plot
+// title and a column prefix.
+bool isPlainName(const std::string& name);
 
 // file relative to the directory of referringFile (unless absolute).
 std::string resolveBeside(const std::string& referringFile, const std::string& file);
@@ -69,6 +77,11 @@ struct SimulationFields {
     Field duration, integrator, outputInterval;
 };
 SimulationFields readSimulation(ElementReader& e, SimulationSpec& m);
+
+// --set overrides written into a scenario's DOM below root (spec/ScenarioLoader.h Override), so
+// that validation then treats them as the file. A path part "name[key]" selects the child
+// <name name="key">, which must exist.
+void applyOverrides(tinyxml2::XMLElement& root, XmlOrigin& origin, const std::vector<Override>& overrides);
 
 // The run's sampling checked: output_interval a multiple of Ts, at least 2 samples, at most the
 // samples and output rows a run may hold, fewer delay samples than samples.

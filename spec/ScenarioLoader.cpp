@@ -687,27 +687,35 @@ void checkSampling(const SimulationSpec& m, const SimulationFields& f, double Ts
         failContradiction(delay, {duration, ts}, "fewer delay samples than the run has samples (duration / Ts)");
 }
 
+std::string readScenarioName(ElementReader& r) {
+    std::string value = fs::path(r.origin().fileName()).stem().string();
+    const Field name = r.text("name", value);
+    // The name becomes a folder (out/<name>) and a plot title: a plain file name, so that it can
+    // neither leave out/ ("..", "a/b") nor carry anything a shell or gnuplot would read.
+    const std::string plainName = "a plain name: letters, digits and . _ + - only, at most 100, not starting with '.'";
+    if (!isPlainName(value)) {
+        if (name.present) fail(name, plainName);
+        r.failHere("<scenario> has no name and its file name '" + value + "' is not " + plainName +
+                   ": give <scenario name=\"...\">");
+    }
+    return value;
+}
+
+bool isPlainName(const std::string& name) {
+    return !name.empty() && name.size() <= 100 && name[0] != '.' &&
+           std::all_of(name.begin(), name.end(), [](char c) {
+               return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                      c == '_' || c == '+' || c == '-';
+           });
+}
+
 namespace {
 
 
 ScenarioSpec readScenario(ElementReader& r, const XmlDocument* plantDoc) {
     ScenarioSpec s;
     s.sourceFile = r.origin().fileName();
-    s.name = fs::path(s.sourceFile).stem().string();
-    const Field name = r.text("name", s.name);
-    // The name becomes a folder (out/<name>) and a plot title: a plain file name, so that it can
-    // neither leave out/ ("..", "a/b") nor carry anything a shell or gnuplot would read.
-    const std::string plainName = "a plain name: letters, digits and . _ + - only, at most 100, not starting with '.'";
-    const bool plain = !s.name.empty() && s.name.size() <= 100 && s.name[0] != '.' &&
-                       std::all_of(s.name.begin(), s.name.end(), [](char c) {
-                           return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                                  c == '.' || c == '_' || c == '+' || c == '-';
-                       });
-    if (!plain) {
-        if (name.present) fail(name, plainName);
-        r.failHere("<scenario> has no name and its file name '" + s.name + "' is not " + plainName +
-                   ": give <scenario name=\"...\">");
-    }
+    s.name = readScenarioName(r);
 
     PlantFields pf;
     Field ts, delay;
@@ -773,7 +781,18 @@ std::vector<std::string> splitPath(const std::string& path) {
 void applyOverride(XMLElement& start, XmlOrigin& origin, const std::vector<std::string>& elements,
                    const std::string& attribute, const std::string& value, const std::string& setText) {
     XMLElement* e = &start;
-    for (const std::string& name : elements) {
+    for (const std::string& part : elements) {
+        // "actuator[boom]": the <actuator name="boom">, which must exist (an override names it).
+        const std::size_t open = part.find('[');
+        if (open != std::string::npos && part.back() == ']' && open > 0) {
+            const std::string name = part.substr(0, open), key = part.substr(open + 1, part.size() - open - 2);
+            XMLElement* c = e->FirstChildElement(name.c_str());
+            while (c && !(c->Attribute("name") && key == c->Attribute("name"))) c = c->NextSiblingElement(name.c_str());
+            if (!c) throw InputError(setText + ": no <" + name + " name=\"" + shownText(key) + "\"> in <" + e->Name() + ">");
+            e = c;
+            continue;
+        }
+        const std::string& name = part;
         XMLElement* c = e->FirstChildElement(name.c_str());
         if (!c) {
             c = e->InsertNewChildElement(name.c_str());
@@ -806,6 +825,16 @@ void checkOverride(const Override& o, const std::string& text) {
 }
 
 } // namespace
+
+void applyOverrides(XMLElement& root, XmlOrigin& origin, const std::vector<Override>& overrides) {
+    for (const Override& o : overrides) {
+        checkOverride(o, o.path + "=" + o.value);
+        std::vector<std::string> elements = splitPath(o.path);
+        const std::string attribute = elements.back();
+        elements.pop_back();
+        applyOverride(root, origin, elements, attribute, o.value, "--set " + o.path + "=" + o.value);
+    }
+}
 
 Override parseOverride(const std::string& text) {
     const auto eq = text.find('=');

@@ -222,6 +222,17 @@ void ElementReader::requiredChild(const char* name, const ReadChild& read) {
     child(name, read);
 }
 
+int ElementReader::children(const char* name, const ReadChild& read) {
+    remember(children_, name);
+    int n = 0;
+    for (const XMLElement* c = e_.FirstChildElement(name); c; c = c->NextSiblingElement(name), ++n) {
+        ElementReader r(*c, origin_);
+        read(r);
+        r.finish();
+    }
+    return n;
+}
+
 const XMLElement* ElementReader::claimChild(const char* name) {
     remember(children_, name);
     return e_.FirstChildElement(name);

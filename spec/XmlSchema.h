@@ -97,6 +97,8 @@ public:
     // Children, each at most once: read is called on it and then its reader's finish().
     bool child(const char* name, const ReadChild& read);
     void requiredChild(const char* name, const ReadChild& read);
+    // Children that may repeat (a mechanism's actuators): each read in file order; their count.
+    int children(const char* name, const ReadChild& read);
     // Consumes a child name without reading it: for elements that must not be there, whose
     // presence the caller reports as a contradiction. Returns the first such child or null.
     const tinyxml2::XMLElement* claimChild(const char* name);

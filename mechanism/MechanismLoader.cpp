@@ -1,0 +1,241 @@
+#include <hydrosim/mechanism/MechanismLoader.h>
+
+#include <hydrosim/control/HydraulicDesignModel.h>
+#include <hydrosim/spec/ScenarioElements.h>
+#include <hydrosim/spec/Units.h>
+#include <hydrosim/spec/XmlFile.h>
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hydrosim {
+
+using tinyxml2::XMLElement;
+using D = Dimension;
+
+double MechanismSpec::period_s() const {
+    double period = 0;
+    for (const CoordinateReferenceSpec& r : references) period = std::max(period, r.offset.period_s());
+    if (!references.empty()) return period;
+    TrajectorySpec hold;
+    hold.type = TrajectoryType::Constant;
+    return hold.period_s();
+}
+
+namespace {
+
+std::string joinedNames(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+    return out;
+}
+
+// An actuator's name prefixes its columns ("boom.s"): a plain name without dots.
+bool isColumnPrefix(const std::string& name) {
+    return isPlainName(name) && name.find('.') == std::string::npos;
+}
+
+struct Coordinates {
+    const KinematicMap& map;
+    Dimension dimension(std::size_t i) const { return map.isAngle(i) ? D::Angle : D::Length; }
+    // The index of the coordinate named by f, or InputError listing the mechanism's coordinates.
+    std::size_t index(const Field& f, const std::string& name) const {
+        const int i = map.coordinateIndex(name);
+        if (i < 0)
+            fail(f, map.coordinateCount() == 0 ? std::string("no coordinate: the mechanism has none")
+                                               : "one of the mechanism's coordinates " + joinedNames(map.coordinateNames()));
+        return std::size_t(i);
+    }
+};
+
+// <barrel> or <rod>: link= and the point x= y= z= in the link's frame.
+Station readStation(ElementReader& e, const UrdfMechanism& urdf) {
+    Station s;
+    const Field link = e.text("link", s.link);
+    if (!link.present) throw InputError(link.where + ": " + link.name() + " is required: the link it is mounted on");
+    std::vector<std::string> links;
+    for (const UrdfLink& l : urdf.links()) links.push_back(l.name);
+    if (std::find(links.begin(), links.end(), s.link) == links.end())
+        fail(link, "one of the links of " + urdf.fileName() + ": " + joinedNames(links));
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) e.quantity(axes[i], D::Length, s.point[i]);
+    return s;
+}
+
+struct ActuatorFields {
+    Field name, midLength, controllerType, ts, delay;
+};
+
+MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, ActuatorFields& af) {
+    MechanismActuatorSpec a;
+    a.where = e.where();
+    af.name = e.text("name", a.name);
+    if (!af.name.present) throw InputError(af.name.where + ": " + af.name.name() + " is required");
+    if (!isColumnPrefix(a.name))
+        fail(af.name, "a plain name: letters, digits and _ + - only (it prefixes the actuator's columns, e.g. '" +
+                          std::string("boom.s'), at most 100, not starting with '.'"));
+    std::string mid = "initial_pose";
+    af.midLength = e.text("mid_length", mid);
+    if (mid != "initial_pose") {
+        try {
+            a.midLength_m = parseQuantity(mid, D::Length);
+        } catch (const QuantityError& q) {
+            fail(af.midLength, std::string("'initial_pose' or ") + q.what());
+        }
+        if (!(a.midLength_m > 0)) fail(af.midLength, "'initial_pose' or a length > 0 m");
+        a.midLengthAtInitialPose = false;
+    }
+    a.midLengthWhere = af.midLength.where + ": " + af.midLength.name();
+    e.quantity("design_mass", D::Mass, a.designMass_kg, Range::positive());
+
+    PlantFields pf;
+    std::unique_ptr<XmlDocument> plantDoc;
+    if (const XMLElement* plant = e.element().FirstChildElement("plant"))
+        plantDoc = loadReferencedPlant(*plant, e.origin());
+    e.requiredChild("plant", [&](ElementReader& p) { a.plant = readPlantElement(p, plantDoc.get(), pf); });
+    if (a.plant.externalLoad.type != ExternalLoadType::None)
+        fail(pf.externalLoadType, "'none' in a mechanism, whose loads are its bodies and gravity");
+    if (a.plant.initialStroke_m != 0)
+        fail(pf.initialStroke, "0 m in a mechanism, whose initial pose sets each stroke");
+    std::string barrelWhere;
+    e.requiredChild("barrel", [&](ElementReader& s) {
+        a.barrel = readStation(s, urdf);
+        barrelWhere = s.where();
+    });
+    e.requiredChild("rod", [&](ElementReader& s) {
+        a.rod = readStation(s, urdf);
+        if (a.rod.link == a.barrel.link)
+            throw InputError(s.where() + ": <rod> attribute 'link': expected a link other than the barrel's '" +
+                             a.barrel.link + "' (at " + barrelWhere +
+                             "): an actuator between two points of one body never changes its length");
+    });
+    e.requiredChild("controller", [&](ElementReader& c) { af.ts = readController(c, a.controller, &af.controllerType); });
+    if (a.controller.type != ControllerType::PI) {
+        try {
+            HydraulicDesignModel(a.plant.actuator, 1.0);
+        } catch (const std::invalid_argument& x) {
+            failContradiction(af.controllerType, {pf.cylinderType},
+                              std::string("PI: ") + x.what() + " (control/HydraulicDesignModel.h)");
+        }
+    }
+    af.delay = e.absentField("sensor", "delay_samples", "0");
+    e.child("sensor", [&](ElementReader& s) { af.delay = readSensor(s, a.sensor); });
+    return a;
+}
+
+MechanismSpec readMechanismScenario(ElementReader& r) {
+    MechanismSpec m;
+    m.sourceFile = r.origin().fileName();
+    m.name = readScenarioName(r);
+    std::unique_ptr<KinematicMap> map;
+    r.requiredChild("mechanism", [&](ElementReader& e) {
+        std::string file;
+        const Field urdf = e.text("urdf", file);
+        if (!urdf.present || file.empty()) fail(urdf, "the URDF file of the mechanism");
+        const std::string path = resolveBeside(m.sourceFile, file);
+        std::string text, why;
+        if (!readInputFile(path, text, why)) fail(urdf, "a readable URDF file (" + path + ": " + why + ")");
+        m.urdf = std::make_shared<const UrdfMechanism>(UrdfMechanism::parse(text, path));
+        try {
+            map = std::make_unique<KinematicMap>(*m.urdf);
+        } catch (const std::invalid_argument& x) {
+            fail(urdf, std::string("a URDF mechanism without planar joints, which references cannot yet address (") +
+                           x.what() + ")");
+        }
+        m.initialPose.assign(map->coordinateCount(), 0.0);
+        e.requiredChild("gravity", [&](ElementReader& g) {
+            const char* axes[] = {"x", "y", "z"};
+            for (int i = 0; i < 3; ++i) g.quantity(axes[i], D::Acceleration, m.gravity[i]);
+        });
+        const Coordinates coordinates{*map};
+        std::vector<std::string> seen;
+        e.child("initial_pose", [&](ElementReader& p) {
+            p.children("coordinate", [&](ElementReader& c) {
+                std::string name;
+                const Field nameField = c.text("name", name);
+                const std::size_t i = coordinates.index(nameField, name);
+                if (std::find(seen.begin(), seen.end(), name) != seen.end())
+                    fail(nameField, "each coordinate once in <initial_pose>");
+                seen.push_back(name);
+                const Field value = c.quantity("value", coordinates.dimension(i), m.initialPose[i]);
+                if (!value.present) throw InputError(value.where + ": " + value.name() + " is required");
+            });
+        });
+    });
+    const Coordinates coordinates{*map};
+
+    std::vector<ActuatorFields> fields;
+    const int count = r.children("actuator", [&](ElementReader& e) {
+        ActuatorFields af;
+        MechanismActuatorSpec a = readActuator(e, *m.urdf, af);
+        for (const MechanismActuatorSpec& other : m.actuators)
+            if (other.name == a.name) fail(af.name, "a name no other <actuator> has ('" + a.name + "' is at " + other.where + ")");
+        m.actuators.push_back(std::move(a));
+        fields.push_back(af);
+    });
+    if (count == 0) r.failHere("a mechanism scenario needs at least one <actuator> (none in <scenario>)");
+
+    m.referenceWhere = r.where();
+    Field firstFrequency;
+    r.child("reference", [&](ElementReader& e) {
+        m.referenceWhere = e.where();
+        e.children("coordinate", [&](ElementReader& c) {
+            CoordinateReferenceSpec ref;
+            const Field nameField = c.text("name", ref.coordinate);
+            ref.index = coordinates.index(nameField, ref.coordinate);
+            for (const CoordinateReferenceSpec& other : m.references)
+                if (other.index == ref.index) fail(nameField, "each coordinate once in <reference>");
+            const TrajectoryFields tf = readTrajectory(c, ref.offset, coordinates.dimension(ref.index));
+            if (m.references.empty()) firstFrequency = tf.frequency;
+            m.references.push_back(std::move(ref));
+        });
+    });
+
+    SimulationFields sim;
+    r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, m.simulation); });
+    r.finish();
+
+    for (std::size_t i = 0; i < m.actuators.size(); ++i) {
+        const MechanismActuatorSpec& a = m.actuators[i];
+        checkSampling(m.simulation, sim, a.controller.samplePeriod_s, fields[i].ts, a.sensor.delaySamples, fields[i].delay);
+    }
+    const double period = m.period_s();
+    if (!(m.simulation.duration_s >= period * (1 - 1e-5)))
+        failContradiction(sim.duration, m.references.empty() ? std::vector<Field>{} : std::vector<Field>{firstFrequency},
+                          "at least the reference's longest period " + formatQuantity(period, D::Time) +
+                              " (the indexes are taken over the last one)");
+
+    for (std::size_t i = 0; i < m.actuators.size(); ++i) {
+        MechanismActuatorSpec& a = m.actuators[i];
+        if (a.midLengthAtInitialPose) a.midLength_m = map->length(a.barrel, a.rod, m.initialPose);
+    }
+    return m;
+}
+
+} // namespace
+
+bool isMechanismScenario(const std::string& xmlText) {
+    tinyxml2::XMLDocument dom;
+    if (dom.Parse(xmlText.data(), xmlText.size()) != tinyxml2::XML_SUCCESS) return false;
+    const XMLElement* root = dom.RootElement();
+    return root && std::string(root->Name()) == "scenario" && root->FirstChildElement("mechanism");
+}
+
+MechanismSpec parseMechanismScenario(const std::string& xmlText, const std::string& fileNameForMessages,
+                                     const std::vector<Override>& overrides) {
+    const auto doc = parseXmlDocument(xmlText, fileNameForMessages, "scenario");
+    applyOverrides(doc->root(), doc->origin, overrides);
+    ElementReader reader(doc->root(), doc->origin);
+    return readMechanismScenario(reader);
+}
+
+MechanismSpec loadMechanismScenario(const std::string& file, const std::vector<Override>& overrides) {
+    std::string text, why;
+    if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
+    return parseMechanismScenario(text, file, overrides);
+}
+
+} // namespace hydrosim

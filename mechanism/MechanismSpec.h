@@ -1,0 +1,56 @@
+#pragma once
+// What a mechanism scenario file says, in SI units, after validation (mechanism/MechanismLoader;
+// the format is in README.md "Mechanisms"): a URDF mechanism under gravity at an initial pose,
+// hydraulic actuators mounted between its links, each with its own controller and sensor, and a
+// reference motion in the mechanism's coordinates (KinematicMap's: joint angles, or a floating
+// joint's x, y, z, roll, pitch, yaw), given as offsets from the initial pose.
+#include <hydrosim/mechanism/KinematicMap.h>
+#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/spec/ScenarioSpec.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hydrosim {
+
+struct MechanismActuatorSpec {
+    std::string name;                   // a plain name: the prefix of its timeseries.csv columns
+    std::string where;                  // "FILE:LINE" of its <actuator>, for messages
+    // The cylinder, valve, fluid, supply, leakage, friction and end stops. A plant's <mechanics>
+    // (the bench's load) is not used: the mechanism is the load.
+    PlantSpec plant;
+    Station barrel, rod;                // the force extends the distance rod - barrel
+    bool midLengthAtInitialPose = true; // l_mid = the length at the initial pose (mid-stroke there)
+    double midLength_m = 0;             // l_mid [m] (computed by the loader for the initial pose)
+    std::string midLengthWhere;         // "FILE:LINE: <actuator> attribute 'mid_length'", for messages
+    ControllerSpec controller;
+    SensorParameters sensor;
+    // The design model's mass for model-based controllers [kg]; 0: the actuator's effective mass
+    // at the initial pose, (J M^-1 J^T)^-1 for its row J of the length Jacobian.
+    double designMass_kg = 0;
+};
+
+struct CoordinateReferenceSpec {
+    std::string coordinate;             // a KinematicMap coordinate name
+    std::size_t index = 0;              // its index in KinematicMap::coordinateNames()
+    TrajectorySpec offset;              // q(t) = q(0) + offset(t), SI (rad or m)
+};
+
+struct MechanismSpec {
+    std::string name;                   // from the file name unless the file gives one
+    std::string sourceFile;
+    std::shared_ptr<const UrdfMechanism> urdf;  // as read (never added to a system: copy it for that)
+    SimTK::Vec3 gravity{0, 0, 0};       // [m/s^2] in Ground
+    std::vector<double> initialPose;    // per KinematicMap coordinate, SI; unlisted ones 0
+    std::vector<MechanismActuatorSpec> actuators;
+    std::vector<CoordinateReferenceSpec> references;  // coordinates without one stay at q(0)
+    std::string referenceWhere;         // "FILE:LINE" of <reference> (or <scenario>), for messages
+    SimulationSpec simulation;
+
+    // The tracking indexes' window [s]: the longest period of the references (a constant's is
+    // the last second, TrajectorySpec::period_s).
+    double period_s() const;
+};
+
+} // namespace hydrosim
