@@ -1,5 +1,7 @@
 #include <hydrosim/mechanism/StaticForces.h>
 
+#include <hydrosim/mechanism/ActuatorJacobian.h>
+
 #include <Eigen/Dense>
 
 #include <cstdio>
@@ -23,20 +25,7 @@ std::vector<double> staticActuatorForces(const MultibodySystem& system, const St
     matter.multiplyBySystemJacobianTranspose(s, system.getRigidBodyForces(s, Stage::Dynamics), f);
     f += system.getMobilityForces(s, Stage::Dynamics);
 
-    // J (m x nu): each actuator's length rate per mobility.
-    Eigen::MatrixXd J(m, nu);
-    for (int i = 0; i < m; ++i) {
-        const ActuatorMount& a = mounts[std::size_t(i)];
-        const Vec3 pa = matter.getMobilizedBody(a.barrel.body).findStationLocationInGround(s, a.barrel.point);
-        const Vec3 pb = matter.getMobilizedBody(a.rod.body).findStationLocationInGround(s, a.rod.point);
-        const Vec3 d = pb - pa;
-        if (!(d.norm() > 0)) throw std::invalid_argument("staticActuatorForces: an actuator of zero length");
-        const UnitVec3 n(d);
-        RowVector_<Vec3> Ja, Jb;
-        matter.calcStationJacobian(s, a.barrel.body, a.barrel.point, Ja);
-        matter.calcStationJacobian(s, a.rod.body, a.rod.point, Jb);
-        for (int k = 0; k < nu; ++k) J(i, k) = dot(n, Jb[k] - Ja[k]);
-    }
+    const Eigen::MatrixXd J = actuatorLengthJacobian(matter, s, mounts);
     // What holds the pose besides the actuators' present forces: J^T F = -(f - J^T F_now).
     Eigen::VectorXd now(m), rhs(nu);
     for (int i = 0; i < m; ++i) now(i) = appliedNow_N[std::size_t(i)];

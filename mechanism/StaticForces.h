@@ -8,21 +8,11 @@
 // cannot push against the load's direction, there is none: std::runtime_error saying how far off
 // the best F is. The friction at rest is zero (MECHANISMS.md); the cylinders then get their
 // pressures from F with HydraulicActuator::setStaticState (P1 A1 - P2 A2 = F, P1 + P2 = Ps + Pr).
-#include <hydrosim/forces/SimbodyAbi.h>
+#include <hydrosim/mechanism/ActuatorJacobian.h>
 
 #include <vector>
 
 namespace hydrosim {
-
-// A point fixed on a body, in the body's frame [m].
-struct BodyStation {
-    SimTK::MobilizedBodyIndex body;
-    SimTK::Vec3 point;
-};
-
-struct ActuatorMount {
-    BodyStation barrel, rod;   // the force extends the distance rod - barrel
-};
 
 // F [N] per mount at the state s. The system's forces at s are taken as they are, less what the
 // actuators themselves apply there, appliedNow_N per mount (zero for cylinders at equal pressure

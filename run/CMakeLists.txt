@@ -2,8 +2,9 @@
 hydrosim_layer(run
   SOURCES
     ScenarioSystem.cpp
+    MechanismSystem.cpp
     RunRecorder.cpp
     Simulation.cpp
     IntegratorFailure.cpp
     Metrics.cpp
-  PUBLIC hydrosim::model hydrosim::spec)
+  PUBLIC hydrosim::model hydrosim::spec hydrosim::mechanism)

@@ -11,10 +11,13 @@ constexpr double kCavitationMargin_Pa = 1e5;  // one atmosphere
 } // namespace
 
 RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks)
+    : RunRecorder(spec, spec.trajectory.period_s(), showProgress, std::move(rowSinks)) {}
+
+RunRecorder::RunRecorder(const ScenarioSpec& spec, double period, bool showProgress, std::vector<RowSink*> rowSinks)
     : spec_(spec), progress_(showProgress),
       outputEvery_(std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.controller.samplePeriod_s))),
       rowSinks_(std::move(rowSinks)) {
-    const double Ts = spec.controller.samplePeriod_s, period = spec.trajectory.period_s();
+    const double Ts = spec.controller.samplePeriod_s;
     // Samples come at k Ts for k = 0 .. lastSample, before the end of the run.
     const long lastSample = std::max(0L, long(std::ceil(spec.simulation.duration_s / Ts * (1 - 1e-12))) - 1);
     lastRow_s_ = double(lastSample / outputEvery_ * outputEvery_) * Ts;

@@ -23,6 +23,10 @@ public:
     // With rowSinks, output rows go there and rows() stays empty.
     RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks = {});
 
+    // indexPeriod_s: the window the indexes are taken over; by default the trajectory's period.
+    RunRecorder(const ScenarioSpec& spec, double indexPeriod_s, bool showProgress, std::vector<RowSink*> rowSinks);
+
+    const ScenarioSpec& spec() const { return spec_; }
     bool record(const SampleRecord& r, const Controller& c) override;
     // Stop the run when the integrator takes more than kMaxStepsPerSample (spec/ScenarioSpec.h,
     // whose bound loading checks the plant's time scales against) attempted steps a sample over a

@@ -15,16 +15,19 @@ namespace hydrosim {
 HydraulicDesignModel designModelOf(const PlantSpec& plant) { return HydraulicDesignModel(plant.actuator, plant.mass_kg); }
 
 std::unique_ptr<Controller> makeController(const ScenarioSpec& s) {
-    const ControllerSpec& c = s.controller;
+    return makeController(s.controller, s.controller.type == ControllerType::PI ? HydraulicDesignModel() : designModelOf(s.plant));
+}
+
+std::unique_ptr<Controller> makeController(const ControllerSpec& c, const HydraulicDesignModel& model) {
     switch (c.type) {
     case ControllerType::PI: return std::make_unique<PIController>(c.pi, c.samplePeriod_s);
     case ControllerType::OFALuGre:
     case ControllerType::OFAC: {
         OFALuGreParameters p = c.arc;
         p.frictionCompensation = c.type == ControllerType::OFALuGre;
-        return std::make_unique<OFALuGreController>(p, designModelOf(s.plant), c.samplePeriod_s);
+        return std::make_unique<OFALuGreController>(p, model, c.samplePeriod_s);
     }
-    case ControllerType::ESOC: return std::make_unique<ESOController>(c.eso, designModelOf(s.plant), c.samplePeriod_s);
+    case ControllerType::ESOC: return std::make_unique<ESOController>(c.eso, model, c.samplePeriod_s);
     }
     throw std::logic_error("makeController: unknown controller type");
 }

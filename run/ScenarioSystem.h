@@ -13,6 +13,8 @@ namespace hydrosim {
 
 // The controller of a scenario; its design model takes the plant's nominal ("known") parameters.
 std::unique_ptr<Controller> makeController(const ScenarioSpec& spec);
+// A controller of this spec on this design model (which PI does not use).
+std::unique_ptr<Controller> makeController(const ControllerSpec& c, const HydraulicDesignModel& model);
 HydraulicDesignModel designModelOf(const PlantSpec& plant);
 std::unique_ptr<ReferenceTrajectory> makeReference(const TrajectorySpec& spec);
 

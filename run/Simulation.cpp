@@ -44,61 +44,84 @@ SimulationFailure::SimulationFailure(double t, const std::string& why, std::stri
     : std::runtime_error("simulation failed at " + formatTime(t) + ": " + why), t_s_(t), reason_(why),
       details_(std::move(details)) {}
 
-RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
-    const auto wall0 = std::chrono::steady_clock::now();
-    const auto recorderPtr = std::make_shared<RunRecorder>(spec, options.showProgress, options.rowSinks);
-    RunRecorder& recorder = *recorderPtr;
-    ScenarioSystem scenario(spec, recorderPtr);
-    State s = scenario.makeInitialState();
-
-    IntegratorPtr integ = makeIntegrator(spec.simulation.integrator, scenario.system());
-    integ->setAccuracy(spec.simulation.accuracy);
-    integ->setFinalTime(spec.simulation.duration_s);
-    TimeStepper stepper(scenario.system(), *integ);
-    recorder.watch(*integ);
-    recorder.limitWallTime(options.maxWall_s, options.wallStart.value_or(wall0));
-    // The recorder bounds the steps per sample on average; this bounds them between two samples,
+Integration integrate(SimTK::MultibodySystem& system, const SimTK::State& initial, const SimulationSpec& sim,
+                      const std::vector<RunRecorder*>& recorders, const std::vector<std::string>& labels,
+                      const RunOptions& options, std::chrono::steady_clock::time_point wall0) {
+    if (recorders.empty() || labels.size() != recorders.size())
+        throw std::invalid_argument("integrate: one label per recorder, at least one");
+    State s = initial;
+    IntegratorPtr integ = makeIntegrator(sim.integrator, system);
+    integ->setAccuracy(sim.accuracy);
+    integ->setFinalTime(sim.duration_s);
+    TimeStepper stepper(system, *integ);
+    for (RunRecorder* r : recorders) {
+        r->watch(*integ);
+        r->limitWallTime(options.maxWall_s, options.wallStart.value_or(wall0));
+    }
+    RunRecorder& first = *recorders.front();
+    // The recorders bound the steps per sample on average; this bounds them between two samples,
     // where a plant far too stiff would otherwise never reach the next one. The stepper then
     // returns at every sample, which changes nothing in the integration.
     integ->setInternalStepLimit(RunRecorder::kMaxStepsBetweenSamples);
     stepper.setReportAllSignificantStates(true);
     try {
         stepper.initialize(s);
-        while (!integ->isSimulationOver() && integ->getTime() < spec.simulation.duration_s) {
-            if (stepper.stepTo(spec.simulation.duration_s) == Integrator::ReachedStepLimit) {
-                recorder.endProgress();
+        while (!integ->isSimulationOver() && integ->getTime() < sim.duration_s) {
+            if (stepper.stepTo(sim.duration_s) == Integrator::ReachedStepLimit) {
+                first.endProgress();
                 throw SimulationFailure(integ->getTime(),
                                         "the integrator took more than " +
                                             std::to_string(RunRecorder::kMaxStepsBetweenSamples) +
-                                            " steps between two samples: " + RunRecorder::tooStiff(spec));
+                                            " steps between two samples: " + RunRecorder::tooStiff(first.spec()));
             }
         }
     } catch (const SimulationFailure&) {
         throw;
     } catch (const std::exception& e) {
-        recorder.endProgress();
-        throw SimulationFailure(integ->getTime(), "the integrator gave up: " + integratorFailureInWords(e.what(), spec.simulation),
+        first.endProgress();
+        throw SimulationFailure(integ->getTime(), "the integrator gave up: " + integratorFailureInWords(e.what(), sim),
                                 e.what());
     }
-    recorder.endProgress();
-    if (!recorder.failure().empty()) throw SimulationFailure(recorder.failureTime_s(), recorder.failure());
-    if (integ->getTime() < spec.simulation.duration_s * (1 - 1e-12))
+    first.endProgress();
+    // The first failure in time; a sample that stopped the run is the last of every recorder.
+    const RunRecorder* failed = nullptr;
+    std::size_t failedAt = 0;
+    for (std::size_t i = 0; i < recorders.size(); ++i)
+        if (!recorders[i]->failure().empty() && (!failed || recorders[i]->failureTime_s() < failed->failureTime_s())) {
+            failed = recorders[i];
+            failedAt = i;
+        }
+    if (failed) throw SimulationFailure(failed->failureTime_s(), labels[failedAt] + failed->failure());
+    if (integ->getTime() < sim.duration_s * (1 - 1e-12))
         throw SimulationFailure(integ->getTime(), "the integrator stopped early: " +
                                                       (integ->isSimulationOver()
                                                            ? Integrator::getTerminationReasonString(integ->getTerminationReason())
                                                            : std::string("no reason given")));
+    Integration out;
+    out.simTime_s = integ->getTime();
+    out.stats.steps = integ->getNumStepsTaken();
+    out.stats.stepsAttempted = integ->getNumStepsAttempted();
+    out.stats.realizations = integ->getNumRealizations();
+    out.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return out;
+}
 
+RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const auto recorderPtr = std::make_shared<RunRecorder>(spec, options.showProgress, options.rowSinks);
+    RunRecorder& recorder = *recorderPtr;
+    ScenarioSystem scenario(spec, recorderPtr);
+    const Integration run = integrate(scenario.system(), scenario.makeInitialState(), spec.simulation, {&recorder}, {""},
+                                      options, wall0);
     RunResult r;
     r.spec = spec;
-    r.simTime_s = integ->getTime();
+    r.simTime_s = run.simTime_s;
     r.indexes = computeIndexes(recorder.errors(), spec.trajectory.period_s());
     r.uMaxRun_V = recorder.uMax_V();
     r.rows = std::move(recorder.rows());
     r.signalNames = std::move(recorder.signalNames());
     if (options.rowSinks.empty()) r.signalValues = std::move(recorder.signalValues());
-    r.stats.steps = integ->getNumStepsTaken();
-    r.stats.stepsAttempted = integ->getNumStepsAttempted();
-    r.stats.realizations = integ->getNumRealizations();
+    r.stats = run.stats;
     r.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;
 }

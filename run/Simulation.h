@@ -61,4 +61,18 @@ struct RunResult {
 
 RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options = {});
 
+class RunRecorder;
+
+struct Integration {
+    double simTime_s = 0;
+    RunStatistics stats;   // wallTime_s from wall0 to the end of the integration
+};
+// Integrates system from initial to sim.duration_s with sim's integrator, its samples going to
+// the recorders (each watching the integrator's budget and the wall time). Throws
+// SimulationFailure for the first failure in time, its reason prefixed by that recorder's label
+// ("actuator 'boom': "; "" for the bench's one).
+Integration integrate(SimTK::MultibodySystem& system, const SimTK::State& initial, const SimulationSpec& sim,
+                      const std::vector<RunRecorder*>& recorders, const std::vector<std::string>& labels,
+                      const RunOptions& options, std::chrono::steady_clock::time_point wall0);
+
 } // namespace hydrosim

@@ -1,0 +1,35 @@
+#pragma once
+// How a mechanism's actuators move with it: each actuator's length rate per mobility (J = dl/du,
+// from Simbody's station Jacobians), and the mass each one alone sees, (J_i M^-1 J_i^T)^-1: the
+// inertia a cylinder pushes against along its line at a pose, which the model-based controllers'
+// design models take as their load mass (MECHANISMS.md "Mounting", issue "Controllers per actuator").
+#include <hydrosim/forces/SimbodyAbi.h>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace hydrosim {
+
+// A point fixed on a body, in the body's frame [m].
+struct BodyStation {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 point;
+};
+
+struct ActuatorMount {
+    BodyStation barrel, rod;   // the force extends the distance rod - barrel
+};
+
+// J (mounts x nu) at s (realized to Stage::Position): row i is d l_i / d u [m per unit of each
+// mobility: m/rad or m/m]. std::invalid_argument for an actuator of zero length.
+Eigen::MatrixXd actuatorLengthJacobian(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                                       const std::vector<ActuatorMount>& mounts);
+
+// (J_i M^-1 J_i^T)^-1 [kg] per mount at s (Stage::Position): the mass the actuator's force
+// accelerates along its line, the others held by nothing. Infinite for an actuator whose line
+// the mechanism cannot move along.
+std::vector<double> effectiveActuatorMasses(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                                            const std::vector<ActuatorMount>& mounts);
+
+} // namespace hydrosim

@@ -1,0 +1,166 @@
+#include <hydrosim/run/MechanismSystem.h>
+
+#include <hydrosim/mechanism/StaticForces.h>
+#include <hydrosim/mechanism/StrokeReference.h>
+#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/spec/ScenarioLoader.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+using namespace SimTK;
+
+namespace hydrosim {
+
+namespace {
+
+std::shared_ptr<const CoordinateMotion> motionOf(const MechanismSpec& spec) {
+    std::vector<CoordinateMotion::Offset> offsets;
+    for (const CoordinateReferenceSpec& r : spec.references)
+        offsets.push_back({r.index, std::shared_ptr<const ReferenceTrajectory>(makeReference(r.offset))});
+    return std::make_shared<const CoordinateMotion>(spec.initialPose, std::move(offsets));
+}
+
+std::string mm(double x_m) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g mm", x_m * 1e3);
+    return buf;
+}
+
+// A reference that leaves a cylinder's stroke asks for what the end stops forbid: each actuator's
+// stroke reference, at the initial pose and every output interval of the run (at most 20000
+// points), within +-stroke/2, else InputError naming the actuator, when and how far.
+void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const CoordinateMotion& motion) {
+    const double T = spec.simulation.duration_s;
+    const std::size_t n = std::size_t(std::min(20000.0, std::ceil(T / spec.simulation.outputInterval_s))) + 1;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double t = T * double(k) / double(n - 1);
+        const std::vector<double> q = motion.at(t).q;
+        for (const MechanismActuatorSpec& a : spec.actuators) {
+            const double s = map.length(a.barrel, a.rod, q) - a.midLength_m, half = a.plant.actuator.halfStroke_m();
+            if (std::abs(s) < half) continue;
+            if (k == 0)
+                throw InputError(a.midLengthWhere + ": expected a mid-stroke length that puts the initial pose within the stroke +-" +
+                                 mm(half) + " of actuator '" + a.name + "', got s = " + mm(s) + " there");
+            char when[64];
+            std::snprintf(when, sizeof when, "t = %.4g s", t);
+            throw InputError(spec.referenceWhere + ": <reference>: expected a motion that keeps actuator '" + a.name +
+                             "' (" + a.where + ") within its stroke +-" + mm(half) + ", got s = " + mm(s) + " at " +
+                             when);
+        }
+    }
+}
+
+} // namespace
+
+MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<std::shared_ptr<SampleSink>>& sinks)
+    : spec_(spec), urdf_(*spec.urdf), map_(std::make_shared<const KinematicMap>(*spec.urdf)), motion_(motionOf(spec)),
+      matter_(system_), forces_(system_) {
+    if (sinks.size() != spec_.actuators.size())
+        throw std::invalid_argument("MechanismSystem: one sink (or null) per actuator");
+    checkStrokes(spec_, *map_, *motion_);
+    urdf_.addTo(matter_);
+    Force::Gravity(forces_, matter_, spec_.gravity);
+    for (const MechanismActuatorSpec& a : spec_.actuators) {
+        const MobilizedBody &barrel = urdf_.body(a.barrel.link), &rod = urdf_.body(a.rod.link);
+        actuators_.emplace_back(forces_, barrel, a.barrel.point, rod, a.rod.point, a.midLength_m, a.plant.actuator);
+        mounts_.push_back({{barrel.getMobilizedBodyIndex(), a.barrel.point}, {rod.getMobilizedBodyIndex(), a.rod.point}});
+    }
+
+    // The initial pose, for the effective masses the controllers' design models need and the
+    // static forces; the controllers are added after (which invalidates the topology once more).
+    system_.realizeTopology();
+    initialPose_ = system_.getDefaultState();
+    const std::vector<double>& q0 = spec_.initialPose;
+    std::size_t c = 0;
+    for (const UrdfJoint& j : urdf_.joints()) {
+        switch (j.type) {
+        case UrdfJointType::Revolute:
+        case UrdfJointType::Continuous:
+        case UrdfJointType::Prismatic: urdf_.setQ(initialPose_, j.name, q0[c++]); break;
+        case UrdfJointType::Floating: {
+            const Rotation R(BodyOrSpaceType::SpaceRotationSequence, q0[c + 3], XAxis, q0[c + 4], YAxis, q0[c + 5], ZAxis);
+            urdf_.jointBody(j.name).setQToFitTransform(initialPose_, Transform(R, Vec3(q0[c], q0[c + 1], q0[c + 2])));
+            c += 6;
+            break;
+        }
+        case UrdfJointType::Fixed: break;
+        case UrdfJointType::Planar: throw std::logic_error("MechanismSystem: planar joints are refused by the loader");
+        }
+    }
+    for (const HydraulicActuator& a : actuators_) a.setRestState(initialPose_);
+    system_.realize(initialPose_, Stage::Position);
+    effectiveMasses_ = effectiveActuatorMasses(matter_, initialPose_, mounts_);
+    try {
+        staticForces_ = staticActuatorForces(system_, initialPose_, mounts_, std::vector<double>(mounts_.size(), 0.0));
+    } catch (const std::runtime_error& e) {
+        throw InputError(spec_.sourceFile + ": " + e.what());
+    }
+    // setRestState's pressure force P1 A1 - P2 A2 is 0 by construction (P1 A1 = P2 A2), so the
+    // static forces above balance gravity alone.
+
+    for (std::size_t i = 0; i < spec_.actuators.size(); ++i) {
+        const MechanismActuatorSpec& a = spec_.actuators[i];
+        if (!std::isfinite(effectiveMasses_[i]) && a.controller.type != ControllerType::PI && a.designMass_kg == 0)
+            throw InputError(a.where + ": <actuator name='" + a.name +
+                             "'>: the mechanism cannot move along this actuator at the initial pose, so it has no "
+                             "effective mass for a design model: give design_mass=");
+        const HydraulicDesignModel model = a.controller.type == ControllerType::PI
+                                               ? HydraulicDesignModel()
+                                               : HydraulicDesignModel(a.plant.actuator, designMass_kg(i));
+        controllers_.push_back(std::shared_ptr<Controller>(makeController(a.controller, model)));
+        sensors_.push_back(std::make_shared<Sensor>(a.sensor, spec_.simulation.seed + i));
+        auto reference = std::make_shared<const StrokeReference>(map_, motion_, a.barrel, a.rod, a.midLength_m);
+        system_.addEventHandler(new ControllerEventHandler(system_, actuators_[i], reference, controllers_[i],
+                                                           sensors_[i], a.controller.samplePeriod_s, sinks[i]));
+    }
+
+    for (const UrdfJoint& j : urdf_.joints()) {
+        if (j.type == UrdfJointType::Floating)
+            for (const char* axis : {"x", "y", "z", "roll", "pitch", "yaw"}) jointColumns_.push_back(j.name + "." + axis);
+        else if (j.type != UrdfJointType::Fixed)
+            jointColumns_.push_back(j.name + ".q");
+    }
+}
+
+double MechanismSystem::designMass_kg(std::size_t i) const {
+    const double given = spec_.actuators.at(i).designMass_kg;
+    return given > 0 ? given : effectiveMasses_.at(i);
+}
+
+State MechanismSystem::makeInitialState() {
+    system_.realizeTopology();
+    State s = system_.getDefaultState();
+    system_.realizeModel(s);
+    s.updQ() = initialPose_.getQ();
+    s.updU() = 0;
+    for (std::size_t i = 0; i < actuators_.size(); ++i) actuators_[i].setStaticState(s, staticForces_[i]);
+    for (auto& c : controllers_) c->reset();
+    for (auto& sensor : sensors_) sensor->reset();
+    return s;
+}
+
+void MechanismSystem::jointValues(const State& s, double* out) const {
+    for (const UrdfJoint& j : urdf_.joints()) {
+        if (j.type == UrdfJointType::Fixed) continue;
+        if (j.type != UrdfJointType::Floating) {
+            *out++ = urdf_.getQ(s, j.name);
+            continue;
+        }
+        const Transform X = urdf_.jointBody(j.name).getMobilizerTransform(s);
+        const Vec3 rpy = X.R().convertThreeAxesRotationToThreeAngles(SpaceRotationSequence, XAxis, YAxis, ZAxis);
+        for (int k = 0; k < 3; ++k) *out++ = X.p()[k];
+        for (int k = 0; k < 3; ++k) *out++ = rpy[k];
+    }
+}
+
+Vec3 MechanismSystem::linkOrigin(const State& s, const std::string& link) const {
+    return urdf_.body(link).getBodyOriginLocation(s);
+}
+
+Vec3 MechanismSystem::stationInGround(const State& s, const Station& station) const {
+    return urdf_.body(station.link).findStationLocationInGround(s, station.point);
+}
+
+} // namespace hydrosim

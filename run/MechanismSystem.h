@@ -1,0 +1,85 @@
+#pragma once
+// A mechanism scenario's runnable Simbody system (MECHANISMS.md): the URDF's bodies
+// (mechanism/UrdfMechanism) under gravity, one HydraulicActuator per <actuator> between its
+// barrel pin and rod eye, and one sampled controller per actuator (model/ControllerEventHandler)
+// tracking its stroke reference, the kinematic map of the reference motion
+// (mechanism/StrokeReference). The model-based controllers' design model takes the actuator's
+// effective mass at the initial pose, (J M^-1 J^T)^-1, unless the file gives one.
+//
+// Sensor noise: actuator i's sensor is seeded with the simulation's seed + i, so that their
+// noises are independent and the run reproducible.
+#include <hydrosim/control/Controller.h>
+#include <hydrosim/forces/HydraulicActuator.h>
+#include <hydrosim/mechanism/ActuatorJacobian.h>
+#include <hydrosim/mechanism/CoordinateMotion.h>
+#include <hydrosim/mechanism/KinematicMap.h>
+#include <hydrosim/mechanism/MechanismSpec.h>
+#include <hydrosim/model/ControllerEventHandler.h>
+
+#include <hydrosim/forces/SimbodyAbi.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hydrosim {
+
+class MechanismSystem {
+public:
+    // sinks: one per actuator (entries may be null), receiving its controller's samples.
+    MechanismSystem(const MechanismSpec& spec, const std::vector<std::shared_ptr<SampleSink>>& sinks);
+    MechanismSystem(const MechanismSystem&) = delete;
+    MechanismSystem& operator=(const MechanismSystem&) = delete;
+
+    const MechanismSpec& spec() const { return spec_; }
+    SimTK::MultibodySystem& system() { return system_; }
+    const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+    const UrdfMechanism& urdf() const { return urdf_; }
+    const KinematicMap& kinematics() const { return *map_; }
+    const CoordinateMotion& motion() const { return *motion_; }
+    std::size_t actuatorCount() const { return actuators_.size(); }
+    const HydraulicActuator& actuator(std::size_t i) const { return actuators_.at(i); }
+    const ActuatorMount& mount(std::size_t i) const { return mounts_.at(i); }
+    const Controller& controller(std::size_t i) const { return *controllers_.at(i); }
+
+    // At the initial pose [kg]: (J M^-1 J^T)^-1 per actuator.
+    double effectiveMass_kg(std::size_t i) const { return effectiveMasses_.at(i); }
+    // The design model's mass: the file's design_mass, else the effective mass [kg].
+    double designMass_kg(std::size_t i) const;
+    // The pressure force that holds the initial pose at rest [N], extending positive.
+    double staticForce_N(std::size_t i) const { return staticForces_.at(i); }
+
+    // The initial state (MECHANISMS.md "Static initial pressures"): at rest at the initial pose,
+    // each cylinder at its static pressures (HydraulicActuator::setStaticState), valves centred,
+    // controllers and sensors reset; realized to Stage::Model.
+    SimTK::State makeInitialState();
+
+    // The joints' columns of timeseries.csv: "<joint>.q" per one-coordinate joint (rad or m),
+    // "<joint>.x" ... "<joint>.yaw" per floating joint (m, rad; URDF's rpy), in tree order.
+    const std::vector<std::string>& jointColumns() const { return jointColumns_; }
+    // Their values at s (Stage::Position) into out[0 .. jointColumns().size()).
+    void jointValues(const SimTK::State& s, double* out) const;
+
+    // A body's frame origin in Ground [m] (Stage::Position); Ground's for "world".
+    SimTK::Vec3 linkOrigin(const SimTK::State& s, const std::string& link) const;
+    // A point fixed on a link, in Ground [m] (Stage::Position).
+    SimTK::Vec3 stationInGround(const SimTK::State& s, const Station& station) const;
+
+private:
+    MechanismSpec spec_;
+    UrdfMechanism urdf_;
+    std::shared_ptr<const KinematicMap> map_;
+    std::shared_ptr<const CoordinateMotion> motion_;
+    SimTK::MultibodySystem system_;
+    SimTK::SimbodyMatterSubsystem matter_;
+    SimTK::GeneralForceSubsystem forces_;
+    std::vector<HydraulicActuator> actuators_;
+    std::vector<ActuatorMount> mounts_;
+    std::vector<std::shared_ptr<Controller>> controllers_;
+    std::vector<std::shared_ptr<Sensor>> sensors_;
+    std::vector<double> effectiveMasses_, staticForces_;
+    std::vector<std::string> jointColumns_;
+    SimTK::State initialPose_;   // at the initial pose, before any controller was added
+};
+
+} // namespace hydrosim
