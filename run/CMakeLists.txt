@@ -3,6 +3,7 @@ hydrosim_layer(run
   SOURCES
     ScenarioSystem.cpp
     MechanismSystem.cpp
+    MechanismSimulation.cpp
     RunRecorder.cpp
     Simulation.cpp
     IntegratorFailure.cpp

@@ -33,6 +33,7 @@ public:
 
     const MechanismSpec& spec() const { return spec_; }
     SimTK::MultibodySystem& system() { return system_; }
+    const SimTK::MultibodySystem& system() const { return system_; }
     const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
     const UrdfMechanism& urdf() const { return urdf_; }
     const KinematicMap& kinematics() const { return *map_; }

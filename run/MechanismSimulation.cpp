@@ -1,0 +1,147 @@
+#include <hydrosim/run/MechanismSimulation.h>
+
+#include <hydrosim/run/RunRecorder.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+using namespace SimTK;
+
+namespace hydrosim {
+
+namespace {
+
+// The last output row an actuator's recorder gave: what the output handler reads.
+class LatestRow : public RowSink {
+public:
+    void begin(const std::vector<std::string>&, double, double) override {}
+    bool row(const SampleRecord& r, const double*) override {
+        last = r;
+        return true;
+    }
+    SampleRecord last;
+};
+
+// Added after the controllers' handlers, so that at an output instant it runs after all of them
+// (Simbody handles simultaneous events in the order they were added; the times are checked).
+class OutputHandler : public PeriodicEventHandler {
+public:
+    OutputHandler(const MechanismSystem& m, double interval_s, const std::vector<LatestRow>& latest,
+                  const std::vector<MechanismObserver*>& observers, std::size_t columns)
+        : PeriodicEventHandler(interval_s), m_(m), latest_(latest), observers_(observers), values_(columns) {}
+
+    void handleEvent(State& s, Real, bool& shouldTerminate) const override {
+        m_.system().realize(s, Stage::Position);
+        const double t = s.getTime();
+        double* v = values_.data();
+        *v++ = t;
+        for (const LatestRow& a : latest_) {
+            const SampleRecord& r = a.last;
+            if (std::abs(r.t_s - t) > 1e-9 * std::max(1.0, t))
+                throw std::logic_error("mechanism output at t = " + std::to_string(t) +
+                                       " s found an actuator's last sample at t = " + std::to_string(r.t_s) + " s");
+            for (double x : {r.y_m, r.ref.x_m, r.error_m, r.command_V, r.plant.P1_Pa, r.plant.P2_Pa, r.plant.frictionForce_N})
+                *v++ = x;
+        }
+        m_.jointValues(s, v);
+        for (MechanismObserver* o : observers_)
+            if (!o->row(m_, s, values_.data())) {
+                failed = true;
+                failedAt_s = t;
+                shouldTerminate = true;
+            }
+    }
+
+    mutable bool failed = false;
+    mutable double failedAt_s = 0;
+
+private:
+    const MechanismSystem& m_;
+    const std::vector<LatestRow>& latest_;
+    const std::vector<MechanismObserver*>& observers_;
+    mutable std::vector<double> values_;
+};
+
+TrackingIndexes worstOf(const std::vector<ActuatorRunResult>& actuators) {
+    TrackingIndexes w = actuators.front().indexes;
+    for (const ActuatorRunResult& a : actuators) {
+        const TrackingIndexes& i = a.indexes;
+        w.Me_m = std::max(w.Me_m, i.Me_m);
+        w.mu_m = std::max(w.mu_m, i.mu_m);
+        w.sigma_m = std::max(w.sigma_m, i.sigma_m);
+        w.uMax_V = std::max(w.uMax_V, i.uMax_V);
+        w.saturatedFraction = std::max(w.saturatedFraction, i.saturatedFraction);
+    }
+    return w;
+}
+
+} // namespace
+
+std::vector<std::string> mechanismColumns(const MechanismSystem& m) {
+    std::vector<std::string> columns{"t"};
+    for (const MechanismActuatorSpec& a : m.spec().actuators)
+        for (const char* c : kActuatorColumns) columns.push_back(a.name + "." + c);
+    for (const std::string& j : m.jointColumns()) columns.push_back(j);
+    return columns;
+}
+
+MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& options,
+                                const std::vector<MechanismObserver*>& observers) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const std::size_t n = spec.actuators.size();
+    // Each actuator as the bench's recorder sees it: its cylinder, controller, sensor and the run.
+    std::vector<ScenarioSpec> views(n);
+    std::vector<LatestRow> latest(n);
+    std::vector<std::shared_ptr<RunRecorder>> recorders;
+    std::vector<std::shared_ptr<SampleSink>> sinks;
+    std::vector<RunRecorder*> watched;
+    std::vector<std::string> labels;
+    for (std::size_t i = 0; i < n; ++i) {
+        const MechanismActuatorSpec& a = spec.actuators[i];
+        ScenarioSpec& v = views[i];
+        v.name = spec.name;
+        v.sourceFile = spec.sourceFile;
+        v.plant = a.plant;
+        v.controller = a.controller;
+        v.sensor = a.sensor;
+        v.simulation = spec.simulation;
+        recorders.push_back(std::make_shared<RunRecorder>(v, spec.period_s(), options.showProgress && i == 0,
+                                                          std::vector<RowSink*>{&latest[i]}));
+        sinks.push_back(recorders.back());
+        watched.push_back(recorders.back().get());
+        labels.push_back("actuator '" + a.name + "': ");
+    }
+    MechanismSystem mechanism(spec, sinks);
+    const std::vector<std::string> columns = mechanismColumns(mechanism);
+    for (MechanismObserver* o : observers) o->begin(mechanism, columns);
+    auto* output = new OutputHandler(mechanism, spec.simulation.outputInterval_s, latest, observers, columns.size());
+    mechanism.system().addEventHandler(output);   // the system owns it
+    const State initial = mechanism.makeInitialState();
+    const Integration run = integrate(mechanism.system(), initial, spec.simulation, watched, labels, options, wall0);
+    if (output->failed)
+        throw SimulationFailure(output->failedAt_s, "an output file cannot take more rows");
+
+    MechanismRunResult r;
+    r.spec = spec;
+    for (std::size_t i = 0; i < n; ++i) {
+        ActuatorRunResult a;
+        a.name = spec.actuators[i].name;
+        a.indexes = computeIndexes(recorders[i]->errors(), spec.period_s());
+        a.uMaxRun_V = recorders[i]->uMax_V();
+        a.effectiveMass_kg = mechanism.effectiveMass_kg(i);
+        a.designMass_kg = mechanism.designMass_kg(i);
+        a.staticForce_N = mechanism.staticForce_N(i);
+        a.midLength_m = spec.actuators[i].midLength_m;
+        r.actuators.push_back(a);
+    }
+    r.worst = worstOf(r.actuators);
+    r.simTime_s = run.simTime_s;
+    r.stats = run.stats;
+    r.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
+}
+
+} // namespace hydrosim
