@@ -6,6 +6,7 @@ hydrosim_layer(report
     OutputSet.cpp
     M4Envelope.cpp
     RunEnvelopes.cpp
+    Gnuplot.cpp
     Plots.cpp
     Comparison.cpp
   PUBLIC hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json)

@@ -6,23 +6,17 @@
 // those of the full data, while gnuplot reads a few thousand points instead of every row. The
 // script reads no other file: `cd DIR && gnuplot <stem>.gp` draws it again. Axes are in s, mm and
 // V (the data blocks are SI, as the CSV files).
+#include <hydrosim/report/Gnuplot.h>
 #include <hydrosim/report/M4Envelope.h>
 #include <hydrosim/report/RunEnvelopes.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <cstddef>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace hydrosim {
-
-// gnuplot is missing or failed; what() names the plot and the cause.
-class PlotError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // The PNGs' size in pixels; the envelopes have one bin per pixel column of the full width.
 inline constexpr std::size_t kPlotWidth_px = 1200, kPlotHeight_px = 800;
@@ -51,9 +45,8 @@ std::string estimatesPlotScript(const std::string& title, const PlotSource& run)
 // The estimate columns (RunResult::signalNames) estimatesPlotScript plots.
 extern const std::vector<std::string> kEstimateColumns;
 
-// Writes dir/<stem>.gp (header + body), runs gnuplot on it inside dir to a temporary PNG and
-// renames that to dir/<stem>.png, so the PNG is whole or absent. Throws PlotError (naming the
-// PNG, not dir, which is usually a staging folder), after removing any earlier dir/<stem>.png.
+// Writes dir/<stem>.gp (header + body) and draws it to dir/<stem>.png with renderGnuplot
+// (report/Gnuplot.h): the PNG is whole or absent; throws PlotError.
 void renderPlot(const std::filesystem::path& dir, const std::string& stem, const std::string& body);
 
 } // namespace hydrosim
