@@ -8,5 +8,6 @@ hydrosim_layer(report
     RunEnvelopes.cpp
     Gnuplot.cpp
     Plots.cpp
+    MechanismPictures.cpp
     Comparison.cpp
   PUBLIC hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json)
