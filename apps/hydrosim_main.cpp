@@ -4,13 +4,17 @@
 // Exit codes: 0 success, 1 other failure (e.g. gnuplot; the data files are written), 2 bad input
 // (nothing written), 3 simulation failure (compare: after writing everything else).
 // --verbose (before the command): on an integrator failure, also Simbody's own message.
+#include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/report/Comparison.h>
+#include <hydrosim/report/MechanismOutputs.h>
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/OutputSet.h>
 #include <hydrosim/report/Plots.h>
 #include <hydrosim/report/RunEnvelopes.h>
 #include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <CLI/CLI.hpp>
@@ -45,10 +49,46 @@ void drawOrCommitData(hydrosim::OutputSet& out, const std::function<void()>& dra
     out.commit();
 }
 
+// A mechanism scenario (mechanism/MechanismLoader.h): its data, summary and pictures.
+int runMechanismCommand(const std::string& scenarioFile, const std::string& text, std::string outDir,
+                        const std::vector<std::string>& sets, double maxWall_s) {
+    using namespace hydrosim;
+    const MechanismSpec spec = parseMechanismScenario(text, scenarioFile, parseOverrides(sets));
+    if (outDir.empty()) outDir = "out/" + spec.name;
+    OutputSet out(outDir, {{"timeseries.csv", "summary.json", "animation.gif", "animation.gp", "pose.png", "pose.gp"}, {}, {}});
+    MechanismTimeseriesWriter csv(out.staging() / "timeseries.csv");
+    MechanismFrameRecorder frames;
+
+    RunOptions options;
+    options.showProgress = ::isatty(STDERR_FILENO);
+    options.maxWall_s = maxWall_s;
+    std::printf("hydrosim: running %s (%s, %zu actuators, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(),
+                spec.actuators.size(), spec.simulation.duration_s);
+    std::fflush(stdout);
+    MechanismRunResult result;
+    try {
+        result = runMechanism(spec, options, {&csv, &frames});
+    } catch (const SimulationFailure&) {
+        if (!csv.error().empty()) throw OutputError(csv.error());
+        throw;
+    }
+    csv.close();
+    writeMechanismSummary(out.staging(), result);
+    std::printf("%s  outputs       %s/{timeseries.csv,summary.json}\n", mechanismSummaryTable(result).c_str(),
+                outDir.c_str());
+    std::fflush(stdout);
+    drawOrCommitData(out, [&] { writeMechanismPictures(out.staging(), frames.pictureSpec(spec.name), frames.frames()); });
+    std::printf("  pictures      %s/{animation.gif,pose.png}\n", outDir.c_str());
+    return 0;
+}
+
 int runCommand(const std::string& scenarioFile, std::string outDir, const std::vector<std::string>& sets,
                double maxWall_s) {
     using namespace hydrosim;
-    const ScenarioSpec spec = loadScenario(scenarioFile, parseOverrides(sets));
+    std::string text, why;
+    if (!readInputFile(scenarioFile, text, why)) throw InputError(scenarioFile + ": cannot read the scenario file: " + why);
+    if (isMechanismScenario(text)) return runMechanismCommand(scenarioFile, text, outDir, sets, maxWall_s);
+    const ScenarioSpec spec = parseScenario(text, scenarioFile, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/" + spec.name;
     // Before the simulation, which a bad --out would waste. Until commit() everything goes into a
     // staging folder, which a failure removes: the folder keeps its previous complete set.

@@ -198,6 +198,13 @@ MechanismSpec readMechanismScenario(ElementReader& r) {
     r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, m.simulation); });
     r.finish();
 
+    // One sample clock for all (run/MechanismSystem.h): a real machine's controller board has one.
+    for (std::size_t i = 1; i < m.actuators.size(); ++i)
+        if (m.actuators[i].controller.samplePeriod_s != m.actuators[0].controller.samplePeriod_s)
+            failContradiction(fields[i].ts, {fields[0].ts},
+                              "the Ts of the first actuator's controller, " +
+                                  formatQuantity(m.actuators[0].controller.samplePeriod_s, D::Time) +
+                                  ": a mechanism's controllers sample together");
     for (std::size_t i = 0; i < m.actuators.size(); ++i) {
         const MechanismActuatorSpec& a = m.actuators[i];
         checkSampling(m.simulation, sim, a.controller.samplePeriod_s, fields[i].ts, a.sensor.delaySamples, fields[i].delay);

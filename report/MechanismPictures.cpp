@@ -292,9 +292,14 @@ std::string animationScript(const Scene& scene, const MechanismPictureSpec& spec
     return s;
 }
 
-// frames.front() and up to kFaintFrames later ones, evenly spaced to the last.
-std::vector<std::size_t> poseFrames(std::size_t count) {
+// frames.front() and the chosen later ones, or up to kFaintFrames evenly spaced to the last.
+std::vector<std::size_t> poseFrames(std::size_t count, const std::vector<std::size_t>& chosen) {
     std::vector<std::size_t> picked = {0};
+    if (!chosen.empty()) {
+        for (std::size_t i : chosen)
+            if (i < count && i > picked.back()) picked.push_back(i);
+        return picked;
+    }
     for (std::size_t k = 1; k <= kFaintFrames; ++k) {
         const std::size_t i = (k * (count - 1) + kFaintFrames / 2) / kFaintFrames;
         if (i > picked.back()) picked.push_back(i);
@@ -303,7 +308,7 @@ std::vector<std::size_t> poseFrames(std::size_t count) {
 }
 
 std::string poseScript(const Scene& scene, const MechanismPictureSpec& spec, const std::vector<PictureFrame>& frames) {
-    const std::vector<std::size_t> picked = poseFrames(frames.size());
+    const std::vector<std::size_t> picked = poseFrames(frames.size(), spec.faintFrames);
     std::string title = spec.title + "  t = " + timeText(frames.front().t_s, spec.framesPerSecond) + " s";
     for (std::size_t k = 1; k < picked.size(); ++k)
         title += (k == 1 ? " (faint: t = " : ", ") + timeText(frames[picked[k]].t_s, spec.framesPerSecond) + (k + 1 == picked.size() ? " s)" : "");

@@ -39,6 +39,9 @@ struct MechanismPictureSpec {
     std::string title;                // the scenario name
     bool planar = true;               // true: x-y view (planar mechanisms in Ground's x-y plane); false: a 3-D view (splot) for spatial ones
     double pressureRange_Pa = 16e6;   // the colour scale runs from -range to +range (supply pressure)
+    // The later frames pose.png draws faint (increasing indexes; others are ignored); empty: up
+    // to 4 evenly spaced.
+    std::vector<std::size_t> faintFrames;
     double framesPerSecond = 25;      // of simulated time; the GIF's delay follows (gnuplot delay in 1/100 s: 4 for 25 fps)
 };
 

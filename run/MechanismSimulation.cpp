@@ -25,24 +25,21 @@ public:
     SampleRecord last;
 };
 
-// Added after the controllers' handlers, so that at an output instant it runs after all of them
-// (Simbody handles simultaneous events in the order they were added; the times are checked).
-class OutputHandler : public PeriodicEventHandler {
+// One output row every outputEvery samples, after every controller has sampled.
+class OutputRows {
 public:
-    OutputHandler(const MechanismSystem& m, double interval_s, const std::vector<LatestRow>& latest,
-                  const std::vector<MechanismObserver*>& observers, std::size_t columns)
-        : PeriodicEventHandler(interval_s), m_(m), latest_(latest), observers_(observers), values_(columns) {}
+    OutputRows(const MechanismSystem& m, long outputEvery, const std::vector<LatestRow>& latest,
+               const std::vector<MechanismObserver*>& observers, std::size_t columns)
+        : m_(m), every_(outputEvery), latest_(latest), observers_(observers), values_(columns) {}
 
-    void handleEvent(State& s, Real, bool& shouldTerminate) const override {
+    bool operator()(const State& s, long sample) {
+        if (sample % every_ != 0) return true;
         m_.system().realize(s, Stage::Position);
         const double t = s.getTime();
         double* v = values_.data();
         *v++ = t;
         for (const LatestRow& a : latest_) {
             const SampleRecord& r = a.last;
-            if (std::abs(r.t_s - t) > 1e-9 * std::max(1.0, t))
-                throw std::logic_error("mechanism output at t = " + std::to_string(t) +
-                                       " s found an actuator's last sample at t = " + std::to_string(r.t_s) + " s");
             for (double x : {r.y_m, r.ref.x_m, r.error_m, r.command_V, r.plant.P1_Pa, r.plant.P2_Pa, r.plant.frictionForce_N})
                 *v++ = x;
         }
@@ -51,18 +48,20 @@ public:
             if (!o->row(m_, s, values_.data())) {
                 failed = true;
                 failedAt_s = t;
-                shouldTerminate = true;
+                return false;
             }
+        return true;
     }
 
-    mutable bool failed = false;
-    mutable double failedAt_s = 0;
+    bool failed = false;
+    double failedAt_s = 0;
 
 private:
     const MechanismSystem& m_;
+    long every_;
     const std::vector<LatestRow>& latest_;
     const std::vector<MechanismObserver*>& observers_;
-    mutable std::vector<double> values_;
+    std::vector<double> values_;
 };
 
 TrackingIndexes worstOf(const std::vector<ActuatorRunResult>& actuators) {
@@ -117,12 +116,19 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
     MechanismSystem mechanism(spec, sinks);
     const std::vector<std::string> columns = mechanismColumns(mechanism);
     for (MechanismObserver* o : observers) o->begin(mechanism, columns);
-    auto* output = new OutputHandler(mechanism, spec.simulation.outputInterval_s, latest, observers, columns.size());
-    mechanism.system().addEventHandler(output);   // the system owns it
+    const long outputEvery = std::max(1L, std::lround(spec.simulation.outputInterval_s /
+                                                      spec.actuators.front().controller.samplePeriod_s));
+    auto output = std::make_shared<OutputRows>(mechanism, outputEvery, latest, observers, columns.size());
+    mechanism.onSample([output](const State& s, long sample) { return (*output)(s, sample); });
     const State initial = mechanism.makeInitialState();
-    const Integration run = integrate(mechanism.system(), initial, spec.simulation, watched, labels, options, wall0);
-    if (output->failed)
-        throw SimulationFailure(output->failedAt_s, "an output file cannot take more rows");
+    Integration run;
+    try {
+        run = integrate(mechanism.system(), initial, spec.simulation, watched, labels, options, wall0);
+    } catch (const SimulationFailure&) {
+        // An output that refused a row stopped the run: that is the reason, not the early stop.
+        if (output->failed) throw SimulationFailure(output->failedAt_s, "an output file cannot take more rows");
+        throw;
+    }
 
     MechanismRunResult r;
     r.spec = spec;

@@ -52,6 +52,26 @@ void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const Coor
     }
 }
 
+// Every controller's sample at one instant, in order, then the callback.
+class Sampler : public PeriodicEventHandler {
+public:
+    Sampler(double Ts, const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers,
+            const MechanismSystem::SampleCallback& after)
+        : PeriodicEventHandler(Ts), handlers_(handlers), after_(after) {}
+    void handleEvent(State& s, Real accuracy, bool& shouldTerminate) const override {
+        for (const auto& h : handlers_) {
+            bool stop = false;
+            h->handleEvent(s, accuracy, stop);
+            shouldTerminate = shouldTerminate || stop;
+        }
+        if (after_ && !after_(s, std::lround(s.getTime() / getEventInterval()))) shouldTerminate = true;
+    }
+
+private:
+    const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers_;
+    const MechanismSystem::SampleCallback& after_;
+};
+
 } // namespace
 
 MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<std::shared_ptr<SampleSink>>& sinks)
@@ -112,9 +132,10 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
         controllers_.push_back(std::shared_ptr<Controller>(makeController(a.controller, model)));
         sensors_.push_back(std::make_shared<Sensor>(a.sensor, spec_.simulation.seed + i));
         auto reference = std::make_shared<const StrokeReference>(map_, motion_, a.barrel, a.rod, a.midLength_m);
-        system_.addEventHandler(new ControllerEventHandler(system_, actuators_[i], reference, controllers_[i],
-                                                           sensors_[i], a.controller.samplePeriod_s, sinks[i]));
+        handlers_.push_back(std::make_unique<ControllerEventHandler>(system_, actuators_[i], reference, controllers_[i],
+                                                                     sensors_[i], a.controller.samplePeriod_s, sinks[i]));
     }
+    system_.addEventHandler(new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, onSample_));
 
     for (const UrdfJoint& j : urdf_.joints()) {
         if (j.type == UrdfJointType::Floating)

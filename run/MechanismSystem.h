@@ -1,9 +1,12 @@
 #pragma once
 // A mechanism scenario's runnable Simbody system (MECHANISMS.md): the URDF's bodies
 // (mechanism/UrdfMechanism) under gravity, one HydraulicActuator per <actuator> between its
-// barrel pin and rod eye, and one sampled controller per actuator (model/ControllerEventHandler)
+// barrel pin and rod eye, and one controller per actuator (model/ControllerEventHandler)
 // tracking its stroke reference, the kinematic map of the reference motion
-// (mechanism/StrokeReference). The model-based controllers' design model takes the actuator's
+// (mechanism/StrokeReference). The controllers share one sample clock (the loader requires one
+// Ts): one periodic event handler samples them all, in the file's order, each as its own
+// ControllerEventHandler would, then calls the onSample callback. Separate handlers would fire
+// at times that differ by rounding (k Ts against k' Ts'), so nothing could rely on their order. The model-based controllers' design model takes the actuator's
 // effective mass at the initial pose, (J M^-1 J^T)^-1, unless the file gives one.
 //
 // Sensor noise: actuator i's sensor is seeded with the simulation's seed + i, so that their
@@ -18,6 +21,7 @@
 
 #include <hydrosim/forces/SimbodyAbi.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +54,11 @@ public:
     // The pressure force that holds the initial pose at rest [N], extending positive.
     double staticForce_N(std::size_t i) const { return staticForces_.at(i); }
 
+    // Called at every sample instant after every controller has sampled and commanded, with the
+    // state and the sample's index from 0; false stops the run. Set it before makeInitialState.
+    using SampleCallback = std::function<bool(const SimTK::State&, long sample)>;
+    void onSample(SampleCallback f) { onSample_ = std::move(f); }
+
     // The initial state (MECHANISMS.md "Static initial pressures"): at rest at the initial pose,
     // each cylinder at its static pressures (HydraulicActuator::setStaticState), valves centred,
     // controllers and sensors reset; realized to Stage::Model.
@@ -78,6 +87,8 @@ private:
     std::vector<ActuatorMount> mounts_;
     std::vector<std::shared_ptr<Controller>> controllers_;
     std::vector<std::shared_ptr<Sensor>> sensors_;
+    std::vector<std::unique_ptr<ControllerEventHandler>> handlers_;   // run by the one sampler
+    SampleCallback onSample_;
     std::vector<double> effectiveMasses_, staticForces_;
     std::vector<std::string> jointColumns_;
     SimTK::State initialPose_;   // at the initial pose, before any controller was added

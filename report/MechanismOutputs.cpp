@@ -1,0 +1,266 @@
+#include <hydrosim/report/MechanismOutputs.h>
+
+#include <hydrosim/report/OutputFiles.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hydrosim {
+
+using SimTK::Vec3;
+
+void MechanismTimeseriesWriter::begin(const MechanismSystem&, const std::vector<std::string>& columns) {
+    std::string header;
+    for (const std::string& c : columns) header += (header.empty() ? "" : ",") + c;
+    begun_ = csv_.begin(header + "\n", columns.size());
+}
+
+bool MechanismTimeseriesWriter::row(const MechanismSystem&, const SimTK::State&, const double* values) {
+    return begun_ && csv_.row(values);
+}
+
+namespace {
+
+std::array<double, 3> point(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// What a link is drawn as, in its own frame.
+struct LinkDrawing {
+    std::string link;
+    std::vector<Vec3> line;                          // origin, children's joints, far end
+    std::vector<std::pair<Vec3, Vec3>> brackets;     // from the line to a pin
+    std::vector<Vec3> plate;                         // pins of a link without a line, by angle
+};
+
+Vec3 closestOnPolyline(const std::vector<Vec3>& line, const Vec3& p) {
+    Vec3 best = line.front();
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+        const Vec3 a = line[i], d = line[i + 1] - a;
+        const double dd = SimTK::dot(d, d);
+        const double u = dd > 0 ? std::clamp(SimTK::dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+        const Vec3 c = a + u * d;
+        if ((c - p).norm() < (best - p).norm()) best = c;
+    }
+    return best;
+}
+
+std::vector<LinkDrawing> drawingsOf(const MechanismSystem& m) {
+    const UrdfMechanism& urdf = m.urdf();
+    std::vector<LinkDrawing> out;
+    for (const UrdfLink& l : urdf.links()) {
+        if (l.parentJoint.empty() && urdf.rootIsGround()) continue;   // Ground: drawn as its points
+        LinkDrawing d;
+        d.link = l.name;
+        d.line.push_back(Vec3(0));
+        bool leaf = true;
+        for (const UrdfJoint& j : urdf.joints())
+            if (j.parentLink == l.name) {
+                d.line.push_back(j.X_PJ.p());
+                leaf = false;
+            }
+        const Vec3 com = l.massProperties.getMassCenter();
+        if (leaf && com.norm() > 1e-9) d.line.push_back(2.0 * com);
+        std::vector<Vec3> pins;
+        for (const MechanismActuatorSpec& a : m.spec().actuators)
+            for (const Station* s : {&a.barrel, &a.rod})
+                if (s->link == l.name) pins.push_back(s->point);
+        if (d.line.size() == 1 && pins.size() >= 3) {
+            std::sort(pins.begin(), pins.end(),
+                      [](const Vec3& a, const Vec3& b) { return std::atan2(a[1], a[0]) < std::atan2(b[1], b[0]); });
+            d.plate = pins;
+            d.plate.push_back(pins.front());
+        } else {
+            for (const Vec3& p : pins) d.brackets.push_back({closestOnPolyline(d.line, p), p});
+        }
+        out.push_back(std::move(d));
+    }
+    return out;
+}
+
+} // namespace
+
+void MechanismFrameRecorder::begin(const MechanismSystem& m, const std::vector<std::string>&) {
+    const double interval = m.spec().simulation.outputInterval_s;
+    every_ = std::max(1L, std::lround(1.0 / (fps_ * interval)));
+    count_ = 0;
+    frames_.clear();
+    pressureRange_Pa_ = 0;
+    for (const MechanismActuatorSpec& a : m.spec().actuators)
+        pressureRange_Pa_ = std::max(pressureRange_Pa_, a.plant.actuator.supplyPressure_Pa);
+}
+
+bool MechanismFrameRecorder::row(const MechanismSystem& m, const SimTK::State& s, const double* values) {
+    if (count_++ % every_ != 0) return true;
+    const std::vector<LinkDrawing> drawings = drawingsOf(m);
+    PictureFrame f;
+    f.t_s = values[0];
+    auto inGround = [&](const std::string& link, const Vec3& p) { return point(m.stationInGround(s, {link, p})); };
+    for (const LinkDrawing& d : drawings) {
+        PictureLink line{d.link, {}};
+        for (const Vec3& p : d.line) line.points_m.push_back(inGround(d.link, p));
+        if (d.line.size() > 1) f.links.push_back(std::move(line));
+        for (const auto& [a, b] : d.brackets) f.links.push_back({d.link, {inGround(d.link, a), inGround(d.link, b)}});
+        if (!d.plate.empty()) {
+            PictureLink plate{d.link, {}};
+            for (const Vec3& p : d.plate) plate.points_m.push_back(inGround(d.link, p));
+            f.links.push_back(std::move(plate));
+        }
+    }
+    const UrdfMechanism& urdf = m.urdf();
+    for (const UrdfJoint& j : urdf.joints())
+        if (j.parentLink == urdf.rootLink() && urdf.rootIsGround() && j.type != UrdfJointType::Floating)
+            f.groundPoints_m.push_back(point(j.X_PJ.p()));
+    for (std::size_t i = 0; i < m.actuatorCount(); ++i) {
+        const MechanismActuatorSpec& a = m.spec().actuators[i];
+        for (const Station* st : {&a.barrel, &a.rod})
+            if (st->link == urdf.rootLink() && urdf.rootIsGround()) f.groundPoints_m.push_back(point(st->point));
+        const ActuatorParameters& p = a.plant.actuator;
+        const double P1 = values[1 + 7 * i + 4], P2 = values[1 + 7 * i + 5];
+        // The barrel holds the retracted length; the rod shows what is out.
+        const double barrel = std::max(a.midLength_m - p.halfStroke_m(), 0.5 * a.midLength_m);
+        f.cylinders.push_back({a.name, inGround(a.barrel.link, a.barrel.point), inGround(a.rod.link, a.rod.point), barrel,
+                               (P1 * p.area1_m2() - P2 * p.area2_m2()) / p.area1_m2()});
+    }
+    if (frames_.empty()) {
+        auto inPlane = [](const std::array<double, 3>& q) { return std::abs(q[2]) < 1e-9; };
+        for (const PictureLink& l : f.links)
+            for (const auto& q : l.points_m) planar_ = planar_ && inPlane(q);
+        for (const PictureCylinder& c : f.cylinders) planar_ = planar_ && inPlane(c.barrel_m) && inPlane(c.rod_m);
+    }
+    frames_.push_back(std::move(f));
+    return true;
+}
+
+namespace {
+
+// Up to 4 frames farthest from the first (the largest displacement of any point drawn), at least
+// an eighth of the run apart, in time order: the still then shows the range of motion, which
+// evenly spaced frames of a periodic motion may miss.
+std::vector<std::size_t> farthestFrames(const std::vector<PictureFrame>& frames) {
+    auto distance = [&](const PictureFrame& f) {
+        const PictureFrame& f0 = frames.front();
+        double d = 0;
+        auto add = [&](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+            const double x = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+            if (std::isfinite(x)) d = std::max(d, x);
+        };
+        for (std::size_t i = 0; i < f.links.size() && i < f0.links.size(); ++i)
+            for (std::size_t k = 0; k < f.links[i].points_m.size() && k < f0.links[i].points_m.size(); ++k)
+                add(f.links[i].points_m[k], f0.links[i].points_m[k]);
+        for (std::size_t i = 0; i < f.cylinders.size() && i < f0.cylinders.size(); ++i) add(f.cylinders[i].rod_m, f0.cylinders[i].rod_m);
+        return d;
+    };
+    std::vector<std::pair<double, std::size_t>> byDistance;
+    for (std::size_t i = 1; i < frames.size(); ++i) byDistance.push_back({distance(frames[i]), i});
+    std::stable_sort(byDistance.begin(), byDistance.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    const std::size_t apart = std::max<std::size_t>(1, frames.size() / 8);
+    std::vector<std::size_t> picked;
+    for (const auto& [d, i] : byDistance) {
+        if (picked.size() == 4 || !(d > 0)) break;
+        if (std::all_of(picked.begin(), picked.end(), [&](std::size_t p) { return (p > i ? p - i : i - p) >= apart; }))
+            picked.push_back(i);
+    }
+    std::sort(picked.begin(), picked.end());
+    return picked;
+}
+
+} // namespace
+
+MechanismPictureSpec MechanismFrameRecorder::pictureSpec(const std::string& title) const {
+    MechanismPictureSpec spec;
+    spec.title = title;
+    spec.planar = planar_;
+    // The largest load pressure drawn, up to a whole MPa, so that the colours spread over what the
+    // run does (a loaded cylinder seldom nears its supply pressure); at most the supply.
+    double peak = 0;
+    for (const PictureFrame& f : frames_)
+        for (const PictureCylinder& c : f.cylinders)
+            if (std::isfinite(c.loadPressure_Pa)) peak = std::max(peak, std::abs(c.loadPressure_Pa));
+    peak = std::max(1e6, std::ceil(peak / 1e6) * 1e6);
+    spec.pressureRange_Pa = pressureRange_Pa_ > 0 ? std::min(peak, pressureRange_Pa_) : peak;
+    spec.framesPerSecond = frames_.size() > 1 ? 1.0 / (frames_[1].t_s - frames_[0].t_s) : fps_;
+    spec.faintFrames = farthestFrames(frames_);
+    return spec;
+}
+
+namespace {
+
+nlohmann::ordered_json indexesJson(const TrackingIndexes& m) {
+    nlohmann::ordered_json j;
+    j["Me_mm"] = m.Me_m * 1e3;
+    j["mu_mm"] = m.mu_m * 1e3;
+    j["sigma_mm"] = m.sigma_m * 1e3;
+    j["u_max_V"] = m.uMax_V;
+    j["saturated_fraction"] = m.saturatedFraction;
+    return j;
+}
+
+} // namespace
+
+nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
+    const MechanismSpec& s = r.spec;
+    nlohmann::ordered_json j;
+    j["scenario"] = s.name;
+    j["scenario_file"] = s.sourceFile;
+    j["urdf_file"] = s.urdf->fileName();
+    j["index_window_s"] = {r.worst.windowStart_s, r.worst.windowEnd_s};
+    nlohmann::ordered_json actuators = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < r.actuators.size(); ++i) {
+        const ActuatorRunResult& a = r.actuators[i];
+        nlohmann::ordered_json x;
+        x["controller"] = toString(s.actuators[i].controller.type);
+        x["Ts_s"] = s.actuators[i].controller.samplePeriod_s;
+        x.update(indexesJson(a.indexes));
+        x["u_max_run_V"] = a.uMaxRun_V;
+        x["effective_mass_kg"] = a.effectiveMass_kg;
+        x["design_mass_kg"] = a.designMass_kg;
+        x["static_force_N"] = a.staticForce_N;
+        x["mid_length_m"] = a.midLength_m;
+        actuators[a.name] = x;
+    }
+    j["actuators"] = actuators;
+    j["worst"] = indexesJson(r.worst);
+    j["integrator"] = toString(s.simulation.integrator);
+    j["accuracy"] = s.simulation.accuracy;
+    j["sim_time_s"] = r.simTime_s;
+    j["steps"] = r.stats.steps;
+    j["steps_attempted"] = r.stats.stepsAttempted;
+    j["realizations"] = r.stats.realizations;
+    // The only field that differs between identical runs.
+    j["wall_time_s"] = r.stats.wallTime_s;
+    return j;
+}
+
+std::string mechanismSummaryTable(const MechanismRunResult& r) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "  scenario      %s (%zu actuators), indexes over t = %.3f .. %.3f s\n",
+                  r.spec.name.c_str(), r.actuators.size(), r.worst.windowStart_s, r.worst.windowEnd_s);
+    std::string out = buf;
+    out += "  actuator      controller   Me [mm]   mu [mm]  sigma [mm]  |u|max [V]  sat. [%]  m_eff [kg]  F_static [N]\n";
+    auto line = [&](const std::string& name, const char* controller, const TrackingIndexes& m, double meff, double F) {
+        std::snprintf(buf, sizeof buf, "  %-13s %-10s %9.4f %9.4f %11.4f %11.3f %9.2f %11.4g %13.5g\n", name.c_str(),
+                      controller, m.Me_m * 1e3, m.mu_m * 1e3, m.sigma_m * 1e3, m.uMax_V, 100 * m.saturatedFraction,
+                      meff, F);
+        out += buf;
+    };
+    for (std::size_t i = 0; i < r.actuators.size(); ++i) {
+        const ActuatorRunResult& a = r.actuators[i];
+        line(a.name, toString(r.spec.actuators[i].controller.type), a.indexes, a.effectiveMass_kg, a.staticForce_N);
+    }
+    std::snprintf(buf, sizeof buf, "  %-13s %-10s %9.4f %9.4f %11.4f %11.3f %9.2f\n", "worst", "", r.worst.Me_m * 1e3,
+                  r.worst.mu_m * 1e3, r.worst.sigma_m * 1e3, r.worst.uMax_V, 100 * r.worst.saturatedFraction);
+    out += buf;
+    std::snprintf(buf, sizeof buf,
+                  "  integrator    %s, accuracy %g: %lld steps, %lld realizations\n"
+                  "  time          %.2f s simulated in %.2f s wall (%.1fx real time)\n",
+                  toString(r.spec.simulation.integrator), r.spec.simulation.accuracy, r.stats.steps,
+                  r.stats.realizations, r.simTime_s, r.stats.wallTime_s, r.simTime_s / std::max(r.stats.wallTime_s, 1e-9));
+    return out + buf;
+}
+
+void writeMechanismSummary(const std::filesystem::path& dir, const MechanismRunResult& r) {
+    writeTextFile(dir / "summary.json",
+                  mechanismSummaryJson(r).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+}
+
+} // namespace hydrosim
