@@ -2,13 +2,25 @@
 // 50 s normal-motion PI scenario), so that both are seen together. Not a test: it prints figures.
 //
 //   hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference]
+//   hydrosim-bench --mechanisms [--runs N]
+//
+// --mechanisms: one row per reference mechanism (scenarios/mechanisms/*_pi.xml) with its default
+// numerics: the median wall time of N runs (default 3) of the simulation alone (no output files),
+// real-time factor, realizations per controller sample, microseconds per realization and per
+// realization and actuator (the cost per actuator), the worst Me, and its difference from a
+// reference run (Runge-Kutta-Merson at accuracy 1e-8), the integration error next to the
+// tracking error.
 //
 // Each row runs the scenario with one integrator, accuracy and bristle treatment, and prints
 // wall time, real-time factor, steps, realizations per controller sample and the tracking indexes
 // over the last period, with their difference from a reference run (exact LuGre, Runge-Kutta-
 // Merson at accuracy 1e-8) so that integration error is read next to tracking error.
+#include <hydrosim/mechanism/MechanismLoader.h>
+#include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
@@ -46,22 +58,58 @@ void printRow(const Config& c, const RunResult& r, const RunResult* ref) {
     std::fflush(stdout);
 }
 
+int benchMechanisms(int runs) {
+    std::printf("reference mechanisms with their default numerics; wall: median of %d runs of the simulation "
+                "alone; dMe: worst Me less that of Runge-Kutta-Merson at 1e-8\n\n", runs);
+    std::printf("| mechanism | actuators | simulated s | wall s | x real | real./sample | us/real. | us/real./actuator "
+                "| worst Me um | dMe um |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const char* name : {"boom_pi", "excavator_pi", "hexapod_pi"}) {
+        const std::string file = std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/mechanisms/" + name + ".xml";
+        const MechanismSpec spec = loadMechanismScenario(file);
+        std::vector<double> walls;
+        MechanismRunResult r;
+        for (int k = 0; k < runs; ++k) {
+            r = runMechanism(spec);
+            walls.push_back(r.stats.wallTime_s);
+        }
+        std::sort(walls.begin(), walls.end());
+        const double wall = walls[walls.size() / 2];
+        MechanismSpec precise = spec;
+        precise.simulation.integrator = IntegratorType::RungeKuttaMerson;
+        precise.simulation.accuracy = 1e-8;
+        const MechanismRunResult ref = runMechanism(precise);
+        const double samples = r.simTime_s / spec.actuators.front().controller.samplePeriod_s;
+        const double n = double(spec.actuators.size()), perRealization = wall / double(r.stats.realizations) * 1e6;
+        std::printf("| %s | %zu | %.1f | %.3f | %.1fx | %.2f | %.2f | %.2f | %.2f | %+.4f |\n", name, spec.actuators.size(),
+                    r.simTime_s, wall, r.simTime_s / wall, double(r.stats.realizations) / samples, perRealization,
+                    perRealization / n, r.worst.Me_m * 1e6, (r.worst.Me_m - ref.worst.Me_m) * 1e6);
+        std::fflush(stdout);
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     std::string file = std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/normal_pi.xml";
     double duration = 0;
-    bool skipReference = false;
+    bool skipReference = false, mechanisms = false;
+    int runs = 3;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--scenario") && i + 1 < argc) file = argv[++i];
         else if (!std::strcmp(argv[i], "--duration") && i + 1 < argc) duration = std::atof(argv[++i]);
         else if (!std::strcmp(argv[i], "--skip-reference")) skipReference = true;
+        else if (!std::strcmp(argv[i], "--mechanisms")) mechanisms = true;
+        else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
         else {
-            std::fprintf(stderr, "usage: hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference]\n");
+            std::fprintf(stderr, "usage: hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference]\n"
+                                 "       hydrosim-bench --mechanisms [--runs N]\n");
             return 2;
         }
     }
     try {
+        if (mechanisms) return benchMechanisms(runs);
         ScenarioSpec base = loadScenario(file);
         if (duration > 0) base.simulation.duration_s = duration;
         const double defaultCap = base.plant.actuator.bristleRateCap_per_s;
