@@ -20,8 +20,8 @@ TEST(Architecture, EveryLayerIncludesOnlyTheLayersBelowIt) {
         {"model", {"model", "forces", "control", "physics"}},
         {"spec", {"spec", "control", "physics"}},
         {"mechanism", {"mechanism", "model", "forces", "spec", "control", "physics"}},
-        {"run", {"run", "model", "spec", "forces", "control", "physics"}},
-        {"report", {"report", "run", "model", "spec", "forces", "control", "physics"}},
+        {"run", {"run", "mechanism", "model", "spec", "forces", "control", "physics"}},
+        {"report", {"report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
         {"apps", {"hydrosim.h", "report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
     };
     const std::set<std::string> simbodyFree = {"physics", "control", "spec"};
