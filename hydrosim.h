@@ -25,11 +25,16 @@
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 
-#if HYDROSIM_HAS_MECHANISM
-#include <hydrosim/mechanism/UrdfMechanism.h>
-#endif
-
 #include <hydrosim/run/ScenarioSystem.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <hydrosim/report/OutputFiles.h>
+
+#if HYDROSIM_HAS_MECHANISM
+#include <hydrosim/mechanism/MechanismLoader.h>
+#include <hydrosim/mechanism/MechanismOutputs.h>
+#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/mechanism/MechanismSystem.h>
+#include <hydrosim/mechanism/StaticForces.h>
+#include <hydrosim/mechanism/UrdfMechanism.h>
+#endif

@@ -16,7 +16,7 @@
 // over the last period, with their difference from a reference run (exact LuGre, Runge-Kutta-
 // Merson at accuracy 1e-8) so that integration error is read next to tracking error.
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 

@@ -6,7 +6,7 @@
 // --verbose (before the command): on an integrator failure, also Simbody's own message.
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/report/Comparison.h>
-#include <hydrosim/report/MechanismOutputs.h>
+#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/OutputSet.h>
 #include <hydrosim/report/Plots.h>
@@ -14,7 +14,7 @@
 #include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/XmlFile.h>
-#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <CLI/CLI.hpp>

@@ -1,7 +1,18 @@
-# Mechanisms from URDF files: read with urdfdom (the lines for messages with tinyxml2), built as
-# Simbody MobilizedBodies; their kinematics, statics and scenario files. urdfdom stays out of the
-# headers: consumers link it, never include it.
-hydrosim_layer(mechanism SOURCES UrdfMechanism.cpp KinematicMap.cpp StaticForces.cpp ActuatorJacobian.cpp MechanismLoader.cpp
-               CoordinateMotion.cpp StrokeReference.cpp
-               PUBLIC hydrosim::model hydrosim::forces hydrosim::spec)
+# Mechanisms driven by the actuators, the optional top layer (it needs urdfdom): URDF files read
+# with urdfdom (the lines for messages with tinyxml2) and built as Simbody MobilizedBodies; their
+# kinematics and statics; mechanism scenario files, their Simbody system, run and outputs. urdfdom
+# stays out of the headers: consumers link it, never include it.
+hydrosim_layer(mechanism
+  SOURCES
+    UrdfMechanism.cpp
+    KinematicMap.cpp
+    ActuatorJacobian.cpp
+    StaticForces.cpp
+    CoordinateMotion.cpp
+    StrokeReference.cpp
+    MechanismLoader.cpp
+    MechanismSystem.cpp
+    MechanismSimulation.cpp
+    MechanismOutputs.cpp
+  PUBLIC hydrosim::report hydrosim::run hydrosim::model hydrosim::forces hydrosim::spec)
 target_link_libraries(hydrosim_mechanism PRIVATE urdfdom::urdfdom_model)

@@ -10,6 +10,5 @@ hydrosim_layer(report
     Gnuplot.cpp
     Plots.cpp
     MechanismPictures.cpp
-    MechanismOutputs.cpp
     Comparison.cpp
   PUBLIC hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json)

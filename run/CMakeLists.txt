@@ -2,10 +2,8 @@
 hydrosim_layer(run
   SOURCES
     ScenarioSystem.cpp
-    MechanismSystem.cpp
-    MechanismSimulation.cpp
     RunRecorder.cpp
     Simulation.cpp
     IntegratorFailure.cpp
     Metrics.cpp
-  PUBLIC hydrosim::model hydrosim::spec hydrosim::mechanism)
+  PUBLIC hydrosim::model hydrosim::spec)

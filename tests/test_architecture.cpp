@@ -19,9 +19,9 @@ TEST(Architecture, EveryLayerIncludesOnlyTheLayersBelowIt) {
         {"forces", {"forces", "physics", "config.h"}},
         {"model", {"model", "forces", "control", "physics"}},
         {"spec", {"spec", "control", "physics"}},
-        {"mechanism", {"mechanism", "model", "forces", "spec", "control", "physics"}},
-        {"run", {"run", "mechanism", "model", "spec", "forces", "control", "physics"}},
-        {"report", {"report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
+        {"mechanism", {"mechanism", "report", "run", "model", "forces", "spec", "control", "physics"}},
+        {"run", {"run", "model", "spec", "forces", "control", "physics"}},
+        {"report", {"report", "run", "model", "spec", "forces", "control", "physics"}},
         {"apps", {"hydrosim.h", "report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
     };
     const std::set<std::string> simbodyFree = {"physics", "control", "spec"};

@@ -1,4 +1,4 @@
-#include <hydrosim/report/MechanismOutputs.h>
+#include <hydrosim/mechanism/MechanismOutputs.h>
 
 #include <hydrosim/report/OutputFiles.h>
 

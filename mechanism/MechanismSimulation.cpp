@@ -1,4 +1,4 @@
-#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/mechanism/MechanismSimulation.h>
 
 #include <hydrosim/run/RunRecorder.h>
 

@@ -1,4 +1,4 @@
-#include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/mechanism/MechanismSystem.h>
 
 #include <hydrosim/mechanism/StaticForces.h>
 #include <hydrosim/mechanism/StrokeReference.h>
