@@ -363,9 +363,9 @@ TEST(SingleRod, TheForceElementRefusesAnImpossibleSingleRod) {
     p = c5030();
     p.hydraulics = HydraulicsModel::LoadPressure;
     EXPECT_THROW(build(p), std::invalid_argument);
-    // The controllers' design model is the double rod's.
-    EXPECT_THROW((void)HydraulicDesignModel(c5030(), 30.0), std::invalid_argument);
-    EXPECT_NO_THROW((void)HydraulicDesignModel(ActuatorParameters{}, 30.0));
+    // The controllers' design model has a single-rod form (tests/test_single_rod_design_model.cpp).
+    EXPECT_TRUE(HydraulicDesignModel(c5030(), 30.0).singleRod);
+    EXPECT_FALSE(HydraulicDesignModel(ActuatorParameters{}, 30.0).singleRod);
 }
 
 // ---- the run's range check ----------------------------------------------------------------------
