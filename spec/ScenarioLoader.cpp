@@ -661,8 +661,7 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
             fail(f, "no file: only <trajectory type=\"table\"> reads one");
         }
     });
-    Field controllerType;
-    r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller, &controllerType); });
+    r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller); });
     r.child("sensor", [&](ElementReader& e) {
         e.quantity("quantization", D::Length, s.sensor.quantization_m, Range::nonNegative());
         e.quantity("noise_std", D::Length, s.sensor.noiseStd_m, Range::nonNegative());
@@ -686,10 +685,6 @@ ScenarioSpec readScenario(ElementReader& r, const Document* plantDoc) {
     });
     r.finish();
 
-    if (!s.plant.actuator.doubleRod() && s.controller.type != ControllerType::PI)
-        failContradiction(controllerType, {pf.cylinderType},
-                          "PI for a single_rod cylinder: OFALuGre, OFAC and ESOC are designed on the double-rod "
-                          "cylinder's model (control/HydraulicDesignModel.h), which has no single-rod form yet");
     const double halfStroke = s.plant.actuator.halfStroke_m();
     if (!(s.trajectory.peak_m() < halfStroke))
         failContradiction(amplitude, {pf.stroke},

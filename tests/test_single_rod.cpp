@@ -532,12 +532,8 @@ TEST(SingleRodFiles, BadCylindersAreNamedByFileLineAndAttribute) {
     expectContains(errorOf(scenarioWith(R"(<cylinder area="900 mm2" bore="50 mm"/>)")),
                    {"inline/sr.xml:4", "<cylinder> attribute 'bore'", "no bore on a double_rod cylinder",
                     "<cylinder> attribute 'type' at inline/sr.xml:4 is the default"});
-    // A model-based controller on a single rod.
-    for (const char* c : {"OFALuGre", "OFAC", "ESOC"})
-        expectContains(errorOf(scenarioWith(kC5030, c)),
-                       {"inline/sr.xml:8", "<controller> attribute 'type'", "expected PI for a single_rod cylinder",
-                        "HydraulicDesignModel", "'single_rod'"});
-    EXPECT_EQ(errorOf(scenarioWith(kC5030)), "");
+    // Every controller drives a single rod (the design model has its single-rod form).
+    for (const char* c : {"PI", "OFALuGre", "OFAC", "ESOC"}) EXPECT_EQ(errorOf(scenarioWith(kC5030, c)), "") << c;
     // Switching the bench's double rod to a single rod with --set: its area is blamed on the --set.
     expectContains(errorOf(scenarioWith(R"(<cylinder area="900 mm2"/>)"), {parseOverride("plant.cylinder.type=single_rod")}),
                    {"--set plant.cylinder.type=single_rod", "no area on a single_rod"});
@@ -622,8 +618,8 @@ TEST(SingleRodCli, TheDoubleRodWrittenAsASingleRodGivesTheSameTimeseriesByteForB
     fs::remove_all(d);
 }
 
-// The shipped C50/30 runs under PI; a bad single-rod plant file is exit code 2 naming its file,
-// line and attribute, with nothing written.
+// The shipped C50/30 runs under PI and under ESOC; a bad single-rod plant file is exit code 2
+// naming its file, line and attribute, with nothing written.
 TEST(SingleRodCli, TheC5030RunsAndABadSingleRodFileIsExitCodeTwo) {
     const fs::path d = hydrosim::testing::scratch("SingleRodCli", "C5030");
     writeFile(d / "ok.xml", scenarioFile(kSourceDir + "/scenarios/models/c50_30.xml"));
@@ -641,8 +637,7 @@ TEST(SingleRodCli, TheC5030RunsAndABadSingleRodFileIsExitCodeTwo) {
 
     writeFile(d / "esoc.xml", scenarioFile(kSourceDir + "/scenarios/models/c50_30.xml", "ESOC"));
     const hydrosim::testing::Result esoc = hydrosim::testing::runHydrosim("run " + (d / "esoc.xml").string() + " --out " + (d / "esoc").string(), d);
-    EXPECT_EQ(esoc.exitCode, 2) << esoc.err;
-    expectContains(esoc.err, {"esoc.xml:4", "expected PI for a single_rod cylinder", "c50_30.xml:11"});
-    EXPECT_FALSE(fs::exists(d / "esoc"));
+    EXPECT_EQ(esoc.exitCode, 0) << esoc.err;
+    EXPECT_TRUE(fs::exists(d / "esoc" / "timeseries.csv"));
     fs::remove_all(d);
 }
