@@ -18,7 +18,7 @@
 // so   c1 = be (A1^2/V1 + A2^2/V2) / M          (exact; the hydraulic stiffness over M)
 //      c2 = be Ct (1/V1 + alpha/V2),  Ct = Ci + Ce/2 as for the double rod: the leakage term with
 //           P1 - P2 replaced by PL (exact for the double rod; for the single rod it misses
-//           -(A1 be Ci/M)(1/V1 + alpha/V2)(1 - alpha) P2, an almost constant part of d2: about
+//           +(A1 be Ci/M)(1/V1 + alpha/V2)(1 - alpha) P2, an almost constant part of d2: about
 //           +2.5e3 m/s^3 for the C50/30 at rest at Ps = 16 MPa, which the ESOC's x4 estimates).
 // The valve (PLANT.md, kq per land, xv = u / u_rated) with its steady state P1 + P2 = Ps + Pr
 // (the static start's assumption, MECHANISMS.md; exact at rest only: in motion the single rod's
