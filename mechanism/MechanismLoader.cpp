@@ -1,6 +1,5 @@
 #include <hydrosim/mechanism/MechanismLoader.h>
 
-#include <hydrosim/control/HydraulicDesignModel.h>
 #include <hydrosim/spec/ScenarioElements.h>
 #include <hydrosim/spec/Units.h>
 #include <hydrosim/spec/XmlFile.h>
@@ -113,14 +112,6 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
                              "): an actuator between two points of one body never changes its length");
     });
     e.requiredChild("controller", [&](ElementReader& c) { af.ts = readController(c, a.controller, &af.controllerType); });
-    if (a.controller.type != ControllerType::PI) {
-        try {
-            HydraulicDesignModel(a.plant.actuator, 1.0);
-        } catch (const std::invalid_argument& x) {
-            failContradiction(af.controllerType, {pf.cylinderType},
-                              std::string("PI: ") + x.what() + " (control/HydraulicDesignModel.h)");
-        }
-    }
     af.delay = e.absentField("sensor", "delay_samples", "0");
     e.child("sensor", [&](ElementReader& s) { af.delay = readSensor(s, a.sensor); });
     return a;

@@ -723,18 +723,13 @@ ScenarioSpec readScenario(ElementReader& r, const XmlDocument* plantDoc) {
     TrajectoryFields trajectory;
     r.requiredChild("trajectory", [&](ElementReader& e) { trajectory = readTrajectory(e, s.trajectory); });
     const Field &amplitude = trajectory.amplitude, &trajectoryType = trajectory.type, &frequency = trajectory.frequency;
-    Field controllerType;
-    r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller, &controllerType); });
+    r.requiredChild("controller", [&](ElementReader& e) { ts = readController(e, s.controller); });
     r.child("sensor", [&](ElementReader& e) { delay = readSensor(e, s.sensor); });
     SimulationFields sim;
     r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, s.simulation); });
     const Field &duration = sim.duration, &integrator = sim.integrator;
     r.finish();
 
-    if (!s.plant.actuator.doubleRod() && s.controller.type != ControllerType::PI)
-        failContradiction(controllerType, {pf.cylinderType},
-                          "PI for a single_rod cylinder: OFALuGre, OFAC and ESOC are designed on the double-rod "
-                          "cylinder's model (control/HydraulicDesignModel.h), which has no single-rod form yet");
     const double halfStroke = s.plant.actuator.halfStroke_m();
     if (!(s.trajectory.peak_m() < halfStroke))
         failContradiction(amplitude, {pf.stroke},
