@@ -1,8 +1,10 @@
 // Scenario/plant XML loading: shipped files, units, every class of bad input, --set overrides.
 #include "LoaderHarness.h"
 
+#include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/Units.h>
+#include <hydrosim/spec/XmlFile.h>
 
 #include <gtest/gtest.h>
 
@@ -164,13 +166,21 @@ TEST(ShippedScenarios, SlowPiDiffersOnlyInTheFrequency) {
 // Every shipped scenario passes the load-time checks, the time scales against the step budget
 // and the run's length against the reference period among them.
 TEST(ShippedScenarios, EveryScenarioLoads) {
-    int count = 0;
+    int count = 0, mechanisms = 0;
     for (const auto& e : fs::recursive_directory_iterator(fs::path(kSourceDir) / "scenarios")) {
         if (e.path().extension() != ".xml" || e.path().parent_path().filename() == "models") continue;
-        EXPECT_EQ(loadErrorOf(e.path()), "") << e.path();
+        std::string text, why;
+        ASSERT_TRUE(readInputFile(e.path().string(), text, why)) << why;
+        if (isMechanismScenario(text)) {
+            EXPECT_NO_THROW(loadMechanismScenario(e.path().string())) << e.path();
+            ++mechanisms;
+        } else {
+            EXPECT_EQ(loadErrorOf(e.path()), "") << e.path();
+        }
         ++count;
     }
     EXPECT_GE(count, 16);
+    EXPECT_GE(mechanisms, 3);
     EXPECT_NO_THROW(loadPlant(kSourceDir + "/scenarios/models/bench_default.xml"));
 }
 
