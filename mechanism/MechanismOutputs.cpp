@@ -222,12 +222,7 @@ nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
     j["worst"] = indexesJson(r.worst);
     j["integrator"] = toString(s.simulation.integrator);
     j["accuracy"] = s.simulation.accuracy;
-    j["sim_time_s"] = r.simTime_s;
-    j["steps"] = r.stats.steps;
-    j["steps_attempted"] = r.stats.stepsAttempted;
-    j["realizations"] = r.stats.realizations;
-    // The only field that differs between identical runs.
-    j["wall_time_s"] = r.stats.wallTime_s;
+    j.update(runStatisticsJson(r.simTime_s, r.stats));
     return j;
 }
 

@@ -82,12 +82,18 @@ nlohmann::ordered_json summaryJson(const RunResult& r) {
     j["bristle_rate_cap_per_s"] = std::isfinite(s.plant.actuator.bristleRateCap_per_s)
                                       ? nlohmann::ordered_json(s.plant.actuator.bristleRateCap_per_s)
                                       : nlohmann::ordered_json("inf");
-    j["sim_time_s"] = r.simTime_s;
-    j["steps"] = r.stats.steps;
-    j["steps_attempted"] = r.stats.stepsAttempted;
-    j["realizations"] = r.stats.realizations;
+    j.update(runStatisticsJson(r.simTime_s, r.stats));
+    return j;
+}
+
+nlohmann::ordered_json runStatisticsJson(double simTime_s, const RunStatistics& stats) {
+    nlohmann::ordered_json j;
+    j["sim_time_s"] = simTime_s;
+    j["steps"] = stats.steps;
+    j["steps_attempted"] = stats.stepsAttempted;
+    j["realizations"] = stats.realizations;
     // The only field that differs between identical runs.
-    j["wall_time_s"] = r.stats.wallTime_s;
+    j["wall_time_s"] = stats.wallTime_s;
     return j;
 }
 

@@ -10,6 +10,8 @@
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 
+#include "C5030.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,29 +22,16 @@ using namespace hydrosim;
 
 namespace {
 
-// MECHANISMS.md "Reference mechanism 1": the C50/30, as literals; PLANT.md's valve and fluid.
-namespace c50 {
-constexpr double bore_m = 0.050, rod_m = 0.030, stroke_m = 0.200;
-constexpr double V01_m3 = 5e-5, V02_m3 = 5e-5;
-constexpr double beta_Pa = 2e8;
+// The C50/30 (tests/C5030.h) and what these tests add to it.
+namespace c50x {
 constexpr double M_kg = 30.0;
 constexpr double uRated_V = 10.0;
-const double A1 = M_PI / 4 * bore_m * bore_m;                    // 1963.50 mm2
-const double A2 = M_PI / 4 * (bore_m * bore_m - rod_m * rod_m);  // 1256.64 mm2
-const double V1mid = V01_m3 + A1 * stroke_m / 2;                 // 2.4635e-4 m3
-const double V2mid = V02_m3 + A2 * stroke_m / 2;                 // 1.7566e-4 m3
-// PLANT.md: 19 L/min at 70 bar over both lands, so kq = Q_rated / sqrt(35 bar) per land.
-const double kq = 19.0 / 60000.0 / std::sqrt(35e5);
-}  // namespace c50
+const double V1mid = c50::V1(0);   // 2.4635e-4 m3
+const double V2mid = c50::V2(0);   // 1.7566e-4 m3
+}  // namespace c50x
 
 ActuatorParameters c5030(double Ps_Pa, double Pr_Pa, double Ci) {
-    ActuatorParameters p;
-    p.cylinder = CylinderType::SingleRod;
-    p.capArea_m2 = c50::A1;
-    p.annulusArea_m2 = c50::A2;
-    p.stroke_m = c50::stroke_m;
-    p.capDeadVolume_m3 = c50::V01_m3;
-    p.rodDeadVolume_m3 = c50::V02_m3;
+    ActuatorParameters p = ::c5030();
     p.bulkModulus_Pa = c50::beta_Pa;
     p.supplyPressure_Pa = Ps_Pa;
     p.returnPressure_Pa = Pr_Pa;
@@ -55,12 +44,12 @@ ActuatorParameters c5030(double Ps_Pa, double Pr_Pa, double Ci) {
 // PLANT.md's valve at the steady spool xv = u/u_rated (plain square roots: every drop here is
 // MPa, far outside the laminar region).
 double directX3Rate(double P1, double P2, double v, double u, double Ps, double Pr, double Ci) {
-    const double xv = u / c50::uRated_V;
+    const double xv = u / c50x::uRated_V;
     const double Q1 = xv >= 0 ? c50::kq * xv * std::sqrt(Ps - P1) : c50::kq * xv * std::sqrt(P1 - Pr);
     const double Q2 = xv >= 0 ? c50::kq * xv * std::sqrt(P2 - Pr) : c50::kq * xv * std::sqrt(Ps - P2);
-    const double P1dot = c50::beta_Pa / c50::V1mid * (Q1 - c50::A1 * v - Ci * (P1 - P2));
-    const double P2dot = c50::beta_Pa / c50::V2mid * (-Q2 + c50::A2 * v + Ci * (P1 - P2));
-    return (c50::A1 * P1dot - c50::A2 * P2dot) / c50::M_kg;
+    const double P1dot = c50::beta_Pa / c50x::V1mid * (Q1 - c50::A1 * v - Ci * (P1 - P2));
+    const double P2dot = c50::beta_Pa / c50x::V2mid * (-Q2 + c50::A2 * v + Ci * (P1 - P2));
+    return (c50::A1 * P1dot - c50::A2 * P2dot) / c50x::M_kg;
 }
 
 struct State {
@@ -83,11 +72,11 @@ const State kStates[] = {
 TEST(SingleRodDesignModel, TheRateOfX3IsTheChamberEquationsAtTheValvesSteadyState) {
     for (const double Pr : {0.0, 0.6e6}) {
         const double Ps = 16e6;
-        const HydraulicDesignModel m(c5030(Ps, Pr, 0.0), c50::M_kg);
+        const HydraulicDesignModel m(c5030(Ps, Pr, 0.0), c50x::M_kg);
         ASSERT_TRUE(m.singleRod);
         for (const State& s : kStates) {
             const double P1 = s.P1_Pa + 0.5 * Pr, P2 = Ps + Pr - P1;
-            const double x3 = (c50::A1 * P1 - c50::A2 * P2) / c50::M_kg;
+            const double x3 = (c50::A1 * P1 - c50::A2 * P2) / c50x::M_kg;
             const double direct = directX3Rate(P1, P2, s.v_m_per_s, s.u_V, Ps, Pr, 0.0);
             const double gu = m.g(s.u_V, x3) * s.u_V, c1x2 = m.c1() * s.v_m_per_s, c2x3 = m.c2() * x3;
             const double scale = std::max({std::abs(gu), std::abs(c1x2), std::abs(c2x3), std::abs(direct)});
@@ -105,12 +94,12 @@ TEST(SingleRodDesignModel, TheRateOfX3IsTheChamberEquationsAtTheValvesSteadyStat
 // agrees to rounding as above.
 TEST(SingleRodDesignModel, WithLeakageTheOnlyDifferenceIsTheLeakageTermsLoadPressure) {
     const double Ps = 16e6, Pr = 0.0, Ci = 7e-12, alpha = c50::A2 / c50::A1;
-    const HydraulicDesignModel m(c5030(Ps, Pr, Ci), c50::M_kg);
-    const double leakGain = c50::A1 * c50::beta_Pa * Ci / c50::M_kg * (1 / c50::V1mid + alpha / c50::V2mid);
+    const HydraulicDesignModel m(c5030(Ps, Pr, Ci), c50x::M_kg);
+    const double leakGain = c50::A1 * c50::beta_Pa * Ci / c50x::M_kg * (1 / c50x::V1mid + alpha / c50x::V2mid);
     EXPECT_NEAR(leakGain, 7.06e-4, 0.01e-4);
     for (const State& s : kStates) {
         const double P1 = s.P1_Pa, P2 = Ps + Pr - P1;
-        const double x3 = (c50::A1 * P1 - c50::A2 * P2) / c50::M_kg;
+        const double x3 = (c50::A1 * P1 - c50::A2 * P2) / c50x::M_kg;
         const double direct = directX3Rate(P1, P2, s.v_m_per_s, s.u_V, Ps, Pr, Ci);
         const double model = m.g(s.u_V, x3) * s.u_V - m.c1() * s.v_m_per_s - m.c2() * x3;
         const double predicted = leakGain * (alpha - 1) * P2;  // -1.4e3 .. -3.2e3 m/s^3 here
