@@ -11,7 +11,7 @@
 #include "CliHarness.h"
 
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/mechanism/MechanismSystem.h>
 
 #include <gtest/gtest.h>
 
