@@ -11,6 +11,7 @@
 #include "CliHarness.h"
 
 #include <hydrosim/mechanism/MechanismLoader.h>
+#include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/mechanism/MechanismSystem.h>
 
 #include <gtest/gtest.h>
@@ -636,6 +637,26 @@ std::string at(const BadRun& b, int line) { return b.file.string() + ":" + std::
 } // namespace
 
 // The base the variants change is good: it loads and builds (its reference within every stroke).
+// A model-based controller per actuator: the excavator under ESOC, each on the single-rod design
+// model with its actuator's effective mass, against the same arm under PI. ESOC's feedforward of
+// the reference's derivatives removes the lag a PI must leave (measured: worst Me 0.054 mm
+// against 0.328 mm, the boom's 0.009 against 0.328); the assertion keeps a factor 2 of margin on
+// each ratio. The design masses are the effective masses of the summary, and every index is finite.
+TEST(MechanismScenarios, EsocOnEveryActuatorOfTheExcavatorTracksFarBetterThanPI) {
+    const MechanismRunResult pi = runMechanism(loadMechanismScenario(kMechanisms + "excavator_pi.xml"));
+    const MechanismRunResult esoc = runMechanism(loadMechanismScenario(kMechanisms + "excavator_esoc.xml"));
+    ASSERT_EQ(esoc.actuators.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const ActuatorRunResult &e = esoc.actuators[i], &p = pi.actuators[i];
+        EXPECT_EQ(e.designMass_kg, e.effectiveMass_kg) << e.name;
+        EXPECT_LT(e.indexes.Me_m, 0.5 * p.indexes.Me_m) << e.name;
+        EXPECT_LT(e.indexes.mu_m, 0.5 * p.indexes.mu_m) << e.name;
+        EXPECT_EQ(e.indexes.saturatedFraction, 0.0) << e.name;
+    }
+    EXPECT_LT(esoc.worst.Me_m, 0.3 * pi.worst.Me_m);
+    EXPECT_LT(esoc.actuators[0].indexes.Me_m, 0.1 * pi.actuators[0].indexes.Me_m);
+}
+
 TEST(MechanismScenarioErrors, TheBaseScenarioIsGood) {
     const MechanismSpec spec = parseMechanismScenario(text(badBase()), "inline/bad.xml");
     ASSERT_EQ(spec.actuators.size(), 3u);
