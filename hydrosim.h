@@ -37,4 +37,8 @@
 #include <hydrosim/mechanism/MechanismSystem.h>
 #include <hydrosim/mechanism/StaticForces.h>
 #include <hydrosim/mechanism/UrdfMechanism.h>
+
+#include <hydrosim/suite/Expectations.h>
+#include <hydrosim/suite/JUnitReport.h>
+#include <hydrosim/suite/ScenarioSuite.h>
 #endif

@@ -1,8 +1,10 @@
 // hydrosim: runs scenario files.
 //   hydrosim run SCENARIO.xml [--out DIR] [--set PATH=VALUE ...]
 //   hydrosim compare normal|slow [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
-// Exit codes: 0 success, 1 other failure (e.g. gnuplot; the data files are written), 2 bad input
-// (nothing written), 3 simulation failure (compare: after writing everything else).
+//   hydrosim test PATH... [--jobs N] [--junit FILE] [--update-baselines]
+// Exit codes: 0 success, 1 other failure (e.g. gnuplot; the data files are written; test: an
+// expectation does not hold), 2 bad input (nothing written), 3 simulation failure (compare:
+// after writing everything else; test: a run failed that was not expected to).
 // --verbose (before the command): on an integrator failure, also Simbody's own message.
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/report/Comparison.h>
@@ -14,6 +16,8 @@
 #include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/suite/JUnitReport.h>
+#include <hydrosim/suite/ScenarioSuite.h>
 #include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/run/Simulation.h>
 
@@ -161,6 +165,40 @@ int compareCommand(const std::string& trajectory, std::string outDir, const std:
     return diverged ? kExitSimulationFailure : 0;
 }
 
+int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std::string& junit, bool updateBaselines) {
+    using namespace hydrosim;
+    int skipped = 0;
+    // Every file and baseline is loaded and checked before anything runs.
+    const std::vector<SuiteCase> cases = collectSuite(paths, updateBaselines, &skipped);
+    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    std::printf("hydrosim test: %zu scenario%s with expectations on %u parallel run%s%s\n", cases.size(),
+                cases.size() == 1 ? "" : "s", jobs, jobs == 1 ? "" : "s",
+                skipped ? (" (" + std::to_string(skipped) + " files without <expect> skipped)").c_str() : "");
+    std::fflush(stdout);
+    const std::vector<CaseResult> results = runSuite(cases, jobs, [&](std::size_t i, const CaseResult& r) {
+        std::printf("%s\n", resultLine(cases[i], r).c_str());
+        std::fflush(stdout);
+    });
+    std::size_t failed = 0, errors = 0;
+    for (const CaseResult& r : results) {
+        failed += r.outcome == CaseOutcome::Failed;
+        errors += r.outcome == CaseOutcome::RunFailed;
+    }
+    if (!junit.empty()) writeJUnit(junit, cases, results);
+    if (updateBaselines)
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            if (cases[i].expect.baselineFile.empty() || results[i].summary.is_null()) continue;
+            std::error_code ec;
+            std::filesystem::create_directories(std::filesystem::path(cases[i].expect.baselineFile).parent_path(), ec);
+            writeTextFile(cases[i].expect.baselineFile, baselineText(cases[i].name, results[i].summary));
+            std::printf("baseline written: %s\n", cases[i].expect.baselineFile.c_str());
+        }
+    std::printf("hydrosim test: %zu passed, %zu failed, %zu run%s failed unexpectedly%s\n",
+                cases.size() - failed - errors, failed, errors, errors == 1 ? "" : "s",
+                junit.empty() ? "" : ("; JUnit report " + junit).c_str());
+    return errors ? kExitSimulationFailure : failed ? 1 : 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -194,6 +232,16 @@ int main(int argc, char** argv) {
     compare->add_option("--max-wall", maxWall_s, "stop runs still going after this many seconds of wall time (exit 3)")
         ->check(CLI::Range(1e-3, 1e6))->type_name("SECONDS");
 
+    std::vector<std::string> testPaths;
+    std::string junit;
+    bool updateBaselines = false;
+    CLI::App* test = app.add_subcommand(
+        "test", "run every scenario with an <expect> under the given files or folders and check its expectations");
+    test->add_option("paths", testPaths, "scenario files and folders (searched recursively)")->required();
+    test->add_option("--jobs", jobs, "parallel runs (default: the number of cores, at most 4)")->check(CLI::Range(1u, 1000u));
+    test->add_option("--junit", junit, "also write a JUnit XML report to FILE")->type_name("FILE");
+    test->add_flag("--update-baselines", updateBaselines, "rewrite the baseline files from these runs' results");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -204,6 +252,7 @@ int main(int argc, char** argv) {
     try {
         if (*run) return runCommand(scenarioFile, outDir, sets, maxWall_s);
         if (*compare) return compareCommand(trajectory, outDir, sets, scenariosDir, jobs, maxWall_s);
+        if (*test) return testCommand(testPaths, jobs, junit, updateBaselines);
     } catch (const hydrosim::InputError& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
         return kExitBadInput;

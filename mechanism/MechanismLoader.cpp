@@ -187,6 +187,9 @@ MechanismSpec readMechanismScenario(ElementReader& r) {
 
     SimulationFields sim;
     r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, m.simulation); });
+    std::vector<std::string> qualifiers{"worst"};
+    for (const MechanismActuatorSpec& a : m.actuators) qualifiers.push_back(a.name);
+    r.child("expect", [&](ElementReader& e) { m.expect = readExpect(e, qualifiers); });
     r.finish();
 
     // One sample clock for all (run/MechanismSystem.h): a real machine's controller board has one.

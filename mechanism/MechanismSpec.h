@@ -47,6 +47,7 @@ struct MechanismSpec {
     std::vector<CoordinateReferenceSpec> references;  // coordinates without one stay at q(0)
     std::string referenceWhere;         // "FILE:LINE" of <reference> (or <scenario>), for messages
     SimulationSpec simulation;
+    ExpectSpec expect;                  // what `hydrosim test` checks; absent = nothing
 
     // The tracking indexes' window [s]: the longest period of the references (a constant's is
     // the last second, TrajectorySpec::period_s).

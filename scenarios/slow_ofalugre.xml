@@ -20,4 +20,11 @@
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+       1.5 times this run's indexes, and every index within 5 % of its baseline. -->
+  <expect baseline="baselines/slow_ofalugre.json" tolerance="5 %">
+    <index name="Me_mm" max="0.028"/>
+    <index name="saturated_fraction" max="0"/>
+    <status is="ok"/>
+  </expect>
 </scenario>

@@ -78,6 +78,10 @@ struct SimulationFields {
 };
 SimulationFields readSimulation(ElementReader& e, SimulationSpec& m);
 
+// <expect> (spec/ExpectSpec.h). qualifiers: the prefixes an index may take ("boom", "worst" for
+// a mechanism; none for the bench); a mechanism also takes a bare index (its worst).
+ExpectSpec readExpect(ElementReader& e, const std::vector<std::string>& qualifiers);
+
 // --set overrides written into a scenario's DOM below root (spec/ScenarioLoader.h Override), so
 // that validation then treats them as the file. A path part "name[key]" selects the child
 // <name name="key">, which must exist.

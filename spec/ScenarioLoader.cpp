@@ -502,6 +502,61 @@ SimulationFields readSimulation(ElementReader& e, SimulationSpec& m) {
     return f;
 }
 
+ExpectSpec readExpect(ElementReader& e, const std::vector<std::string>& qualifiers) {
+    ExpectSpec x;
+    x.present = true;
+    x.where = e.where();
+    std::string baseline, tolerance;
+    const Field baselineField = e.text("baseline", baseline);
+    const Field toleranceField = e.text("tolerance", tolerance);
+    if (baselineField.present) {
+        if (baseline.empty()) fail(baselineField, "the name of a baseline JSON file");
+        x.baselineFile = resolveBeside(e.origin().fileName(), baseline);
+    }
+    if (toleranceField.present) {
+        if (!baselineField.present) failContradiction(toleranceField, {}, "no tolerance without a baseline=");
+        const std::string t = trim(tolerance);
+        const bool percent = !t.empty() && t.back() == '%';
+        try {
+            x.tolerance = parseQuantity(percent ? t.substr(0, t.size() - 1) : t, D::Dimensionless) / (percent ? 100 : 1);
+        } catch (const QuantityError& q) {
+            fail(toleranceField, std::string("a relative tolerance such as '5 %' or 0.05 (") + q.what() + ")");
+        }
+        if (!(x.tolerance >= 0 && x.tolerance <= 10)) fail(toleranceField, "a relative tolerance from 0 to 1000 %");
+    }
+    const std::vector<std::string>& names = expectableIndexes();
+    std::vector<std::string> allowed = names;
+    for (const std::string& q : qualifiers)
+        for (const std::string& n : names) allowed.push_back(q + "." + n);
+    e.children("index", [&](ElementReader& i) {
+        IndexExpectation ie;
+        ie.where = i.where();
+        const Field name = i.text("name", ie.index);
+        if (!name.present) throw InputError(name.where + ": " + name.name() + " is required");
+        if (std::find(allowed.begin(), allowed.end(), ie.index) == allowed.end()) {
+            std::string list;
+            for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+            std::string prefixes;
+            for (const std::string& q : qualifiers) prefixes += (prefixes.empty() ? "" : ", ") + q;
+            fail(name, "an index of the run's summary: " + list +
+                           (qualifiers.empty() ? std::string("") : ", alone (the worst) or after one of " + prefixes + " and a dot"));
+        }
+        double lo = 0, hi = 0;
+        const Field minField = i.quantity("min", D::Dimensionless, lo);
+        const Field maxField = i.quantity("max", D::Dimensionless, hi);
+        if (!minField.present && !maxField.present)
+            throw InputError(ie.where + ": <index name='" + ie.index + "'>: expected min=, max= or both");
+        if (minField.present) ie.min = lo;
+        if (maxField.present) ie.max = hi;
+        if (ie.min && ie.max && *ie.min > *ie.max) failContradiction(maxField, {minField}, "max >= min");
+        x.indexes.push_back(ie);
+    });
+    e.child("status", [&](ElementReader& st) {
+        st.choice("is", {{"ok", false}, {"diverged", true}}, x.expectDiverged, /*required=*/true);
+    });
+    return x;
+}
+
 namespace {
 
 // ---- time scales ----------------------------------------------------------------------------
@@ -728,6 +783,7 @@ ScenarioSpec readScenario(ElementReader& r, const XmlDocument* plantDoc) {
     SimulationFields sim;
     r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, s.simulation); });
     const Field &duration = sim.duration, &integrator = sim.integrator;
+    r.child("expect", [&](ElementReader& e) { s.expect = readExpect(e, {}); });
     r.finish();
 
     const double halfStroke = s.plant.actuator.halfStroke_m();

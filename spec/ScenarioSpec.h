@@ -5,6 +5,7 @@
 #include <hydrosim/control/OFALuGreController.h>
 #include <hydrosim/control/PIController.h>
 #include <hydrosim/control/Sensor.h>
+#include <hydrosim/spec/ExpectSpec.h>
 #include <hydrosim/physics/ActuatorParameters.h>
 
 #include <cstdint>
@@ -112,6 +113,7 @@ struct ScenarioSpec {
     ControllerSpec controller;
     SensorParameters sensor;
     SimulationSpec simulation;
+    ExpectSpec expect;                // what `hydrosim test` checks; absent = nothing
 };
 
 const char* toString(ControllerType);

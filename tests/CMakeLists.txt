@@ -50,3 +50,9 @@ if(HYDROSIM_CLANGXX)
                    -DSECONDS=60 -DCLANGXX=${HYDROSIM_CLANGXX} -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
   set_tests_properties(Fuzz.LoadersSurviveOneMinuteOfLibFuzzer PROPERTIES TIMEOUT 900)
 endif()
+
+# The repository uses the feature it offers: every shipped scenario's expectations
+# (README "Testing your scenarios"), with a JUnit report beside the build's test results.
+add_test(NAME HydrosimTest.EveryShippedScenarioMeetsItsExpectations
+         COMMAND hydrosim test ${PROJECT_SOURCE_DIR}/scenarios --jobs 2
+                 --junit ${CMAKE_CURRENT_BINARY_DIR}/scenario-tests.junit.xml)

@@ -22,7 +22,8 @@ TEST(Architecture, EveryLayerIncludesOnlyTheLayersBelowIt) {
         {"mechanism", {"mechanism", "report", "run", "model", "forces", "spec", "control", "physics"}},
         {"run", {"run", "model", "spec", "forces", "control", "physics"}},
         {"report", {"report", "run", "model", "spec", "forces", "control", "physics"}},
-        {"apps", {"hydrosim.h", "report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
+        {"suite", {"suite", "mechanism", "report", "run", "model", "spec", "forces", "control", "physics"}},
+        {"apps", {"hydrosim.h", "suite", "report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
     };
     const std::set<std::string> simbodyFree = {"physics", "control", "spec"};
     const std::regex include(R"(^\s*#\s*include\s*<(hydrosim/([^/>]+)|Simbody\.h|SimTK[^>]*)[^>]*>)");
