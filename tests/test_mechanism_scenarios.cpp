@@ -9,6 +9,7 @@
 //   - bad mechanism input through `hydrosim run`: exit code 2 and a message naming file, line,
 //     element and attribute.
 #include "CliHarness.h"
+#include "HexapodGeometry.h"
 
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/MechanismSimulation.h>
@@ -116,14 +117,8 @@ std::array<double, 3> lengths(const double* q) {
 // The hexapod: B_i on Ground (r = 0.5 m at 120k -+ 10 deg), P_i on the platform (r = 0.3 m at
 // 120k -+ 50 deg); 300 kg, inertia diag(12, 12, 24) about its origin, the centre of mass.
 namespace hexapod {
-Vec3 B(int i) {
-    const double a = (120.0 * (i / 2) + (i % 2 ? 10.0 : -10.0)) * kDeg;
-    return Vec3(0.5 * std::cos(a), 0.5 * std::sin(a), 0);
-}
-Vec3 P(int i) {
-    const double a = (120.0 * (i / 2) + (i % 2 ? 50.0 : -50.0)) * kDeg;
-    return Vec3(0.3 * std::cos(a), 0.3 * std::sin(a), 0);
-}
+using ::hexapod_geometry::B;   // tests/HexapodGeometry.h
+using ::hexapod_geometry::P;
 // URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll), written out.
 Eigen::Matrix3d rpy(double roll, double pitch, double yaw) {
     Eigen::Matrix3d Rx, Ry, Rz;

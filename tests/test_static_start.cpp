@@ -7,6 +7,8 @@
 #include <hydrosim/mechanism/StaticForces.h>
 #include <hydrosim/mechanism/UrdfMechanism.h>
 
+#include "HexapodGeometry.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -21,14 +23,8 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0, g = 9.81;
 
-Vec3 B(int i) {
-    const double a = (120.0 * (i / 2) + (i % 2 ? 10.0 : -10.0)) * kDeg;
-    return Vec3(0.5 * std::cos(a), 0.5 * std::sin(a), 0);
-}
-Vec3 P(int i) {
-    const double a = (120.0 * (i / 2) + (i % 2 ? 50.0 : -50.0)) * kDeg;
-    return Vec3(0.3 * std::cos(a), 0.3 * std::sin(a), 0);
-}
+using hexapod_geometry::B;
+using hexapod_geometry::P;
 
 // The platform's largest displacement [m] over 0.3 s with the valves closed.
 double drift(bool staticStart);
