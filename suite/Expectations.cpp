@@ -1,5 +1,7 @@
 #include <hydrosim/suite/Expectations.h>
 
+#include <hydrosim/spec/Units.h>
+
 #include <cmath>
 #include <cstdio>
 
@@ -7,11 +9,8 @@ namespace hydrosim {
 
 namespace {
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
+// %.6g, as every number in hydrosim's messages.
+std::string number(double v) { return formatQuantity(v, Dimension::Dimensionless); }
 
 const nlohmann::ordered_json* field(const nlohmann::ordered_json& j, const std::string& key) {
     if (!j.is_object()) return nullptr;
