@@ -171,6 +171,7 @@ int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std:
     // Every file and baseline is loaded and checked before anything runs.
     const std::vector<SuiteCase> cases = collectSuite(paths, updateBaselines, &skipped);
     if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    jobs = std::min<unsigned>(jobs, unsigned(cases.size()));
     std::printf("hydrosim test: %zu scenario%s with expectations on %u parallel run%s%s\n", cases.size(),
                 cases.size() == 1 ? "" : "s", jobs, jobs == 1 ? "" : "s",
                 skipped ? (" (" + std::to_string(skipped) + " files without <expect> skipped)").c_str() : "");
