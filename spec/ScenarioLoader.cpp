@@ -514,7 +514,7 @@ ExpectSpec readExpect(ElementReader& e, const std::vector<std::string>& qualifie
         x.baselineFile = resolveBeside(e.origin().fileName(), baseline);
     }
     if (toleranceField.present) {
-        if (!baselineField.present) failContradiction(toleranceField, {}, "no tolerance without a baseline=");
+        if (!baselineField.present) fail(toleranceField, "no tolerance without a baseline=");
         const std::string t = trim(tolerance);
         const bool percent = !t.empty() && t.back() == '%';
         try {
