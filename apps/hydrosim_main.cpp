@@ -170,6 +170,7 @@ int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std:
     int skipped = 0;
     // Every file and baseline is loaded and checked before anything runs.
     const std::vector<SuiteCase> cases = collectSuite(paths, updateBaselines, &skipped);
+    if (!junit.empty()) checkJUnitWritable(junit);
     if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
     jobs = std::min<unsigned>(jobs, unsigned(cases.size()));
     std::printf("hydrosim test: %zu scenario%s with expectations on %u parallel run%s%s\n", cases.size(),

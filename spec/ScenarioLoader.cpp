@@ -552,7 +552,10 @@ ExpectSpec readExpect(ElementReader& e, const std::vector<std::string>& qualifie
         x.indexes.push_back(ie);
     });
     e.child("status", [&](ElementReader& st) {
-        st.choice("is", {{"ok", false}, {"diverged", true}}, x.expectDiverged, /*required=*/true);
+        const Field is = st.choice("is", {{"ok", false}, {"diverged", true}}, x.expectDiverged, /*required=*/true);
+        if (x.expectDiverged && baselineField.present)
+            failContradiction(is, {baselineField},
+                              "'ok' with a baseline: a run expected to diverge leaves no indexes to hold to one");
     });
     return x;
 }

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace hydrosim {
@@ -63,15 +64,32 @@ std::string junitXml(const std::vector<SuiteCase>& cases, const std::vector<Case
     return printer.CStr();
 }
 
+void checkJUnitWritable(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+        throw OutputError("cannot write the JUnit report " + file.string() + ": it is a directory");
+    const std::filesystem::path probe = file.string() + ".tmp" + std::to_string(::getpid());
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw OutputError("cannot write the JUnit report " + file.string() + ": " + std::strerror(errno));
+    ::close(fd);
+    std::filesystem::remove(probe, ec);
+}
+
 void writeJUnit(const std::filesystem::path& file, const std::vector<SuiteCase>& cases,
                 const std::vector<CaseResult>& results) {
     const std::filesystem::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
-    writeTextFile(tmp, junitXml(cases, results));
+    try {
+        writeTextFile(tmp, junitXml(cases, results));
+    } catch (const OutputError&) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw OutputError("cannot write the JUnit report " + file.string() + ": " + std::strerror(errno));
+    }
     std::error_code ec;
     std::filesystem::rename(tmp, file, ec);
     if (ec) {
         std::filesystem::remove(tmp, ec);
-        throw OutputError("cannot write " + file.string() + ": " + std::strerror(errno));
+        throw OutputError("cannot write the JUnit report " + file.string() + ": " + ec.message());
     }
 }
 

@@ -13,6 +13,9 @@
 namespace hydrosim {
 
 std::string junitXml(const std::vector<SuiteCase>& cases, const std::vector<CaseResult>& results);
+// Whether file can be written (its folder exists and takes a new file): OutputError naming it
+// otherwise, so that `hydrosim test --junit` says so before anything runs.
+void checkJUnitWritable(const std::filesystem::path& file);
 // Writes it to file (via a temporary and a rename, so a report is whole or absent); OutputError.
 void writeJUnit(const std::filesystem::path& file, const std::vector<SuiteCase>& cases,
                 const std::vector<CaseResult>& results);
