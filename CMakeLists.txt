@@ -47,7 +47,7 @@ hydrosim_find(urdfdom)   # Debian's liburdfdom-dev, for mechanism/ (URDF files)
 # Headers are included as <hydrosim/LAYER/NAME.h> inside the project as outside it: the build
 # tree's include folder holds hydrosim/LAYER as links to the source folders, and config.h.
 set(HYDROSIM_BUILD_INCLUDE_DIR "${PROJECT_BINARY_DIR}/include")
-set(HYDROSIM_LAYERS physics control forces model spec run report mechanism suite)
+set(HYDROSIM_LAYERS physics control forces model spec run report mechanism suite sweep)
 file(MAKE_DIRECTORY "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim")
 foreach(layer IN LISTS HYDROSIM_LAYERS)
   file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${layer}" "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/${layer}" SYMBOLIC)
@@ -101,7 +101,8 @@ if(TARGET hydrosim_model AND TARGET hydrosim_spec)
     if(TARGET urdfdom::urdfdom_model)
       add_subdirectory(mechanism)
       add_subdirectory(suite)
-      set(HYDROSIM_MECHANISM_TARGET hydrosim::suite hydrosim::mechanism)
+      add_subdirectory(sweep)
+      set(HYDROSIM_MECHANISM_TARGET hydrosim::sweep hydrosim::suite hydrosim::mechanism)
     endif()
     # Everything a consumer needs: the force element, controllers, the Simbody adapter, scenario
     # loading, running and outputs, URDF mechanisms (in a subproject only if urdfdom is there).

@@ -2,9 +2,12 @@
 //   hydrosim run SCENARIO.xml [--out DIR] [--set PATH=VALUE ...]
 //   hydrosim compare normal|slow [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
 //   hydrosim test PATH... [--jobs N] [--junit FILE] [--update-baselines]
+//   hydrosim sweep SPEC.xml [--out DIR] [--jobs N] [--shard I/N]
+//   hydrosim sweep merge DIR... --out DIR
 // Exit codes: 0 success, 1 other failure (e.g. gnuplot; the data files are written; test: an
 // expectation does not hold), 2 bad input (nothing written), 3 simulation failure (compare:
-// after writing everything else; test: a run failed that was not expected to).
+// after writing everything else; test: a run failed that was not expected to; sweep: never, its
+// diverged runs are counted in its results and on stdout).
 // --verbose (before the command): on an integrator failure, also Simbody's own message.
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/report/Comparison.h>
@@ -18,6 +21,7 @@
 #include <hydrosim/spec/XmlFile.h>
 #include <hydrosim/suite/JUnitReport.h>
 #include <hydrosim/suite/ScenarioSuite.h>
+#include <hydrosim/sweep/Sweep.h>
 #include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/run/Simulation.h>
 
@@ -201,6 +205,47 @@ int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std:
     return errors ? kExitSimulationFailure : failed ? 1 : 0;
 }
 
+
+int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsigned jobs, const std::string& shard) {
+    using namespace hydrosim;
+    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    auto report = [&](const SweepTotals& t) {
+        std::printf("outputs: %s/{sweep.csv,sweep.json}", outDir.c_str());
+        for (const std::string& p : t.plots) std::printf(", %s", p.c_str());
+        std::printf("\nhydrosim sweep: %zu of %zu samples present, %zu run%s diverged\n", t.samplesPresent, t.samples,
+                    t.runsDiverged, t.runsDiverged == 1 ? "" : "s");
+    };
+    if (!args.empty() && args.front() == "merge") {
+        if (args.size() < 2) throw InputError("sweep merge: expected the sweep folders to merge");
+        if (outDir.empty()) throw InputError("sweep merge: expected --out DIR");
+        const std::vector<std::string> folders(args.begin() + 1, args.end());
+        std::printf("hydrosim sweep: merging %zu folders into %s\n", folders.size(), outDir.c_str());
+        report(mergeSweeps(folders, outDir));
+        return 0;
+    }
+    if (args.size() != 1) throw InputError("sweep: expected one sweep file (or: sweep merge DIR... --out DIR)");
+    int shardIndex = 1, shardCount = 1;
+    if (!shard.empty()) parseShard(shard, shardIndex, shardCount);
+    // Every sample's scenario(s) are loaded and checked before anything runs or is written.
+    Sweep sweep(args.front());
+    if (outDir.empty()) outDir = "out/sweep_" + sweep.spec().name;
+    std::printf("hydrosim sweep: %s (%s, %d samples, design %s, seed %llu, %zu run%s per sample) on %u parallel run%s%s\n",
+                sweep.spec().name.c_str(), args.front().c_str(), sweep.spec().samples, toString(sweep.spec().design),
+                static_cast<unsigned long long>(sweep.spec().seed), sweep.controllers().size(),
+                sweep.controllers().size() == 1 ? "" : "s", jobs, jobs == 1 ? "" : "s",
+                shard.empty() ? "" : (", shard " + shard).c_str());
+    std::fflush(stdout);
+    const bool progress = ::isatty(STDERR_FILENO);
+    const Sweep::Outcome o = sweep.run(outDir, jobs, shardIndex, shardCount, [&](std::size_t i, const nlohmann::ordered_json&) {
+        if (progress) std::fprintf(stderr, "  sample %zu done\n", i);
+    });
+    std::printf("hydrosim sweep: %zu samples run now, %zu already in %s; %zu of this call's runs diverged\n", o.ran,
+                o.skipped, outDir.c_str(), o.runsDiverged);
+    std::fflush(stdout);
+    report(writeSweepOutputs(outDir));
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -244,6 +289,15 @@ int main(int argc, char** argv) {
     test->add_option("--junit", junit, "also write a JUnit XML report to FILE")->type_name("FILE");
     test->add_flag("--update-baselines", updateBaselines, "rewrite the baseline files from these runs' results");
 
+    std::vector<std::string> sweepArgs;
+    std::string shard;
+    CLI::App* sweep = app.add_subcommand(
+        "sweep", "run a sweep file's samples (SPEC.xml), or join shard folders: sweep merge DIR... --out DIR");
+    sweep->add_option("args", sweepArgs, "SPEC.xml, or merge DIR...")->required();
+    sweep->add_option("--out", outDir, "output directory (default out/sweep_<name>; kept: a rerun resumes)");
+    sweep->add_option("--jobs", jobs, "parallel runs (default: the number of cores, at most 4)")->check(CLI::Range(1u, 1000u));
+    sweep->add_option("--shard", shard, "run only the samples with index % N == I - 1")->type_name("I/N");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -255,6 +309,7 @@ int main(int argc, char** argv) {
         if (*run) return runCommand(scenarioFile, outDir, sets, maxWall_s);
         if (*compare) return compareCommand(trajectory, outDir, sets, scenariosDir, jobs, maxWall_s);
         if (*test) return testCommand(testPaths, jobs, junit, updateBaselines);
+        if (*sweep) return sweepCommand(sweepArgs, outDir, jobs, shard);
     } catch (const hydrosim::InputError& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
         return kExitBadInput;

@@ -4,6 +4,7 @@
 #include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/run/ParallelRuns.h>
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/XmlFile.h>
@@ -11,11 +12,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <filesystem>
-#include <mutex>
-#include <thread>
 
 namespace hydrosim {
 
@@ -144,28 +141,10 @@ std::vector<SuiteCase> collectSuite(const std::vector<std::string>& paths, bool 
 std::vector<CaseResult> runSuite(const std::vector<SuiteCase>& cases, unsigned jobs,
                                  const std::function<void(std::size_t, const CaseResult&)>& onResult) {
     std::vector<CaseResult> results(cases.size());
-    std::vector<char> done(cases.size(), 0);
-    std::mutex mutex;
-    std::condition_variable changed;
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t i; (i = next.fetch_add(1)) < cases.size();) {
-            CaseResult r = runCase(cases[i]);
-            std::lock_guard<std::mutex> lock(mutex);
-            results[i] = std::move(r);
-            done[i] = 1;
-            changed.notify_all();
-        }
-    };
-    std::vector<std::thread> threads;
-    for (unsigned k = 0; k < std::max(1u, std::min<unsigned>(jobs, unsigned(cases.size()))); ++k) threads.emplace_back(worker);
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        std::unique_lock<std::mutex> lock(mutex);
-        changed.wait(lock, [&] { return done[i] != 0; });
-        lock.unlock();
-        if (onResult) onResult(i, results[i]);
-    }
-    for (std::thread& t : threads) t.join();
+    runInOrder(cases.size(), jobs, [&](std::size_t i) { results[i] = runCase(cases[i]); },
+               [&](std::size_t i) {
+                   if (onResult) onResult(i, results[i]);
+               });
     return results;
 }
 

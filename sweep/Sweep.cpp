@@ -1,0 +1,454 @@
+#include <hydrosim/sweep/Sweep.h>
+
+#include <hydrosim/report/Comparison.h>
+#include <hydrosim/report/Gnuplot.h>
+#include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/run/ParallelRuns.h>
+#include <hydrosim/run/RowSink.h>
+#include <hydrosim/run/Simulation.h>
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/spec/XmlFile.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace hydrosim {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+const char* const kIndexes[] = {"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"};
+const char* const kIndexLabels[] = {"Me (mm)", "mu (mm)", "sigma (mm)", "u_max (V)", "saturated fraction"};
+
+class NullSink : public RowSink {
+public:
+    void begin(const std::vector<std::string>&, double, double) override {}
+    bool row(const SampleRecord&, const double*) override { return true; }
+};
+
+// FNV-1a, 64 bits, of each part followed by a NUL.
+struct Fnv {
+    std::uint64_t h = 1469598103934665603ull;
+    void add(const std::string& s) {
+        for (char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        h = (h ^ 0u) * 1099511628211ull;
+    }
+    std::string hex() const {
+        char buf[20];
+        std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+        return buf;
+    }
+};
+
+std::string dumped(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
+
+// Written whole or not at all: into a temporary file, then renamed.
+void replaceFile(const fs::path& path, const std::string& content) {
+    const fs::path tmp = path.string() + ".tmp";
+    writeTextFile(tmp, content);
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) throw OutputError(path.string() + ": cannot be written: " + ec.message());
+}
+
+bool readJson(const fs::path& path, Json& j) {
+    std::string text, why;
+    if (!readInputFile(path.string(), text, why)) return false;
+    j = Json::parse(text, nullptr, false);
+    return !j.is_discarded() && j.is_object();
+}
+
+fs::path sampleFile(const fs::path& dir, std::size_t i) { return dir / "samples" / (std::to_string(i) + ".json"); }
+
+std::string number(double v) {
+    std::string s;
+    appendCsvNumber(s, v);
+    return s;
+}
+
+// Quantiles by linear interpolation between order statistics (R's type 7).
+double quantile(const std::vector<double>& sorted, double p) {
+    const double h = (double(sorted.size()) - 1) * p;
+    const std::size_t lo = std::size_t(std::floor(h));
+    if (lo + 1 >= sorted.size()) return sorted.back();
+    return sorted[lo] + (h - double(lo)) * (sorted[lo + 1] - sorted[lo]);
+}
+
+std::string plotHeader(const std::string& stem, std::size_t w, std::size_t h) {
+    return "# hydrosim sweep: " + stem + ".png, its data the inline blocks below (from sweep.csv).\n"
+           "# Draw it again with `gnuplot " + stem + ".gp` in this directory; it reads no other file.\n"
+           "if (!exists(\"outfile\")) outfile = " + gnuplotQuoted(stem + ".png") + "\n" + pngTerminal(w, h) +
+           "set output outfile\nset grid\n";
+}
+
+std::string safeStem(const std::string& s) {
+    std::string out;
+    for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-') ? c : '_';
+    return out;
+}
+
+struct Loaded {
+    Json plan;
+    std::vector<std::string> controllers, paths;
+    std::size_t samples = 0;
+    std::map<std::size_t, Json> results;
+};
+
+Loaded loadFolder(const fs::path& dir) {
+    Loaded l;
+    if (!readJson(dir / "sweep_plan.json", l.plan) || !l.plan.contains("fingerprint"))
+        throw InputError(dir.string() + ": not a sweep folder (no readable sweep_plan.json)");
+    l.samples = l.plan.at("samples").get<std::size_t>();
+    for (const auto& c : l.plan.at("controllers")) l.controllers.push_back(c.get<std::string>());
+    for (const auto& p : l.plan.at("parameters")) l.paths.push_back(p.at("path").get<std::string>());
+    const std::string fp = l.plan.at("fingerprint").get<std::string>();
+    for (std::size_t i = 0; i < l.samples; ++i) {
+        Json j;
+        if (!readJson(sampleFile(dir, i), j)) continue;
+        if (j.value("fingerprint", "") != fp)
+            throw InputError(sampleFile(dir, i).string() + ": a sample of another sweep (fingerprint " +
+                             j.value("fingerprint", "none") + ", the folder's sweep_plan.json " + fp + ")");
+        l.results[i] = std::move(j);
+    }
+    return l;
+}
+
+std::string csvText(const Loaded& l) {
+    std::string s = "sample,controller";
+    for (const std::string& p : l.paths) s += "," + p;
+    for (const char* k : kIndexes) s += std::string(",") + k;
+    s += ",status\n";
+    for (const auto& [i, j] : l.results)
+        for (const Json& r : j.at("runs")) {
+            s += std::to_string(i) + "," + r.at("controller").get<std::string>();
+            for (const Json& v : j.at("values")) s += "," + (v.at("si").is_null() ? v.at("text").get<std::string>() : number(v.at("si").get<double>()));
+            const bool ok = r.at("status") == "ok";
+            for (const char* k : kIndexes) s += "," + (ok ? number(r.at(k).get<double>()) : std::string());
+            s += ok ? ",ok\n" : ",diverged at " + number(r.at("time_s").get<double>()) + " s\n";
+        }
+    return s;
+}
+
+// Per controller, its finished runs' values of index k.
+std::vector<std::vector<double>> indexValues(const Loaded& l, const char* k) {
+    std::vector<std::vector<double>> v(l.controllers.size());
+    for (const auto& [i, j] : l.results) {
+        const Json& runs = j.at("runs");
+        for (std::size_t c = 0; c < runs.size(); ++c)
+            if (runs[c].at("status") == "ok") v[c].push_back(runs[c].at(k).get<double>());
+    }
+    return v;
+}
+
+Json summaryOf(const Loaded& l, std::size_t& diverged) {
+    Json j;
+    j["sweep"] = l.plan.at("name");
+    j["fingerprint"] = l.plan.at("fingerprint");
+    j["samples"] = l.samples;
+    j["samples_present"] = l.results.size();
+    Json controllers = Json::object();
+    diverged = 0;
+    for (std::size_t c = 0; c < l.controllers.size(); ++c) {
+        Json cj;
+        std::size_t ran = 0, div = 0;
+        for (const auto& [i, s] : l.results) (s.at("runs")[c].at("status") == "ok" ? ran : div)++;
+        diverged += div;
+        cj["runs"] = ran + div;
+        cj["diverged"] = div;
+        Json q;
+        for (const char* k : kIndexes) {
+            std::vector<double> v = indexValues(l, k)[c];
+            std::sort(v.begin(), v.end());
+            if (v.empty()) {
+                q[k] = nullptr;
+                continue;
+            }
+            q[k] = {{"min", v.front()},          {"p5", quantile(v, 0.05)},   {"p25", quantile(v, 0.25)},
+                    {"median", quantile(v, 0.5)}, {"p75", quantile(v, 0.75)}, {"p95", quantile(v, 0.95)},
+                    {"max", v.back()}};
+        }
+        cj["quantiles"] = q;
+        controllers[l.controllers[c]] = cj;
+    }
+    j["controllers"] = controllers;
+    if (l.controllers.size() > 1) {
+        std::map<std::string, std::size_t> rankings;
+        std::vector<std::size_t> best(l.controllers.size(), 0);
+        std::size_t ranked = 0;
+        for (const auto& [i, s] : l.results) {
+            const Json& runs = s.at("runs");
+            std::vector<std::pair<double, std::size_t>> me;
+            for (std::size_t c = 0; c < runs.size(); ++c)
+                if (runs[c].at("status") == "ok") me.push_back({runs[c].at("Me_mm").get<double>(), c});
+            if (me.size() != runs.size()) continue;   // a diverged run: no ranking of this sample
+            std::stable_sort(me.begin(), me.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+            std::string key;
+            for (const auto& m : me) key += (key.empty() ? "" : "<") + l.controllers[m.second];
+            ++rankings[key];
+            ++best[me.front().second];
+            ++ranked;
+        }
+        std::vector<std::pair<std::string, std::size_t>> order(rankings.begin(), rankings.end());
+        std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+        j["samples_ranked"] = ranked;
+        Json rj = Json::object();
+        for (const auto& [k, n] : order) rj[k] = n;
+        j["rankings_by_Me"] = rj;
+        Json bj = Json::object();
+        for (std::size_t c = 0; c < l.controllers.size(); ++c) bj[l.controllers[c]] = best[c];
+        j["best_by_Me"] = bj;
+    }
+    j["runs_diverged"] = diverged;
+    return j;
+}
+
+std::string boxplotScript(const Loaded& l, const char* index, const char* label, const std::string& stem) {
+    const std::vector<std::vector<double>> v = indexValues(l, index);
+    std::string blocks, xtics, plot;
+    bool allPositive = true;
+    for (std::size_t c = 0; c < v.size(); ++c) {
+        blocks += "$c" + std::to_string(c) + " << EOD\n";
+        for (double x : v[c]) {
+            blocks += number(x) + "\n";
+            allPositive = allPositive && x > 0;
+        }
+        blocks += "EOD\n";
+        xtics += (c ? ", " : "") + gnuplotQuoted(l.controllers[c]) + " " + std::to_string(c + 1);
+        if (!v[c].empty()) plot += std::string(plot.empty() ? "plot " : ", ") + "$c" + std::to_string(c) + " using (" +
+                                   std::to_string(c + 1) + "):1 lc " + std::to_string(c + 1) + " notitle";
+    }
+    if (plot.empty()) return "";
+    return plotHeader(stem, 900, 600) + blocks + "set title " + gnuplotQuoted(l.plan.at("name").get<std::string>() + ": " + label +
+           " per controller over the samples") + "\nset style fill solid 0.25 border -1\nset style boxplot outliers pointtype 7\n"
+           "set style data boxplot\nset xtics (" + xtics + ")\nset xrange [0.5:" + std::to_string(v.size()) + ".5]\n" +
+           (allPositive ? "set logscale y\n" : "") + "set ylabel " + gnuplotQuoted(label) + "\n" + plot + "\n";
+}
+
+std::string scatterScript(const Loaded& l, std::size_t k, const std::string& stem) {
+    std::string blocks;
+    bool any = false;
+    for (std::size_t c = 0; c < l.controllers.size(); ++c) {
+        blocks += "$c" + std::to_string(c) + " << EOD\n";
+        for (const auto& [i, s] : l.results) {
+            const Json& v = s.at("values")[k];
+            const Json& r = s.at("runs")[c];
+            if (v.at("si").is_null() || r.at("status") != "ok") continue;
+            blocks += number(v.at("si").get<double>());
+            for (const char* ix : kIndexes) blocks += " " + number(r.at(ix).get<double>());
+            blocks += "\n";
+            any = true;
+        }
+        blocks += "EOD\n";
+    }
+    if (!any) return "";
+    std::string s = plotHeader(stem, 1200, 1000) + blocks + "set multiplot layout 3,2 title " +
+                    gnuplotQuoted(l.plan.at("name").get<std::string>() + ": indexes against " + l.paths[k]) + "\n" +
+                    "set xlabel " + gnuplotQuoted(l.paths[k] + " (SI)") + "\n";
+    for (std::size_t ix = 0; ix < 5; ++ix) {
+        s += "set ylabel " + gnuplotQuoted(kIndexLabels[ix]) + "\nplot ";
+        for (std::size_t c = 0; c < l.controllers.size(); ++c)
+            s += std::string(c ? ", " : "") + "$c" + std::to_string(c) + " using 1:" + std::to_string(ix + 2) +
+                 " with points pt 7 ps 0.6 lc " + std::to_string(c + 1) + " title " + gnuplotQuoted(l.controllers[c]);
+        s += "\n";
+    }
+    return s + "unset multiplot\n";
+}
+
+} // namespace
+
+void parseShard(const std::string& text, int& index, int& count) {
+    const std::size_t slash = text.find('/');
+    try {
+        if (slash == std::string::npos) throw std::invalid_argument("no slash");
+        index = int(parseInteger(text.substr(0, slash)));
+        count = int(parseInteger(text.substr(slash + 1)));
+    } catch (const std::exception&) {
+        throw InputError("--shard: expected I/N with 1 <= I <= N, got '" + text + "'");
+    }
+    if (count < 1 || index < 1 || index > count)
+        throw InputError("--shard: expected I/N with 1 <= I <= N, got '" + text + "'");
+}
+
+Sweep::Sweep(const std::string& file) : spec_(loadSweep(file)), samples_(generateSamples(spec_)) {
+    Fnv fp;
+    fp.add(spec_.name);
+    fp.add(toString(spec_.design));
+    fp.add(std::to_string(spec_.seed));
+    fp.add(std::to_string(spec_.samples));
+    for (const SweepParameter& p : spec_.parameters) fp.add(p.path);
+    std::set<std::string> hashedFiles;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+        std::vector<Override> overrides;
+        for (std::size_t k = 0; k < spec_.parameters.size(); ++k) {
+            overrides.push_back({spec_.parameters[k].path, samples_[i].texts[k]});
+            fp.add(samples_[i].texts[k]);
+        }
+        std::vector<std::pair<std::string, ScenarioSpec>> loaded;
+        try {
+            if (spec_.compare) {
+                const Comparison c(spec_.trajectory, spec_.scenariosDir, overrides);
+                for (const ComparedRun& r : c.runs()) loaded.push_back({r.controller, r.spec});
+            } else {
+                ScenarioSpec s = loadScenario(spec_.scenarioFile, overrides);
+                loaded.push_back({toString(s.controller.type), std::move(s)});
+            }
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            for (std::size_t k = 0; k < spec_.parameters.size(); ++k)
+                if (what.find("--set " + spec_.parameters[k].path + "=") != std::string::npos)
+                    throw InputError(spec_.parameters[k].where + ": <parameter> path '" + spec_.parameters[k].path +
+                                     "', sample " + std::to_string(i) + " (value '" + samples_[i].texts[k] +
+                                     "'): the scenario refuses it: " + what);
+            throw InputError(spec_.sourceWhere + ": sample " + std::to_string(i) + ": " + what);
+        }
+        if (i == 0)
+            for (const auto& [name, s] : loaded) controllers_.push_back(name);
+        for (std::size_t c = 0; c < loaded.size(); ++c) {
+            if (hashedFiles.insert(loaded[c].second.sourceFile).second) {
+                std::string text, why;
+                readInputFile(loaded[c].second.sourceFile, text, why);
+                fp.add(loaded[c].second.sourceFile);
+                fp.add(text);
+            }
+            runs_.push_back({i, c, std::move(loaded[c].second)});
+        }
+    }
+    for (const std::string& c : controllers_) fp.add(c);
+    fingerprint_ = fp.hex();
+}
+
+Json Sweep::plan() const {
+    Json j;
+    j["name"] = spec_.name;
+    j["fingerprint"] = fingerprint_;
+    j["sweep_file"] = spec_.file;
+    j["design"] = toString(spec_.design);
+    j["seed"] = spec_.seed;
+    j["samples"] = spec_.samples;
+    Json params = Json::array();
+    for (const SweepParameter& p : spec_.parameters) params.push_back({{"path", p.path}, {"where", p.where}});
+    j["parameters"] = params;
+    j["controllers"] = controllers_;
+    return j;
+}
+
+Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, int shardCount,
+                          const std::function<void(std::size_t, const Json&)>& onSample) {
+    std::error_code ec;
+    fs::create_directories(dir / "samples", ec);
+    if (ec) throw OutputError(dir.string() + ": cannot create the sweep folder: " + ec.message());
+    Json old;
+    if (fs::exists(dir / "sweep_plan.json")) {
+        if (!readJson(dir / "sweep_plan.json", old) || old.value("fingerprint", "") != fingerprint_)
+            throw InputError(dir.string() + ": holds another sweep (sweep_plan.json fingerprint " +
+                             (old.is_object() ? old.value("fingerprint", "none") : std::string("unreadable")) + ", " +
+                             spec_.file + " gives " + fingerprint_ + "): use another --out, or remove the folder");
+    } else {
+        replaceFile(dir / "sweep_plan.json", dumped(plan()));
+    }
+    Outcome o;
+    std::vector<std::size_t> todoRuns;
+    const std::size_t perSample = controllers_.size();
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+        if (int(i % std::size_t(shardCount)) != shardIndex - 1) continue;
+        Json j;
+        if (fs::exists(sampleFile(dir, i))) {
+            if (readJson(sampleFile(dir, i), j) && j.value("fingerprint", "") != fingerprint_)
+                throw InputError(sampleFile(dir, i).string() + ": a sample of another sweep; use another --out");
+            if (!j.is_discarded() && j.is_object() && j.value("fingerprint", "") == fingerprint_) {
+                ++o.skipped;
+                continue;
+            }
+        }
+        for (std::size_t c = 0; c < perSample; ++c) todoRuns.push_back(i * perSample + c);
+    }
+    std::vector<Json> results(todoRuns.size());
+    NullSink sink;
+    runInOrder(todoRuns.size(), jobs, [&](std::size_t t) {
+        const SweepRunSpec& r = runs_[todoRuns[t]];
+        Json j;
+        j["controller"] = controllers_[r.controller];
+        try {
+            RunOptions options;
+            options.rowSinks = {&sink};
+            const Json summary = summaryJson(runScenario(r.spec, options));
+            j["status"] = "ok";
+            for (const char* k : kIndexes) j[k] = summary.at(k);
+        } catch (const SimulationFailure& e) {
+            j["status"] = "diverged";
+            j["time_s"] = e.time_s();
+            j["reason"] = e.reason();
+        }
+        results[t] = std::move(j);
+    }, [&](std::size_t t) {
+        const SweepRunSpec& r = runs_[todoRuns[t]];
+        if (r.controller + 1 != perSample) return;
+        const std::size_t i = r.sample;
+        Json j;
+        j["fingerprint"] = fingerprint_;
+        j["sample"] = i;
+        Json values = Json::array();
+        for (std::size_t k = 0; k < spec_.parameters.size(); ++k)
+            values.push_back({{"path", spec_.parameters[k].path}, {"text", samples_[i].texts[k]},
+                              {"si", std::isnan(samples_[i].si[k]) ? Json(nullptr) : Json(samples_[i].si[k])}});
+        j["values"] = values;
+        Json runs = Json::array();
+        for (std::size_t c = 0; c < perSample; ++c) {
+            runs.push_back(results[t + 1 - perSample + c]);
+            o.runsDiverged += runs.back().at("status") != "ok";
+        }
+        j["runs"] = runs;
+        replaceFile(sampleFile(dir, i), dumped(j));
+        ++o.ran;
+        if (onSample) onSample(i, j);
+    });
+    return o;
+}
+
+SweepTotals writeSweepOutputs(const fs::path& dir) {
+    const Loaded l = loadFolder(dir);
+    SweepTotals t;
+    t.samples = l.samples;
+    t.samplesPresent = l.results.size();
+    replaceFile(dir / "sweep.csv", csvText(l));
+    replaceFile(dir / "sweep.json", dumped(summaryOf(l, t.runsDiverged)));
+    auto draw = [&](const std::string& stem, const std::string& script) {
+        if (script.empty()) return;
+        renderGnuplot(dir, stem, stem + ".png", script);
+        t.plots.push_back(stem + ".png");
+    };
+    draw("boxplot_Me", boxplotScript(l, "Me_mm", "Me (mm)", "boxplot_Me"));
+    draw("boxplot_mu", boxplotScript(l, "mu_mm", "mu (mm)", "boxplot_mu"));
+    for (std::size_t k = 0; k < l.paths.size(); ++k) {
+        const std::string stem = "scatter_" + safeStem(l.paths[k]);
+        draw(stem, scatterScript(l, k, stem));
+    }
+    return t;
+}
+
+SweepTotals mergeSweeps(const std::vector<std::string>& folders, const fs::path& out) {
+    std::vector<Loaded> parts;
+    for (const std::string& f : folders) parts.push_back(loadFolder(f));
+    const std::string fp = parts.front().plan.at("fingerprint").get<std::string>();
+    for (std::size_t k = 1; k < parts.size(); ++k)
+        if (parts[k].plan.at("fingerprint") != fp)
+            throw InputError(folders[k] + ": a folder of another sweep (fingerprint " +
+                             parts[k].plan.at("fingerprint").get<std::string>() + ", " + folders[0] + " has " + fp + ")");
+    std::error_code ec;
+    fs::create_directories(out / "samples", ec);
+    if (ec) throw OutputError(out.string() + ": cannot create the sweep folder: " + ec.message());
+    Json old;
+    if (fs::exists(out / "sweep_plan.json") && (!readJson(out / "sweep_plan.json", old) || old.value("fingerprint", "") != fp))
+        throw InputError(out.string() + ": holds another sweep: use another --out, or remove the folder");
+    replaceFile(out / "sweep_plan.json", dumped(parts.front().plan));
+    for (std::size_t k = 0; k < parts.size(); ++k)
+        for (const auto& [i, j] : parts[k].results)
+            if (!fs::exists(sampleFile(out, i))) replaceFile(sampleFile(out, i), dumped(j));
+    return writeSweepOutputs(out);
+}
+
+} // namespace hydrosim
