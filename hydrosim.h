@@ -41,4 +41,6 @@
 #include <hydrosim/suite/Expectations.h>
 #include <hydrosim/suite/JUnitReport.h>
 #include <hydrosim/suite/ScenarioSuite.h>
+#include <hydrosim/sweep/Sweep.h>
+#include <hydrosim/sweep/SweepSpec.h>
 #endif

@@ -1,0 +1,253 @@
+// hydrosim sweep (README "Sweeps"): the sweep file's validation, the sample values a seed gives
+// (computed here from the documented transforms of std::mt19937_64), the Latin hypercube's
+// strata, and the runner: job counts, resume, shards and merge giving byte-identical files.
+#include "CliHarness.h"
+
+#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/sweep/Sweep.h>
+#include <hydrosim/sweep/SweepSpec.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <set>
+
+namespace fs = std::filesystem;
+using namespace hydrosim;
+using hydrosim::testing::runHydrosim;
+using hydrosim::testing::scratch;
+using hydrosim::testing::slurp;
+
+namespace {
+
+std::string errorOf(const std::string& xml) {
+    try {
+        parseSweep(xml, "s.xml");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+const char* kHead = "<sweep name=\"t\" samples=\"4\">\n  <compare trajectory=\"normal\" scenarios=\".\"/>\n";
+
+// The four tuned normal-trajectory files, made short: 2 s at 1 Hz, without their <expect>.
+void writeShortScenarios(const fs::path& d) {
+    for (const char* c : {"pi", "ofac", "esoc", "ofalugre"}) {
+        std::string s = slurp(fs::path(HYDROSIM_SOURCE_DIR) / "scenarios" / (std::string("normal_") + c + ".xml"));
+        s = std::regex_replace(s, std::regex("<expect[\\s\\S]*?</expect>"), "");
+        s = std::regex_replace(s, std::regex("file=\"models/"), "file=\"" HYDROSIM_SOURCE_DIR "/scenarios/models/");
+        s = std::regex_replace(s, std::regex("duration=\"[^\"]*\""), "duration=\"2 s\"");
+        s = std::regex_replace(s, std::regex("frequency=\"3.14 rad/s\""), "frequency=\"6.2832 rad/s\"");
+        std::ofstream(d / (std::string("normal_") + c + ".xml")) << s;
+    }
+}
+
+void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+const char* kCompareSweep =
+    "<sweep name=\"short\" samples=\"3\" seed=\"5\" design=\"latin_hypercube\">\n"
+    "  <compare trajectory=\"normal\" scenarios=\".\"/>\n"
+    "  <parameter path=\"plant.friction.fs\" distribution=\"uniform\" low=\"210 N\" high=\"390 N\"/>\n"
+    "  <parameter path=\"plant.mechanics.mass\" distribution=\"log_uniform\" low=\"30 kg\" high=\"45 kg\"/>\n"
+    "  <parameter path=\"sensor.noise_std\" distribution=\"normal\" mean=\"0.25 um\" std=\"0.1 um\" low=\"0 um\" high=\"0.5 um\"/>\n"
+    "  <parameter path=\"controller.Ts\" values=\"0.5 ms, 0.25 ms\"/>\n"
+    "</sweep>\n";
+
+const char* kPiSweep =
+    "<sweep name=\"pi\" samples=\"5\" seed=\"3\" design=\"random\">\n"
+    "  <scenario file=\"normal_pi.xml\"/>\n"
+    "  <parameter path=\"plant.friction.fs\" distribution=\"uniform\" low=\"210 N\" high=\"390 N\"/>\n"
+    "  <parameter path=\"controller.PI.kp\" values=\"1500 V/m, 1000 V/m\"/>\n"
+    "</sweep>\n";
+
+const std::vector<std::string> kOutputs = {"sweep.csv", "sweep.json", "sweep_plan.json", "boxplot_Me.gp", "boxplot_mu.gp"};
+
+void expectSameOutputs(const fs::path& a, const fs::path& b) {
+    for (const std::string& f : kOutputs) {
+        ASSERT_TRUE(fs::exists(a / f)) << a / f;
+        EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+    }
+    for (const auto& e : fs::directory_iterator(a))
+        if (e.path().extension() == ".gp") {
+            EXPECT_EQ(slurp(e.path()), slurp(b / e.path().filename())) << e.path();
+        }
+}
+
+} // namespace
+
+TEST(Sweep, ValidationErrorsNameFileLineAndField) {
+    EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"plant.friction.fs\" distribution=\"uniform\" low=\"390 N\" high=\"210 N\"/>\n</sweep>"),
+              "s.xml:3: <parameter> attribute 'high': expected more than low= (<parameter> attribute 'low' at s.xml:3 is '390 N'), got '210 N'");
+    EXPECT_EQ(errorOf("<sweep name=\"t\" samples=\"0\">\n  <compare trajectory=\"normal\"/>\n"
+                      "  <parameter path=\"a.b\" values=\"1, 2\"/>\n</sweep>"),
+              "s.xml:1: <sweep> attribute 'samples': expected an integer from 1 to 1000000, got '0'");
+    EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"plant.friction.fs\" distribution=\"gamma\" low=\"1\" high=\"2\"/>\n</sweep>"),
+              "s.xml:3: <parameter> attribute 'distribution': expected one of uniform, log_uniform, normal, got 'gamma'");
+    EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"p.q\" distribution=\"uniform\" low=\"1 N\" high=\"2 N\" colour=\"red\"/>\n</sweep>"),
+              "s.xml:3: unknown attribute 'colour' on <parameter>; expected one of: path, distribution, values, grid, low, high, mean, std");
+    EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"p.q\" distribution=\"uniform\" low=\"1 N\" high=\"2 kg\"/>\n</sweep>"),
+              "s.xml:3: <parameter> attribute 'high': expected a force, as <parameter> attribute 'low' is (<parameter> attribute 'low' at s.xml:3 is '1 N'), got '2 kg'");
+    EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"p.q\" distribution=\"log_uniform\" low=\"0 N\" high=\"2 N\"/>\n</sweep>"),
+              "s.xml:3: <parameter> attribute 'low': expected a lower bound > 0 (log_uniform), got '0 N'");
+    EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"p.q\" distribution=\"normal\" mean=\"1 N\" std=\"0 N\"/>\n</sweep>"),
+              "s.xml:3: <parameter> attribute 'std': expected a standard deviation > 0, got '0 N'");
+    EXPECT_EQ(errorOf("<sweep name=\"t\" samples=\"5\" design=\"grid\">\n  <compare trajectory=\"normal\"/>\n"
+                      "  <parameter path=\"a.b\" values=\"1, 2\"/>\n  <parameter path=\"c.d\" grid=\"1 N 2 N 3\"/>\n</sweep>"),
+              "s.xml:1: <sweep> attribute 'samples': expected absent or the grid's number of samples, 6, got '5'");
+    EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"a.b\" grid=\"1 N 2 N 3\"/>\n</sweep>"),
+              "s.xml:3: <parameter> path 'a.b': grid= needs design=\"grid\"");
+}
+
+TEST(Sweep, ARefusedOverrideIsExit2NamingTheParameterLineAndTheSample) {
+    const fs::path d = scratch("Sweep", "Refused");
+    writeShortScenarios(d);
+    // An untruncated normal gives a negative noise in one of 64 stratified samples: refused by the
+    // scenario loader before anything runs.
+    writeFile(d / "s.xml", "<sweep name=\"n\" samples=\"64\" seed=\"1\" design=\"latin_hypercube\">\n"
+                           "  <scenario file=\"normal_pi.xml\"/>\n"
+                           "  <parameter path=\"sensor.noise_std\" distribution=\"normal\" mean=\"0.25 um\" std=\"0.1 um\"/>\n</sweep>\n");
+    const auto r = runHydrosim("sweep " + (d / "s.xml").string() + " --out " + (d / "o").string(), d);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find((d / "s.xml").string() + ":3: <parameter> path 'sensor.noise_std', sample "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("expected a length >= 0 m"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d / "o"));
+    const auto bad = runHydrosim("sweep " + (d / "s.xml").string() + " --shard 3/2", d);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--shard: expected I/N with 1 <= I <= N, got '3/2'"), std::string::npos) << bad.err;
+}
+
+TEST(Sweep, SampleValuesForASeedAreTheDocumentedTransforms) {
+    const SweepSpec s = parseSweep(
+        "<sweep name=\"t\" samples=\"3\" seed=\"7\" design=\"random\">\n  <compare trajectory=\"normal\"/>\n"
+        "  <parameter path=\"a.u\" distribution=\"uniform\" low=\"210 N\" high=\"390 N\"/>\n"
+        "  <parameter path=\"a.l\" distribution=\"log_uniform\" low=\"3.5e-12 m3/(s*Pa)\" high=\"2.1e-11 m3/(s*Pa)\"/>\n"
+        "  <parameter path=\"a.n\" distribution=\"normal\" mean=\"0.25 um\" std=\"0.1 um\"/>\n"
+        "  <parameter path=\"a.v\" values=\"0.5 ms, 0.25 ms\"/>\n</sweep>", "s.xml");
+    const std::vector<SweepSample> v = generateSamples(s);
+    std::mt19937_64 g(7);
+    auto u = [&] { return (double(g() >> 11) + 0.5) / 9007199254740992.0; };
+    for (int i = 0; i < 3; ++i) {
+        const double u0 = u(), u1 = u(), u2 = u(), u3 = u();
+        EXPECT_DOUBLE_EQ(v[i].si[0], 210 + u0 * 180) << i;
+        EXPECT_NEAR(std::log(v[i].si[1]), std::log(3.5e-12) + u1 * std::log(6.0), 1e-12) << i;
+        // The normal value z satisfies Phi(z) = u (checked with erfc, not with the code's inverse).
+        const double z = (v[i].si[2] - 0.25e-6) / 0.1e-6;
+        EXPECT_NEAR(0.5 * std::erfc(-z / std::sqrt(2.0)), u2, 1e-13) << i;
+        EXPECT_EQ(v[i].texts[3], u3 < 0.5 ? "0.5 ms" : "0.25 ms") << i;
+    }
+    // The override text is the SI value to 17 digits with the SI unit.
+    EXPECT_EQ(v[0].texts[0], overrideText(v[0].si[0], Dimension::Force));
+    EXPECT_NE(v[0].texts[0].find(" N"), std::string::npos);
+}
+
+TEST(Sweep, LatinHypercubePutsExactlyOneSampleInEachOfTheNBinsOfEveryParameter) {
+    const int n = 50;
+    const SweepSpec s = parseSweep(
+        "<sweep name=\"t\" samples=\"50\" seed=\"11\" design=\"latin_hypercube\">\n  <compare trajectory=\"normal\"/>\n"
+        "  <parameter path=\"a.u\" distribution=\"uniform\" low=\"30 kg\" high=\"45 kg\"/>\n"
+        "  <parameter path=\"a.n\" distribution=\"normal\" mean=\"1 N\" std=\"2 N\"/>\n"
+        "  <parameter path=\"a.l\" distribution=\"log_uniform\" low=\"1 s\" high=\"100 s\"/>\n</sweep>", "s.xml");
+    const std::vector<SweepSample> v = generateSamples(s);
+    std::set<int> bins[3];
+    for (const SweepSample& x : v) {
+        bins[0].insert(int(std::floor((x.si[0] - 30) / 15 * n)));
+        bins[1].insert(int(std::floor(0.5 * std::erfc(-(x.si[1] - 1) / 2 / std::sqrt(2.0)) * n)));
+        bins[2].insert(int(std::floor(std::log(x.si[2]) / std::log(100.0) * n)));
+    }
+    for (const auto& b : bins) {
+        EXPECT_EQ(b.size(), std::size_t(n));
+        EXPECT_EQ(*b.begin(), 0);
+        EXPECT_EQ(*b.rbegin(), n - 1);
+    }
+}
+
+TEST(Sweep, GridIsTheCartesianProductFirstParameterSlowest) {
+    const SweepSpec s = parseSweep("<sweep name=\"t\" design=\"grid\">\n  <compare trajectory=\"normal\"/>\n"
+                                   "  <parameter path=\"a.v\" values=\"0.5 ms, 0.25 ms\"/>\n"
+                                   "  <parameter path=\"a.g\" grid=\"210 N 390 N 3\"/>\n</sweep>", "s.xml");
+    ASSERT_EQ(s.samples, 6);
+    const std::vector<SweepSample> v = generateSamples(s);
+    const double fs_[] = {210, 300, 390};
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_EQ(v[i].texts[0], i < 3 ? "0.5 ms" : "0.25 ms");
+        EXPECT_DOUBLE_EQ(v[i].si[1], fs_[i % 3]);
+    }
+}
+
+TEST(Sweep, JobCountsGiveByteIdenticalResultsAndRankings) {
+    const fs::path d = scratch("Sweep", "Jobs");
+    writeShortScenarios(d);
+    writeFile(d / "s.xml", kCompareSweep);
+    const auto a = runHydrosim("sweep " + (d / "s.xml").string() + " --jobs 1 --out " + (d / "a").string(), d);
+    ASSERT_EQ(a.exitCode, 0) << a.err;
+    const auto b = runHydrosim("sweep " + (d / "s.xml").string() + " --jobs 3 --out " + (d / "b").string(), d);
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    expectSameOutputs(d / "a", d / "b");
+    // 3 samples x 4 controllers, every row ok; the rankings count the 3 samples.
+    const std::string csv = slurp(d / "a" / "sweep.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
+    EXPECT_EQ(csv.substr(0, csv.find('\n')),
+              "sample,controller,plant.friction.fs,plant.mechanics.mass,sensor.noise_std,controller.Ts,"
+              "Me_mm,mu_mm,sigma_mm,u_max_V,saturated_fraction,status");
+    const auto j = nlohmann::json::parse(slurp(d / "a" / "sweep.json"));
+    std::size_t ranked = 0, best = 0;
+    for (const auto& [k, n] : j["rankings_by_Me"].items()) ranked += n.get<std::size_t>();
+    for (const auto& [k, n] : j["best_by_Me"].items()) best += n.get<std::size_t>();
+    EXPECT_EQ(ranked, 3u);
+    EXPECT_EQ(best, 3u);
+    EXPECT_EQ(j["controllers"]["PI"]["runs"], 3);
+    EXPECT_LE(j["controllers"]["PI"]["quantiles"]["Me_mm"]["min"].get<double>(),
+              j["controllers"]["PI"]["quantiles"]["Me_mm"]["median"].get<double>());
+    EXPECT_TRUE(fs::exists(d / "a" / "boxplot_Me.png"));
+}
+
+TEST(Sweep, AnInterruptedSweepResumesRunningOnlyTheRestToTheSameFiles) {
+    const fs::path d = scratch("Sweep", "Resume");
+    writeShortScenarios(d);
+    writeFile(d / "s.xml", kPiSweep);
+    const std::string sweep = "sweep " + (d / "s.xml").string() + " --jobs 2 --out ";
+    ASSERT_EQ(runHydrosim(sweep + (d / "whole").string(), d).exitCode, 0);
+    const auto first = runHydrosim(sweep + (d / "r").string() + " --shard 1/2", d);
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_NE(first.out.find("3 samples run now, 0 already in"), std::string::npos) << first.out;
+    const auto kept = fs::last_write_time(d / "r" / "samples" / "0.json");
+    const auto rest = runHydrosim(sweep + (d / "r").string(), d);
+    ASSERT_EQ(rest.exitCode, 0) << rest.err;
+    EXPECT_NE(rest.out.find("2 samples run now, 3 already in"), std::string::npos) << rest.out;
+    EXPECT_EQ(fs::last_write_time(d / "r" / "samples" / "0.json"), kept);
+    expectSameOutputs(d / "whole", d / "r");
+    // A changed sweep into the same folder is refused before anything runs.
+    std::string changed = kPiSweep;
+    changed.replace(changed.find("seed=\"3\""), 8, "seed=\"4\"");
+    writeFile(d / "s.xml", changed);
+    const auto refused = runHydrosim(sweep + (d / "r").string(), d);
+    EXPECT_EQ(refused.exitCode, 2);
+    EXPECT_NE(refused.err.find("holds another sweep"), std::string::npos) << refused.err;
+}
+
+TEST(Sweep, ShardsMergeIntoByteIdenticalFilesOfTheUnshardedSweep) {
+    const fs::path d = scratch("Sweep", "Shards");
+    writeShortScenarios(d);
+    writeFile(d / "s.xml", kPiSweep);
+    const std::string sweep = "sweep " + (d / "s.xml").string() + " --jobs 2 --out ";
+    ASSERT_EQ(runHydrosim(sweep + (d / "whole").string(), d).exitCode, 0);
+    ASSERT_EQ(runHydrosim(sweep + (d / "s1").string() + " --shard 1/2", d).exitCode, 0);
+    ASSERT_EQ(runHydrosim(sweep + (d / "s2").string() + " --shard 2/2", d).exitCode, 0);
+    const auto m = runHydrosim("sweep merge " + (d / "s1").string() + " " + (d / "s2").string() + " --out " +
+                               (d / "m").string(), d);
+    ASSERT_EQ(m.exitCode, 0) << m.err;
+    EXPECT_NE(m.out.find("5 of 5 samples present"), std::string::npos) << m.out;
+    expectSameOutputs(d / "whole", d / "m");
+    // A shard of another sweep is refused.
+    writeFile(d / "o.xml", std::regex_replace(std::string(kPiSweep), std::regex("samples=\"5\""), "samples=\"2\""));
+    ASSERT_EQ(runHydrosim("sweep " + (d / "o.xml").string() + " --out " + (d / "other").string(), d).exitCode, 0);
+    const auto bad = runHydrosim("sweep merge " + (d / "s1").string() + " " + (d / "other").string() + " --out " +
+                                 (d / "m2").string(), d);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("a folder of another sweep"), std::string::npos) << bad.err;
+}
