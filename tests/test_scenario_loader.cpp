@@ -1,6 +1,7 @@
 // Scenario/plant XML loading: shipped files, units, every class of bad input, --set overrides.
 #include "LoaderHarness.h"
 
+#include <hydrosim/sweep/Sweep.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/Units.h>
@@ -169,6 +170,10 @@ TEST(ShippedScenarios, EveryScenarioLoads) {
     int count = 0, mechanisms = 0;
     for (const auto& e : fs::recursive_directory_iterator(fs::path(kSourceDir) / "scenarios")) {
         if (e.path().extension() != ".xml" || e.path().parent_path().filename() == "models") continue;
+        if (e.path().parent_path().filename() == "sweeps") {   // sweep files: every sample's scenarios load
+            EXPECT_NO_THROW(Sweep(e.path().string())) << e.path();
+            continue;
+        }
         std::string text, why;
         ASSERT_TRUE(readInputFile(e.path().string(), text, why)) << why;
         if (isMechanismScenario(text)) {
