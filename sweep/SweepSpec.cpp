@@ -45,6 +45,19 @@ void sameDimension(const Field& f, Dimension d, const Field& other, Dimension wa
     if (d != want) failContradiction(f, {other}, dimensionNoun(want) + ", as " + other.name() + " is");
 }
 
+// low= and high=, low < high, of the dimension of `like` (already read into p.dimension) or, without
+// it, of low's own.
+void readBounds(SweepParameter& p, const Field& fLow, const std::string& low, const Field& fHigh,
+                const std::string& high, const Field* like) {
+    Dimension d;
+    p.low = quantityOf(fLow, low, d);
+    if (like) sameDimension(fLow, d, *like, p.dimension);
+    else p.dimension = d;
+    p.high = quantityOf(fHigh, high, d);
+    sameDimension(fHigh, d, like ? *like : fLow, p.dimension);
+    if (!(p.low < p.high)) failContradiction(fHigh, {fLow}, "more than low=");
+}
+
 std::vector<std::string> splitList(const std::string& text) {
     std::vector<std::string> items;
     std::size_t start = 0;
@@ -161,22 +174,14 @@ SweepParameter readParameter(ElementReader& r) {
             fail(fLow.present ? fHigh : fLow, "both low= and high= (a truncated normal) or neither");
         if (fLow.present) {
             p.truncated = true;
-            p.low = quantityOf(fLow, low, d);
-            sameDimension(fLow, d, fMean, p.dimension);
-            p.high = quantityOf(fHigh, high, d);
-            sameDimension(fHigh, d, fMean, p.dimension);
-            if (!(p.low < p.high)) failContradiction(fHigh, {fLow}, "more than low=");
+            readBounds(p, fLow, low, fHigh, high, &fMean);
         }
         return p;
     }
     refuseAll({&fMean, &fStd}, dist);
     if (!fLow.present) fail(fLow, "the distribution's lower bound (required)");
     if (!fHigh.present) fail(fHigh, "the distribution's upper bound (required)");
-    p.low = quantityOf(fLow, low, p.dimension);
-    Dimension d;
-    p.high = quantityOf(fHigh, high, d);
-    sameDimension(fHigh, d, fLow, p.dimension);
-    if (!(p.low < p.high)) failContradiction(fHigh, {fLow}, "more than low=");
+    readBounds(p, fLow, low, fHigh, high, nullptr);
     if (p.variation == Variation::LogUniform && !(p.low > 0)) fail(fLow, "a lower bound > 0 (log_uniform)");
     return p;
 }
