@@ -251,3 +251,26 @@ TEST(Sweep, ShardsMergeIntoByteIdenticalFilesOfTheUnshardedSweep) {
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("a folder of another sweep"), std::string::npos) << bad.err;
 }
+
+TEST(Sweep, DivergedRunsAreCountedAndReportedNotDroppedAndTheExitIs0) {
+    const fs::path d = scratch("Sweep", "Diverged");
+    writeShortScenarios(d);
+    // Without end stops, -20 kN pushes the rod through the cap; without a load the run is fine.
+    writeFile(d / "s.xml", "<sweep name=\"dv\" design=\"grid\">\n  <scenario file=\"normal_pi.xml\"/>\n"
+                           "  <parameter path=\"plant.end_stops.enabled\" values=\"false\"/>\n"
+                           "  <parameter path=\"plant.external_load.type\" values=\"constant\"/>\n"
+                           "  <parameter path=\"plant.external_load.force\" values=\"0 N, -20e3 N\"/>\n</sweep>\n");
+    const auto r = runHydrosim("sweep " + (d / "s.xml").string() + " --jobs 2 --out " + (d / "o").string(), d);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("2 of 2 samples present, 1 run diverged"), std::string::npos) << r.out;
+    const std::string csv = slurp(d / "o" / "sweep.csv");
+    EXPECT_NE(csv.find("\n0,PI,false,constant,0,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find(",ok\n1,PI,false,constant,-20000,,,,,,diverged at "), std::string::npos) << csv;
+    const auto j = nlohmann::json::parse(slurp(d / "o" / "sweep.json"));
+    EXPECT_EQ(j["controllers"]["PI"]["runs"], 2);
+    EXPECT_EQ(j["controllers"]["PI"]["diverged"], 1);
+    EXPECT_EQ(j["runs_diverged"], 1);
+    const auto sample = nlohmann::json::parse(slurp(d / "o" / "samples" / "1.json"));
+    EXPECT_EQ(sample["runs"][0]["status"], "diverged");
+    EXPECT_GT(sample["runs"][0]["time_s"].get<double>(), 0);
+}
