@@ -231,6 +231,7 @@ std::string boxplotScript(const Loaded& l, const char* index, const char* label,
 std::string scatterScript(const Loaded& l, std::size_t k, const std::string& stem) {
     std::string blocks;
     bool any = false;
+    bool positive[5] = {true, true, true, true, true};   // a logarithmic axis for Me, mu, sigma if so
     for (std::size_t c = 0; c < l.controllers.size(); ++c) {
         blocks += "$c" + std::to_string(c) + " << EOD\n";
         for (const auto& [i, s] : l.results) {
@@ -238,7 +239,11 @@ std::string scatterScript(const Loaded& l, std::size_t k, const std::string& ste
             const Json& r = s.at("runs")[c];
             if (v.at("si").is_null() || r.at("status") != "ok") continue;
             blocks += number(v.at("si").get<double>());
-            for (const char* ix : kIndexes) blocks += " " + number(r.at(ix).get<double>());
+            for (std::size_t ix = 0; ix < 5; ++ix) {
+                const double x = r.at(kIndexes[ix]).get<double>();
+                blocks += " " + number(x);
+                positive[ix] = positive[ix] && x > 0;
+            }
             blocks += "\n";
             any = true;
         }
@@ -249,7 +254,8 @@ std::string scatterScript(const Loaded& l, std::size_t k, const std::string& ste
                     gnuplotQuoted(l.plan.at("name").get<std::string>() + ": indexes against " + l.paths[k]) + "\n" +
                     "set xlabel " + gnuplotQuoted(l.paths[k] + " (SI)") + "\n";
     for (std::size_t ix = 0; ix < 5; ++ix) {
-        s += "set ylabel " + gnuplotQuoted(kIndexLabels[ix]) + "\nplot ";
+        s += std::string(ix < 3 && positive[ix] ? "set logscale y\n" : "unset logscale y\n") + "set ylabel " +
+             gnuplotQuoted(kIndexLabels[ix]) + "\nplot ";
         for (std::size_t c = 0; c < l.controllers.size(); ++c)
             s += std::string(c ? ", " : "") + "$c" + std::to_string(c) + " using 1:" + std::to_string(ix + 2) +
                  " with points pt 7 ps 0.6 lc " + std::to_string(c + 1) + " title " + gnuplotQuoted(l.controllers[c]);
