@@ -24,13 +24,7 @@ namespace {
 
 std::array<double, 3> point(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
-// What a link is drawn as, in its own frame.
-struct LinkDrawing {
-    std::string link;
-    std::vector<Vec3> line;                          // origin, children's joints, far end
-    std::vector<std::pair<Vec3, Vec3>> brackets;     // from the line to a pin
-    std::vector<Vec3> plate;                         // pins of a link without a line, by angle
-};
+using LinkDrawing = MechanismFrameRecorder::LinkDrawing;
 
 Vec3 closestOnPolyline(const std::vector<Vec3>& line, const Vec3& p) {
     Vec3 best = line.front();
@@ -84,6 +78,7 @@ void MechanismFrameRecorder::begin(const MechanismSystem& m, const std::vector<s
     every_ = std::max(1L, std::lround(1.0 / (fps_ * interval)));
     count_ = 0;
     frames_.clear();
+    drawings_ = drawingsOf(m);
     pressureRange_Pa_ = 0;
     for (const MechanismActuatorSpec& a : m.spec().actuators)
         pressureRange_Pa_ = std::max(pressureRange_Pa_, a.plant.actuator.supplyPressure_Pa);
@@ -91,11 +86,10 @@ void MechanismFrameRecorder::begin(const MechanismSystem& m, const std::vector<s
 
 bool MechanismFrameRecorder::row(const MechanismSystem& m, const SimTK::State& s, const double* values) {
     if (count_++ % every_ != 0) return true;
-    const std::vector<LinkDrawing> drawings = drawingsOf(m);
     PictureFrame f;
     f.t_s = values[0];
     auto inGround = [&](const std::string& link, const Vec3& p) { return point(m.stationInGround(s, {link, p})); };
-    for (const LinkDrawing& d : drawings) {
+    for (const LinkDrawing& d : drawings_) {
         PictureLink line{d.link, {}};
         for (const Vec3& p : d.line) line.points_m.push_back(inGround(d.link, p));
         if (d.line.size() > 1) f.links.push_back(std::move(line));

@@ -54,9 +54,18 @@ public:
     // whole MPa (at most the largest supply pressure).
     MechanismPictureSpec pictureSpec(const std::string& title) const;
 
+    // What a link is drawn as, in its own frame [m]: found once, at begin().
+    struct LinkDrawing {
+        std::string link;
+        std::vector<SimTK::Vec3> line;                              // origin, children's joints, far end
+        std::vector<std::pair<SimTK::Vec3, SimTK::Vec3>> brackets;  // from the line to a pin
+        std::vector<SimTK::Vec3> plate;                             // pins of a link without a line, by angle
+    };
+
 private:
     double fps_;
     long every_ = 1, count_ = 0;
+    std::vector<LinkDrawing> drawings_;
     bool planar_ = true;
     double pressureRange_Pa_ = 0;
     std::vector<PictureFrame> frames_;
