@@ -65,7 +65,7 @@ Station readStation(ElementReader& e, const UrdfMechanism& urdf) {
 }
 
 struct ActuatorFields {
-    Field name, midLength, controllerType, ts, delay;
+    Field name, midLength, ts, delay;
 };
 
 MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, ActuatorFields& af) {
@@ -111,7 +111,7 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
                              a.barrel.link + "' (at " + barrelWhere +
                              "): an actuator between two points of one body never changes its length");
     });
-    e.requiredChild("controller", [&](ElementReader& c) { af.ts = readController(c, a.controller, &af.controllerType); });
+    e.requiredChild("controller", [&](ElementReader& c) { af.ts = readController(c, a.controller); });
     af.delay = e.absentField("sensor", "delay_samples", "0");
     e.child("sensor", [&](ElementReader& s) { af.delay = readSensor(s, a.sensor); });
     return a;

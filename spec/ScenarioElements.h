@@ -58,9 +58,8 @@ std::unique_ptr<XmlDocument> loadReferencedPlant(const tinyxml2::XMLElement& pla
 // its sourceFile set.
 PlantSpec readPlantElement(ElementReader& e, const XmlDocument* plantDoc, PlantFields& pf);
 
-// <controller type= Ts=> with its one gains element. Returns the Ts field; typeField (if given)
-// receives the type field.
-Field readController(ElementReader& r, ControllerSpec& c, Field* typeField = nullptr);
+// <controller type= Ts=> with its one gains element. Returns the Ts field.
+Field readController(ElementReader& r, ControllerSpec& c);
 
 struct TrajectoryFields {
     Field type, amplitude, frequency;   // for a table, amplitude is its file=

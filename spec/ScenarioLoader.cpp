@@ -425,12 +425,11 @@ const ControllerKind kControllers[] = {
 
 } // namespace
 
-Field readController(ElementReader& r, ControllerSpec& c, Field* typeField) {
+Field readController(ElementReader& r, ControllerSpec& c) {
     std::vector<std::string> names;
     for (const auto& k : kControllers) names.emplace_back(toString(k.type));
     int index = -1;
     const Field type = r.choiceIndex("type", names, index, /*required=*/true);
-    if (typeField) *typeField = type;
     const ControllerKind& chosen = kControllers[index];
     c.type = chosen.type;
     c.arc.frictionCompensation = c.type != ControllerType::OFAC;
