@@ -5,6 +5,14 @@ hydrosim_layer(control
     Sensor.cpp
     ESOController.cpp
     OFALuGreController.cpp
+    ComposedController.cpp
+    ControllerComposition.cpp
+    ControllerFactory.cpp
+    estimators/PaperStateEstimator.cpp
+    estimators/ESOStateEstimator.cpp
+    friction/LuGreCompensation.cpp
+    friction/NominalFriction.cpp
+    adaptation/ProjectionAdaptation.cpp
     estimators/VelocityObserver.cpp
     estimators/DualFrictionObserver.cpp
     estimators/ExtendedStateObserver.cpp

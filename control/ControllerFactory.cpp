@@ -1,0 +1,63 @@
+#include <hydrosim/control/ControllerFactory.h>
+
+#include <hydrosim/control/ComposedController.h>
+#include <hydrosim/control/friction/NoFriction.h>
+
+#include <stdexcept>
+
+namespace hydrosim {
+
+namespace {
+
+template <class... F> struct Overloaded : F... { using F::operator()...; };
+template <class... F> Overloaded(F...) -> Overloaded<F...>;
+
+} // namespace
+
+std::unique_ptr<Controller> makeController(const ControllerComposition& c, const HydraulicDesignModel& model, double Ts) {
+    if (const std::string why = compositionError(c); !why.empty())
+        throw std::invalid_argument("controller '" + c.name + "': " + why);
+    if (const auto* pi = std::get_if<PIGains>(&c.law)) return std::make_unique<PIController>(*pi, Ts);
+
+    std::unique_ptr<FrictionCompensation> friction = std::visit(
+        Overloaded{[](const NoFrictionParameters&) -> std::unique_ptr<FrictionCompensation> { return std::make_unique<NoFriction>(); },
+                   [](const LuGreCompensationParameters& p) -> std::unique_ptr<FrictionCompensation> {
+                       return std::make_unique<LuGreCompensation>(p);
+                   },
+                   [](const ViscousCompensationParameters& p) -> std::unique_ptr<FrictionCompensation> {
+                       return std::make_unique<ViscousCompensation>(p);
+                   },
+                   [&](const NominalFrictionParameters& p) -> std::unique_ptr<FrictionCompensation> {
+                       return std::make_unique<NominalFriction>(p, model.mass_kg);
+                   }},
+        c.friction);
+    std::unique_ptr<StateEstimator> estimator = std::visit(
+        Overloaded{[](const NoEstimator&) -> std::unique_ptr<StateEstimator> { return nullptr; },
+                   [&](const PaperEstimatorParameters& p) -> std::unique_ptr<StateEstimator> {
+                       return std::make_unique<PaperStateEstimator>(p, model, Ts);
+                   },
+                   [&](const ESOEstimatorParameters& p) -> std::unique_ptr<StateEstimator> {
+                       return std::make_unique<ESOStateEstimator>(p, friction->observerViscous_Ns_per_m(), model, Ts);
+                   }},
+        c.estimator);
+    std::unique_ptr<Adaptation> adaptation = std::visit(
+        Overloaded{[](const NoAdaptation&) -> std::unique_ptr<Adaptation> { return nullptr; },
+                   [](const ProjectionAdaptationParameters& p) -> std::unique_ptr<Adaptation> {
+                       return std::make_unique<ProjectionAdaptation>(p);
+                   },
+                   [](const FrozenAdaptationParameters& p) -> std::unique_ptr<Adaptation> {
+                       return std::make_unique<FrozenAdaptation>(p);
+                   }},
+        c.adaptation);
+    std::optional<BandLimit> band;
+    if (c.bandLimit) band.emplace(*c.bandLimit);
+    ComposedController::Law law = std::visit(
+        Overloaded{[](const PIGains&) -> ComposedController::Law { throw std::logic_error("makeController: PI"); },
+                   [](const ARCLawParameters& p) -> ComposedController::Law { return ARCLaw(p); },
+                   [](const ESOCLawParameters& p) -> ComposedController::Law { return ESOCLaw(p); }},
+        c.law);
+    return std::make_unique<ComposedController>(c.name, std::move(estimator), std::move(friction), std::move(adaptation),
+                                                std::move(band), law, model, Ts);
+}
+
+} // namespace hydrosim

@@ -1,0 +1,25 @@
+#pragma once
+// theta held at theta(0): the same law with its adaptation off (the comparison that shows what
+// the adaptation does). State: theta [1/s^2, 1/s, 1/s], constant.
+#include <hydrosim/control/adaptation/Adaptation.h>
+
+namespace hydrosim {
+
+struct FrozenAdaptationParameters {
+    Theta theta0{8e6, 1200, 150};  // paper Sect. 4
+};
+
+class FrozenAdaptation : public Adaptation {
+public:
+    explicit FrozenAdaptation(const FrozenAdaptationParameters& p) : theta_(p.theta0) {}
+    std::unique_ptr<Adaptation> clone() const override { return std::make_unique<FrozenAdaptation>(*this); }
+    void reset() override {}
+    const Theta& theta() const override { return theta_; }
+    Theta rates(const Regressor&, double) const override { return {0.0, 0.0, 0.0}; }
+    void advance(const Theta&, double) override {}
+
+private:
+    Theta theta_;
+};
+
+} // namespace hydrosim

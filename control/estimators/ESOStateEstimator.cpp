@@ -1,0 +1,46 @@
+#include <hydrosim/control/estimators/ESOStateEstimator.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hydrosim {
+
+ESOStateEstimator::ESOStateEstimator(const ESOEstimatorParameters& p, double observerViscous, const HydraulicDesignModel& model,
+                                     double Ts)
+    : Ts_(Ts), eso_(ESOParameters{p.omega0_rad_per_s, observerViscous, 0.0, 0.0}, model, Ts) {}
+
+void ESOStateEstimator::reset() {
+    tPrev_s_ = 0;
+    eso_.initialize(ExtendedStateObserver::Vector4::Zero(), 0.0);
+}
+
+void ESOStateEstimator::start(double y, double t) {
+    eso_.initialize(ExtendedStateObserver::Vector4(y, 0.0, 0.0, 0.0), y);
+    tPrev_s_ = t;
+}
+
+void ESOStateEstimator::advance(double yNext, double t, const HeldSample& held) {
+    // The exact discretisation is for one Ts.
+    const double dt = t - tPrev_s_;
+    if (std::abs(dt - Ts_) > 1e-6 * Ts_)
+        throw std::logic_error("ESOStateEstimator: samples must come every Ts = " + std::to_string(Ts_) + " s, got " +
+                               std::to_string(dt) + " s");
+    eso_.advanceWithFriction(yNext, held.observerFriction_m_per_s2, held.u_V);
+    tPrev_s_ = t;
+}
+
+double ESOStateEstimator::velocityRate(double y, double friction) const {
+    const ExtendedStateObserver::Vector4& x = eso_.state();
+    const double e = y - x(0);
+    return x(2) - friction + eso_.gains()(1) * e;
+}
+
+std::vector<std::string> ESOStateEstimator::signalNames() const {
+    return {"eso_x1_m", "eso_x2_m_per_s", "eso_x3_m_per_s2", "eso_x4_m_per_s3"};
+}
+void ESOStateEstimator::signalValues(double* out) const {
+    const ExtendedStateObserver::Vector4& x = eso_.state();
+    for (int i = 0; i < 4; ++i) out[i] = x(i);
+}
+
+} // namespace hydrosim
