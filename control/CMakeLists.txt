@@ -12,6 +12,8 @@ hydrosim_layer(control
     estimators/ESOStateEstimator.cpp
     friction/LuGreCompensation.cpp
     friction/NominalFriction.cpp
+    friction/ViscousCompensation.cpp
+    friction/NoFriction.cpp
     adaptation/ProjectionAdaptation.cpp
     estimators/VelocityObserver.cpp
     estimators/DualFrictionObserver.cpp

@@ -18,7 +18,7 @@ bool isMechanismScenario(const std::string& xmlText);
 
 // overrides: --set PATH=VALUE as for the bench (spec/ScenarioLoader.h), on the scenario file's
 // elements below <scenario>; a path into an <actuator> names it by its name,
-// "actuator[boom].controller.PI.kp", and "plant.*" is not available (the plants are per actuator).
+// "actuator[boom].controller.law.kp", and "plant.*" is not available (the plants are per actuator).
 MechanismSpec loadMechanismScenario(const std::string& file, const std::vector<Override>& overrides = {});
 MechanismSpec parseMechanismScenario(const std::string& xmlText, const std::string& fileNameForMessages,
                                      const std::vector<Override>& overrides = {});

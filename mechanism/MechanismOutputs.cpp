@@ -202,7 +202,7 @@ nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
     for (std::size_t i = 0; i < r.actuators.size(); ++i) {
         const ActuatorRunResult& a = r.actuators[i];
         nlohmann::ordered_json x;
-        x["controller"] = toString(s.actuators[i].controller.type);
+        x["controller"] = s.actuators[i].controller.name();
         x["Ts_s"] = s.actuators[i].controller.samplePeriod_s;
         x.update(indexesJson(a.indexes));
         x["u_max_run_V"] = a.uMaxRun_V;
@@ -234,7 +234,7 @@ std::string mechanismSummaryTable(const MechanismRunResult& r) {
     };
     for (std::size_t i = 0; i < r.actuators.size(); ++i) {
         const ActuatorRunResult& a = r.actuators[i];
-        line(a.name, toString(r.spec.actuators[i].controller.type), a.indexes, a.effectiveMass_kg, a.staticForce_N);
+        line(a.name, r.spec.actuators[i].controller.name().c_str(), a.indexes, a.effectiveMass_kg, a.staticForce_N);
     }
     std::snprintf(buf, sizeof buf, "  %-13s %-10s %9.4f %9.4f %11.4f %11.3f %9.2f\n", "worst", "", r.worst.Me_m * 1e3,
                   r.worst.mu_m * 1e3, r.worst.sigma_m * 1e3, r.worst.uMax_V, 100 * r.worst.saturatedFraction);

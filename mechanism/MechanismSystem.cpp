@@ -122,11 +122,11 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
 
     for (std::size_t i = 0; i < spec_.actuators.size(); ++i) {
         const MechanismActuatorSpec& a = spec_.actuators[i];
-        if (!std::isfinite(effectiveMasses_[i]) && a.controller.type != ControllerType::PI && a.designMass_kg == 0)
+        if (!std::isfinite(effectiveMasses_[i]) && !a.controller.composition.isPI() && a.designMass_kg == 0)
             throw InputError(a.where + ": <actuator name='" + a.name +
                              "'>: the mechanism cannot move along this actuator at the initial pose, so it has no "
                              "effective mass for a design model: give design_mass=");
-        const HydraulicDesignModel model = a.controller.type == ControllerType::PI
+        const HydraulicDesignModel model = a.controller.composition.isPI()
                                                ? HydraulicDesignModel()
                                                : HydraulicDesignModel(a.plant.actuator, designMass_kg(i));
         controllers_.push_back(std::shared_ptr<Controller>(makeController(a.controller, model)));

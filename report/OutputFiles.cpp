@@ -66,7 +66,7 @@ nlohmann::ordered_json summaryJson(const RunResult& r) {
     nlohmann::ordered_json j;
     j["scenario"] = s.name;
     j["scenario_file"] = s.sourceFile;
-    j["controller"] = toString(s.controller.type);
+    j["controller"] = s.controller.name();
     j["trajectory"] = toString(s.trajectory.type);
     j["trajectory_frequency_rad_per_s"] = s.trajectory.frequency_rad_per_s;
     j["Ts_s"] = s.controller.samplePeriod_s;
@@ -110,7 +110,7 @@ std::string summaryTable(const RunResult& r) {
                   "  saturated     %.2f %% of samples\n"
                   "  integrator    %s, accuracy %g: %lld steps, %lld realizations\n"
                   "  time          %.2f s simulated in %.2f s wall (%.1fx real time)\n",
-                  r.spec.name.c_str(), toString(r.spec.controller.type), toString(r.spec.trajectory.type),
+                  r.spec.name.c_str(), r.spec.controller.name().c_str(), toString(r.spec.trajectory.type),
                   m.windowStart_s, m.windowEnd_s, m.Me_m * 1e3, m.mu_m * 1e3, m.sigma_m * 1e3, m.uMax_V,
                   r.uMaxRun_V, 100.0 * m.saturatedFraction, toString(r.spec.simulation.integrator),
                   r.spec.simulation.accuracy, r.stats.steps, r.stats.realizations, r.simTime_s,

@@ -116,7 +116,7 @@ bool RunRecorder::check(const SampleRecord& r) {
     for (int i = 0; i < 7; ++i)
         if (!std::isfinite(vals[i])) return fail(r.t_s, std::string(names[i]) + " is not finite");
     if (!std::isfinite(r.commandRaw_V))
-        return fail(r.t_s, std::string("the ") + toString(spec_.controller.type) + " controller's command is not finite (" +
+        return fail(r.t_s, std::string("the ") + spec_.controller.name() + " controller's command is not finite (" +
                                std::to_string(r.commandRaw_V) + " V)");
     // A chamber more than one atmosphere below the return line would cavitate (the oil cannot be
     // pulled below vapour pressure); far above supply, only a missing relief valve holds it.

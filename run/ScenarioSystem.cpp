@@ -1,7 +1,6 @@
 #include <hydrosim/run/ScenarioSystem.h>
 
-#include <hydrosim/control/ESOController.h>
-#include <hydrosim/control/PIController.h>
+#include <hydrosim/control/ControllerFactory.h>
 #include <hydrosim/model/AtanSineTrajectory.h>
 #include <hydrosim/model/TableTrajectory.h>
 
@@ -15,21 +14,11 @@ namespace hydrosim {
 HydraulicDesignModel designModelOf(const PlantSpec& plant) { return HydraulicDesignModel(plant.actuator, plant.mass_kg); }
 
 std::unique_ptr<Controller> makeController(const ScenarioSpec& s) {
-    return makeController(s.controller, s.controller.type == ControllerType::PI ? HydraulicDesignModel() : designModelOf(s.plant));
+    return makeController(s.controller, s.controller.composition.isPI() ? HydraulicDesignModel() : designModelOf(s.plant));
 }
 
 std::unique_ptr<Controller> makeController(const ControllerSpec& c, const HydraulicDesignModel& model) {
-    switch (c.type) {
-    case ControllerType::PI: return std::make_unique<PIController>(c.pi, c.samplePeriod_s);
-    case ControllerType::OFALuGre:
-    case ControllerType::OFAC: {
-        OFALuGreParameters p = c.arc;
-        p.frictionCompensation = c.type == ControllerType::OFALuGre;
-        return std::make_unique<OFALuGreController>(p, model, c.samplePeriod_s);
-    }
-    case ControllerType::ESOC: return std::make_unique<ESOController>(c.eso, model, c.samplePeriod_s);
-    }
-    throw std::logic_error("makeController: unknown controller type");
+    return makeController(c.composition, model, c.samplePeriod_s);
 }
 
 std::unique_ptr<ReferenceTrajectory> makeReference(const TrajectorySpec& spec) {

@@ -6,8 +6,9 @@
   <!-- The paper's ESOC gains (Sect. 4): they work on this plant, so they stay. A retuned set
        (omega0 = 800, v1 = v2 = 200, v3 = 100) is retuned/slow_esoc.xml. -->
   <controller type="ESOC" Ts="0.5 ms">
-    <ESOC v1="500 1/s" v2="400 1/s" v3="200 1/s" omega0="200 rad/s"
-          nominal_viscous="4000 N*s/m" nominal_coulomb="100 N" coulomb_shape="900 s/m"/>
+    <estimator type="eso" omega0="200 rad/s"/>
+    <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
+    <law type="esoc" v1="500 1/s" v2="400 1/s" v3="200 1/s"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>

@@ -5,7 +5,7 @@
   <plant file="models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="1.256 rad/s" ramp_time_constant="1 s"/>
   <controller type="PI" Ts="0.5 ms">
-    <PI kp="1500 V/m" ki="500 V/(m*s)"/>
+    <law kp="1500 V/m" ki="500 V/(m*s)"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>

@@ -352,99 +352,171 @@ void readTrajectoryTable(const Field& f, const std::string& path, TrajectorySpec
 }
 
 
-// A controller type: its type= name, which is also the name of its gains element. Adding a
-// controller is one row here and one gains reader.
-struct ControllerKind {
-    ControllerType type;
-    void (*readGains)(ElementReader&, ControllerSpec&);
-};
+// ---- controller: a composition of blocks (control/ControllerComposition) ------------------------
 
-void readPIGains(ElementReader& e, ControllerSpec& c) {
-    e.quantity("kp", D::ProportionalGain, c.pi.kp_V_per_m, Range::nonNegative());
-    e.quantity("ki", D::IntegralGain, c.pi.ki_V_per_m_s, Range::nonNegative());
+// One block element's kind: its type= among the slot's kinds. For a named composition the kind is
+// fixed (type= may repeat it); for an own composition it is required. Returns the kind's index.
+int readKind(ElementReader& e, const std::vector<std::string>& kinds, int current, const Field& named) {
+    int index = -1;
+    const Field kind = e.choiceIndex("type", kinds, index, /*required=*/!named.present);
+    if (!named.present) return index;
+    if (kind.present && index != current)
+        failContradiction(kind, {named},
+                          "'" + kinds[current] + "', the kind of the paper's " + named.got +
+                              " (for another composition, name the controller with name= instead of type=)");
+    return current;
 }
 
-// OFALuGre and OFAC share their gains; the type decides the friction compensation.
-void readARCGains(ElementReader& e, ControllerSpec& c) {
-    OFALuGreParameters& a = c.arc;
-    const Range positive = Range::positive(), nonNegative = Range::nonNegative();
-    e.quantity("k1", D::Rate, a.k1_per_s, positive);
-    e.quantity("k2s", D::Rate, a.k2s_per_s, nonNegative);
-    e.quantity("k3s", D::VoltPerAcceleration, a.k3s_V_s2_per_m, nonNegative);
-    e.quantity("k4s", D::Rate, a.k4s_per_s, nonNegative);
-    e.quantity("omega0", D::AngularFrequency, a.omega0_rad_per_s, Range::between(1.0, false, INFINITY, false));
-    e.quantity("omega1", D::Acceleration, a.omega1_m_per_s2, nonNegative);
-    e.quantity("r1", D::Dimensionless, a.observer.r1, nonNegative);
-    e.quantity("r2", D::Time, a.observer.r2_s, nonNegative);
-    e.quantity("z_min", D::Length, a.observer.zMin_m, Range::between(-INFINITY, false, 0.0, true));
-    e.quantity("z_max", D::Length, a.observer.zMax_m, Range::between(0.0, false, INFINITY, false));
-    e.boolean("adaptation", a.adaptation);
-    e.choice("velocity_rate",
-             {{"measured", OFALuGreParameters::VelocityRate::Measured},
-              {"observer", OFALuGreParameters::VelocityRate::Observer}},
-             a.velocityRate);
-    e.quantity("friction_bandwidth", D::AngularFrequency, a.frictionBandwidth_rad_per_s, positive, /*allowInfinity=*/true);
-    e.choice("friction_velocity", {{"estimated", false}, {"reference", true}}, a.frictionFromReference);
-    e.choice("state_observer",
-             {{"paper", OFALuGreParameters::StateObserver::Paper}, {"eso", OFALuGreParameters::StateObserver::ESO}},
-             a.stateObserver);
-    e.quantity("eso_omega0", D::AngularFrequency, a.esoOmega0_rad_per_s, positive);
-    const D thetaDims[3] = {D::RateSquared, D::Rate, D::Rate};
+std::vector<std::string> kindNames(std::initializer_list<const char*> names) { return {names.begin(), names.end()}; }
+
+void readVelocity(ElementReader& e, FrictionVelocity& v) {
+    e.choice("velocity", {{"estimate", FrictionVelocity::Estimate}, {"reference", FrictionVelocity::Reference}}, v);
+}
+
+void readEstimator(ElementReader& e, EstimatorChoice& slot, const Field& named) {
+    const int kind = readKind(e, kindNames({"none", "paper", "eso"}), int(slot.index()), named);
+    if (kind == 0) slot = NoEstimator{};
+    if (kind == 1) {
+        if (!std::holds_alternative<PaperEstimatorParameters>(slot)) slot = PaperEstimatorParameters{};
+        auto& p = std::get<PaperEstimatorParameters>(slot);
+        e.quantity("omega0", D::AngularFrequency, p.omega0_rad_per_s, Range::between(1.0, false, INFINITY, false));
+        e.quantity("omega1", D::Acceleration, p.omega1_m_per_s2, Range::nonNegative());
+        e.quantity("k4s", D::Rate, p.k4s_per_s, Range::nonNegative());
+        e.choice("velocity_rate",
+                 {{"observer", PaperEstimatorParameters::VelocityRate::Observer},
+                  {"measured", PaperEstimatorParameters::VelocityRate::Measured}},
+                 p.velocityRate);
+    }
+    if (kind == 2) {
+        if (!std::holds_alternative<ESOEstimatorParameters>(slot)) slot = ESOEstimatorParameters{};
+        e.quantity("omega0", D::AngularFrequency, std::get<ESOEstimatorParameters>(slot).omega0_rad_per_s, Range::positive());
+    }
+}
+
+void readFriction(ElementReader& e, FrictionChoice& slot, const Field& named) {
+    const int kind = readKind(e, kindNames({"none", "lugre", "viscous", "nominal"}), int(slot.index()), named);
+    if (kind == 0) slot = NoFrictionParameters{};
+    if (kind == 1) {
+        if (!std::holds_alternative<LuGreCompensationParameters>(slot)) slot = LuGreCompensationParameters{};
+        auto& p = std::get<LuGreCompensationParameters>(slot);
+        readVelocity(e, p.velocity);
+        e.quantity("r1", D::Dimensionless, p.observer.r1, Range::nonNegative());
+        e.quantity("r2", D::Time, p.observer.r2_s, Range::nonNegative());
+        e.quantity("z_min", D::Length, p.observer.zMin_m, Range::between(-INFINITY, false, 0.0, true));
+        e.quantity("z_max", D::Length, p.observer.zMax_m, Range::between(0.0, false, INFINITY, false));
+        e.child("nominal", [&](ElementReader& f) { readStribeckCurve(f, p.nominal); });
+    }
+    if (kind == 2) {
+        if (!std::holds_alternative<ViscousCompensationParameters>(slot)) slot = ViscousCompensationParameters{};
+        readVelocity(e, std::get<ViscousCompensationParameters>(slot).velocity);
+    }
+    if (kind == 3) {
+        if (!std::holds_alternative<NominalFrictionParameters>(slot)) slot = NominalFrictionParameters{};
+        auto& p = std::get<NominalFrictionParameters>(slot);
+        e.quantity("viscous", D::Damping, p.viscous_Ns_per_m, Range::nonNegative());
+        e.quantity("coulomb", D::Force, p.coulomb_N, Range::nonNegative());
+        e.quantity("coulomb_shape", D::InverseVelocity, p.coulombShape_s_per_m, Range::nonNegative());
+    }
+}
+
+// <theta1> .. <theta3>: initial= always; min=, max= and gamma= for the projection only.
+void readThetas(ElementReader& e, Theta& initial, Theta* lo, Theta* hi, Theta* gamma) {
+    const D dims[3] = {D::RateSquared, D::Rate, D::Rate};
     for (int i = 0; i < 3; ++i) {
         const std::string name = "theta" + std::to_string(i + 1);
         e.child(name.c_str(), [&](ElementReader& t) {
-            const Field lo = t.quantity("min", thetaDims[i], a.thetaMin[i]);
-            const Field hi = t.quantity("max", thetaDims[i], a.thetaMax[i]);
-            const Field initial = t.quantity("initial", thetaDims[i], a.theta0[i]);
-            t.quantity("gamma", D::Dimensionless, a.gamma[i], nonNegative);
-            if (!(a.thetaMin[i] <= a.theta0[i] && a.theta0[i] <= a.thetaMax[i]))
-                failContradiction(initial, {lo, hi}, "min <= initial <= max");
+            if (!lo) {
+                t.quantity("initial", dims[i], initial[i]);
+                return;
+            }
+            const Field min = t.quantity("min", dims[i], (*lo)[i]);
+            const Field max = t.quantity("max", dims[i], (*hi)[i]);
+            const Field init = t.quantity("initial", dims[i], initial[i]);
+            t.quantity("gamma", D::Dimensionless, (*gamma)[i], Range::nonNegative());
+            if (!((*lo)[i] <= initial[i] && initial[i] <= (*hi)[i])) failContradiction(init, {min, max}, "min <= initial <= max");
         });
     }
-    e.child("nominal_friction", [&](ElementReader& f) { readStribeckCurve(f, a.nominalFriction); });
 }
 
-void readESOCGains(ElementReader& e, ControllerSpec& c) {
-    ESOCParameters& p = c.eso;
+void readAdaptation(ElementReader& e, AdaptationChoice& slot, const Field& named) {
+    const int kind = readKind(e, kindNames({"none", "projection", "frozen"}), int(slot.index()), named);
+    if (kind == 0) slot = NoAdaptation{};
+    if (kind == 1) {
+        if (!std::holds_alternative<ProjectionAdaptationParameters>(slot)) slot = ProjectionAdaptationParameters{};
+        auto& p = std::get<ProjectionAdaptationParameters>(slot);
+        readThetas(e, p.theta0, &p.thetaMin, &p.thetaMax, &p.gamma);
+    }
+    if (kind == 2) {
+        if (!std::holds_alternative<FrozenAdaptationParameters>(slot)) slot = FrozenAdaptationParameters{};
+        readThetas(e, std::get<FrozenAdaptationParameters>(slot).theta0, nullptr, nullptr, nullptr);
+    }
+}
+
+void readLaw(ElementReader& e, LawChoice& slot, const Field& named) {
+    const int kind = readKind(e, kindNames({"pi", "arc", "esoc"}), int(slot.index()), named);
     const Range positive = Range::positive(), nonNegative = Range::nonNegative();
-    e.quantity("v1", D::Rate, p.v1_per_s, positive);
-    e.quantity("v2", D::Rate, p.v2_per_s, nonNegative);
-    e.quantity("v3", D::Rate, p.v3_per_s, nonNegative);
-    e.quantity("omega0", D::AngularFrequency, p.observer.omega0_rad_per_s, positive);
-    e.quantity("nominal_viscous", D::Damping, p.observer.nominalViscous_Ns_per_m, nonNegative);
-    e.quantity("nominal_coulomb", D::Force, p.observer.nominalCoulomb_N, nonNegative);
-    e.quantity("coulomb_shape", D::InverseVelocity, p.observer.coulombShape_s_per_m, nonNegative);
+    if (kind == 0) {
+        if (!std::holds_alternative<PIGains>(slot)) slot = PIGains{};
+        auto& p = std::get<PIGains>(slot);
+        e.quantity("kp", D::ProportionalGain, p.kp_V_per_m, nonNegative);
+        e.quantity("ki", D::IntegralGain, p.ki_V_per_m_s, nonNegative);
+    }
+    if (kind == 1) {
+        if (!std::holds_alternative<ARCLawParameters>(slot)) slot = ARCLawParameters{};
+        auto& p = std::get<ARCLawParameters>(slot);
+        e.quantity("k1", D::Rate, p.k1_per_s, positive);
+        e.quantity("k2s", D::Rate, p.k2s_per_s, nonNegative);
+        e.quantity("k3s", D::VoltPerAcceleration, p.k3s_V_s2_per_m, nonNegative);
+    }
+    if (kind == 2) {
+        if (!std::holds_alternative<ESOCLawParameters>(slot)) slot = ESOCLawParameters{};
+        auto& p = std::get<ESOCLawParameters>(slot);
+        e.quantity("v1", D::Rate, p.v1_per_s, positive);
+        e.quantity("v2", D::Rate, p.v2_per_s, nonNegative);
+        e.quantity("v3", D::Rate, p.v3_per_s, nonNegative);
+    }
 }
-
-const ControllerKind kControllers[] = {
-    {ControllerType::OFALuGre, readARCGains},
-    {ControllerType::OFAC, readARCGains},
-    {ControllerType::ESOC, readESOCGains},
-    {ControllerType::PI, readPIGains},
-};
 
 } // namespace
 
 Field readController(ElementReader& r, ControllerSpec& c) {
     std::vector<std::string> names;
-    for (const auto& k : kControllers) names.emplace_back(toString(k.type));
+    for (const char* const* n = namedCompositionNames(); *n; ++n) names.emplace_back(*n);
     int index = -1;
-    const Field type = r.choiceIndex("type", names, index, /*required=*/true);
-    const ControllerKind& chosen = kControllers[index];
-    c.type = chosen.type;
-    c.arc.frictionCompensation = c.type != ControllerType::OFAC;
-    const Field ts = r.quantity("Ts", D::Time, c.samplePeriod_s, Range::positive());
-    for (const auto& k : kControllers) {
-        const char* name = toString(k.type);
-        if (&k == &chosen) {
-            r.child(name, [&](ElementReader& g) { k.readGains(g, c); });
-        } else if (const XMLElement* other = r.claimChild(name)) {
-            const std::string where = type.overridden ? type.where : r.origin().locate(*other);
-            throw InputError(where + ": <" + name + "> in <controller> contradicts " + type.name() + " at " +
-                             type.where + " = " + type.got + ": expected only the gains element <" +
-                             toString(chosen.type) + ">");
-        }
+    const Field type = r.choiceIndex("type", names, index, /*required=*/false);
+    std::string own;
+    const Field name = r.text("name", own);
+    if (type.present && name.present)
+        failContradiction(name, {type}, "either type= (one of the paper's compositions) or name= (your own), not both");
+    if (!type.present && !name.present) {
+        std::string list;
+        for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+        r.failHere("<controller> needs type= (" + list + ": the paper's compositions) or name= (your own composition of blocks)");
     }
+    if (type.present) {
+        c.composition = *namedComposition(names[index]);
+    } else {
+        if (!isPlainName(own)) fail(name, "a plain name (letters, digits, '_', '-', '.'; the controller's label in outputs)");
+        c.composition = ControllerComposition{};
+        c.composition.name = own;
+    }
+    const Field ts = r.quantity("Ts", D::Time, c.samplePeriod_s, Range::positive());
+    ControllerComposition& k = c.composition;
+    r.child("estimator", [&](ElementReader& e) { readEstimator(e, k.estimator, type); });
+    r.child("friction", [&](ElementReader& e) { readFriction(e, k.friction, type); });
+    r.child("adaptation", [&](ElementReader& e) { readAdaptation(e, k.adaptation, type); });
+    const bool hadBand = k.bandLimit.has_value();
+    r.child("band_limit", [&](ElementReader& e) {
+        if (type.present && !hadBand)
+            e.failHere("<band_limit> contradicts " + type.name() + " at " + type.where + " = " + type.got + ": the paper's " +
+                       names[index] + " has none (for another composition, name the controller with name= instead of type=)");
+        if (!k.bandLimit) k.bandLimit = BandLimitParameters{};
+        e.quantity("bandwidth", D::AngularFrequency, k.bandLimit->bandwidth_rad_per_s, Range::positive());
+    });
+    const auto readLawChild = [&](ElementReader& e) { readLaw(e, k.law, type); };
+    if (type.present) r.child("law", readLawChild);
+    else r.requiredChild("law", readLawChild);
+    if (const std::string why = compositionError(k); !why.empty()) r.failHere("<controller> '" + k.name + "': " + why);
     return ts;
 }
 

@@ -20,7 +20,7 @@ public:
 };
 
 // One --set PATH=VALUE: PATH is dot-separated element names then the attribute, starting below
-// <scenario> ("controller.PI.kp", "plant.valve.order"; "plant.*" reaches into the plant file).
+// <scenario> ("controller.law.kp", "plant.valve.order"; "plant.*" reaches into the plant file).
 struct Override {
     std::string path;
     std::string value;

@@ -44,16 +44,6 @@ PlantTimeScales plantTimeScales(const PlantSpec& p) {
     return t;
 }
 
-const char* toString(ControllerType t) {
-    switch (t) {
-    case ControllerType::OFALuGre: return "OFALuGre";
-    case ControllerType::OFAC: return "OFAC";
-    case ControllerType::ESOC: return "ESOC";
-    case ControllerType::PI: return "PI";
-    }
-    return "?";
-}
-
 const char* toString(IntegratorType t) {
     switch (t) {
     case IntegratorType::RungeKuttaMerson: return "rk_merson";

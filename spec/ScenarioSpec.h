@@ -1,9 +1,7 @@
 #pragma once
 // What a scenario file says, in SI units, after validation (spec/ScenarioLoader). Defaults are
 // PLANT.md's and the paper's; the file format is described in README.md "Scenario files".
-#include <hydrosim/control/ESOController.h>
-#include <hydrosim/control/OFALuGreController.h>
-#include <hydrosim/control/PIController.h>
+#include <hydrosim/control/ControllerComposition.h>
 #include <hydrosim/control/Sensor.h>
 #include <hydrosim/spec/ExpectSpec.h>
 #include <hydrosim/physics/ActuatorParameters.h>
@@ -52,14 +50,10 @@ struct TrajectorySpec {
     double peak_m() const;
 };
 
-enum class ControllerType { OFALuGre, OFAC, ESOC, PI };
-
 struct ControllerSpec {
-    ControllerType type = ControllerType::PI;
     double samplePeriod_s = 0.5e-3;   // Ts
-    PIGains pi;
-    OFALuGreParameters arc;           // OFALuGre and OFAC (frictionCompensation follows the type)
-    ESOCParameters eso;
+    ControllerComposition composition;  // its name is the controller's label in outputs
+    const std::string& name() const { return composition.name; }
 };
 
 enum class IntegratorType { RungeKuttaMerson, RungeKutta3, RungeKutta2, CPodes, Verlet };
@@ -116,7 +110,6 @@ struct ScenarioSpec {
     ExpectSpec expect;                // what `hydrosim test` checks; absent = nothing
 };
 
-const char* toString(ControllerType);
 const char* toString(IntegratorType);
 const char* toString(TrajectoryType);
 

@@ -300,7 +300,7 @@ Sweep::Sweep(const std::string& file) : spec_(loadSweep(file)), samples_(generat
                 for (const ComparedRun& r : c.runs()) loaded.push_back({r.controller, r.spec});
             } else {
                 ScenarioSpec s = loadScenario(spec_.scenarioFile, overrides);
-                loaded.push_back({toString(s.controller.type), std::move(s)});
+                loaded.push_back({s.controller.name(), std::move(s)});
             }
         } catch (const InputError& e) {
             const std::string what = e.what();

@@ -33,7 +33,7 @@ std::string scenarioWith(const std::string& plantLines, const std::string& simul
            + plantLines +                                                               // line 3..
            "  </plant>\n"
            "  <trajectory type=\"atan_sine\" amplitude=\"10 mm\" frequency=\"3.14 rad/s\"/>\n"
-           "  <controller type=\"PI\" Ts=\"0.5 ms\"><PI kp=\"1500\" ki=\"500\"/></controller>\n"
+           "  <controller type=\"PI\" Ts=\"0.5 ms\"><law kp=\"1500\" ki=\"500\"/></controller>\n"
            "  <simulation " + simulation + "/>\n"
            "</scenario>\n";
 }

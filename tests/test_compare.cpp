@@ -38,7 +38,7 @@ const std::string kPlant = HYDROSIM_SOURCE_DIR "/scenarios/models/bench_default.
 std::string scenario(double kp_V_per_m, const std::string& plant = "<plant file=\"" + kPlant + "\"/>") {
     return "<scenario>\n  " + plant +
            "\n  <trajectory type=\"atan_sine\" amplitude=\"10 mm\" frequency=\"3.14 rad/s\" ramp_time_constant=\"1 s\"/>\n"
-           "  <controller type=\"PI\" Ts=\"0.5 ms\"><PI kp=\"" + std::to_string(kp_V_per_m) + " V/m\" ki=\"500 V/(m*s)\"/></controller>\n"
+           "  <controller type=\"PI\" Ts=\"0.5 ms\"><law kp=\"" + std::to_string(kp_V_per_m) + " V/m\" ki=\"500 V/(m*s)\"/></controller>\n"
            "  <simulation duration=\"2.1 s\"/>\n</scenario>\n";
 }
 
@@ -241,7 +241,7 @@ TEST(CompareBadInput, ABadOverrideWritesNothing) {
     fs::create_directories(d / "scenarios");
     writeScenarios(d / "scenarios");
     const std::string base = "compare normal --scenarios " + (d / "scenarios").string() + " --out " + (d / "o").string();
-    for (const std::string set : {"controller.PI.kp=fast", "controller.Tz=1e-3"}) {
+    for (const std::string set : {"controller.law.kp=fast", "controller.Tz=1e-3"}) {
         const Result r = runHydrosim(base + " --set " + set, d);
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_NE(r.err.find("--set " + set), std::string::npos) << r.err;

@@ -89,7 +89,7 @@ TEST(DigitalLoop, CommandChangesOnlyAtSampleInstantsAndHoldsTheControllersValue)
 
 TEST(DigitalLoop, PICommandIsKpEPlusKiSumOfETs) {
     ScenarioSpec spec = shortPI(0.2);
-    spec.controller.pi = {1500.0, 500.0};
+    spec.controller.composition.law = PIGains{1500.0, 500.0};
     const auto sinkPtr = std::make_shared<Collect>();
     Collect& sink = *sinkPtr;
     ScenarioSystem sc(spec, sinkPtr);

@@ -153,7 +153,7 @@ std::string scenario(const std::string& poseLines) {
                       "    <plant file=\"%sbench_default.xml\"/>\n"
                       "    <barrel link=\"world\" x=\"%.17g m\" y=\"%.17g m\" z=\"0 m\"/>\n"
                       "    <rod link=\"platform\" x=\"%.17g m\" y=\"%.17g m\" z=\"0 m\"/>\n"
-                      "    <controller type=\"PI\" Ts=\"0.5 ms\"><PI kp=\"1500 V/m\" ki=\"30000 V/(m*s)\"/></controller>\n"
+                      "    <controller type=\"PI\" Ts=\"0.5 ms\"><law kp=\"1500 V/m\" ki=\"30000 V/(m*s)\"/></controller>\n"
                       "  </actuator>\n",
                       i + 1, kModels.c_str(), B(i)[0], B(i)[1], P(i)[0], P(i)[1]);
         s += buf;
@@ -261,10 +261,10 @@ TEST(MechanismScenarios, BoomFirstRowIsAtTheHandStaticPressures) {
 // sampled at 2e-5 s over 6.5 periods time the period far better than that (2e-11 here).
 TEST(MechanismScenarios, BoomClosedValveRingsAtTheHydraulicStiffnessOverThePivotInertia) {
     MechanismSpec spec = loadMechanismScenario(
-        kMechanisms + "boom_pi.xml", {{"actuator[boom].controller.PI.kp", "0"}, {"actuator[boom].controller.PI.ki", "0"}});
+        kMechanisms + "boom_pi.xml", {{"actuator[boom].controller.law.kp", "0"}, {"actuator[boom].controller.law.ki", "0"}});
     ASSERT_EQ(spec.actuators.size(), 1u);
-    ASSERT_EQ(spec.actuators[0].controller.pi.kp_V_per_m, 0.0);
-    ASSERT_EQ(spec.actuators[0].controller.pi.ki_V_per_m_s, 0.0);
+    ASSERT_EQ(std::get<PIGains>(spec.actuators[0].controller.composition.law).kp_V_per_m, 0.0);
+    ASSERT_EQ(std::get<PIGains>(spec.actuators[0].controller.composition.law).ki_V_per_m_s, 0.0);
     ActuatorParameters& p = spec.actuators[0].plant.actuator;
     ASSERT_EQ(p.externalLeakage_m3_per_s_Pa, 0.0);
     p.friction = FrictionModel::None;
@@ -547,7 +547,7 @@ namespace {
 // number is its index + 1 below.
 std::vector<std::string> badBase() {
     const std::string plant = "    <plant file=\"" + kModels + "c50_30.xml\"/>";
-    const std::string controller = "    <controller type=\"PI\" Ts=\"0.5 ms\"><PI kp=\"500 V/m\" ki=\"20000 V/(m*s)\"/></controller>";
+    const std::string controller = "    <controller type=\"PI\" Ts=\"0.5 ms\"><law kp=\"500 V/m\" ki=\"20000 V/(m*s)\"/></controller>";
     return {
         "<scenario name=\"bad\">",                                                             // 1
         "  <mechanism urdf=\"" + kMechanisms + "excavator.urdf\">",                             // 2
@@ -679,13 +679,13 @@ TEST(MechanismScenarioErrors, TwoActuatorsOfOneNameNameBoth) {
 
 TEST(MechanismScenarioErrors, ASecondControllerInOneActuatorIsADuplicateElement) {
     std::vector<std::string> lines = badBase();
-    lines.insert(lines.begin() + 20, "    <controller type=\"PI\" Ts=\"0.5 ms\"><PI kp=\"1 V/m\" ki=\"0 V/(m*s)\"/></controller>");
+    lines.insert(lines.begin() + 20, "    <controller type=\"PI\" Ts=\"0.5 ms\"><law kp=\"1 V/m\" ki=\"0 V/(m*s)\"/></controller>");
     const BadRun b = runBad("two_controllers", text(lines));  // the second is line 21, the first line 20
     EXPECT_EQ(messageOf(b), at(b, 21) + ": duplicate element <controller> in <actuator> (the first is at " + at(b, 20) + ")");
 }
 
 TEST(MechanismScenarioErrors, ControllersWithDifferentSamplePeriodsNameBothTs) {
-    const BadRun b = runBad("ts", with(26, "    <controller type=\"PI\" Ts=\"1 ms\"><PI kp=\"500 V/m\" ki=\"20000 V/(m*s)\"/></controller>"));
+    const BadRun b = runBad("ts", with(26, "    <controller type=\"PI\" Ts=\"1 ms\"><law kp=\"500 V/m\" ki=\"20000 V/(m*s)\"/></controller>"));
     const std::string m = messageOf(b);
     EXPECT_EQ(m.rfind(at(b, 26) + ": <controller> attribute 'Ts': expected the Ts of the first actuator's controller, 0.0005 s: a "
                             "mechanism's controllers sample together (", 0), 0u)
@@ -747,6 +747,6 @@ TEST(MechanismScenarioErrors, AnExternalLoadOnAnActuatorsPlantIsRefused) {
 }
 
 TEST(MechanismScenarioErrors, AnOverrideOfAMissingActuatorNamesIt) {
-    const BadRun b = runBad("override", text(badBase()), "--set 'actuator[nosuch].controller.PI.kp=1'");
-    EXPECT_EQ(messageOf(b), "--set actuator[nosuch].controller.PI.kp=1: no <actuator name=\"nosuch\"> in <scenario>");
+    const BadRun b = runBad("override", text(badBase()), "--set 'actuator[nosuch].controller.law.kp=1'");
+    EXPECT_EQ(messageOf(b), "--set actuator[nosuch].controller.law.kp=1: no <actuator name=\"nosuch\"> in <scenario>");
 }

@@ -39,7 +39,7 @@ const std::string kScenario = R"xml(<scenario name="t">
   </plant>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s"/>
   <controller type="PI" Ts="0.5 ms">
-    <PI kp="1500 V/m" ki="500 V/(m*s)"/>
+    <law kp="1500 V/m" ki="500 V/(m*s)"/>
   </controller>
   <sensor quantization="5 nm"/>
   <simulation duration="50 s" integrator="rk_merson" accuracy="1e-5" output_interval="1 ms" seed="1"/>
@@ -139,10 +139,10 @@ TEST(ShippedScenarios, NormalPiGivesThePlantMdNumbersInSi) {
     EXPECT_EQ(s.trajectory.amplitude_m, 0.01);
     EXPECT_EQ(s.trajectory.frequency_rad_per_s, 3.14);
     EXPECT_EQ(s.trajectory.rampTimeConstant_s, 1.0);
-    EXPECT_EQ(s.controller.type, ControllerType::PI);
+    EXPECT_EQ(s.controller.name(), "PI");
     EXPECT_EQ(s.controller.samplePeriod_s, 5e-4);
-    EXPECT_EQ(s.controller.pi.kp_V_per_m, 1500.0);
-    EXPECT_EQ(s.controller.pi.ki_V_per_m_s, 500.0);
+    EXPECT_EQ(std::get<PIGains>(s.controller.composition.law).kp_V_per_m, 1500.0);
+    EXPECT_EQ(std::get<PIGains>(s.controller.composition.law).ki_V_per_m_s, 500.0);
     EXPECT_EQ(s.sensor.quantization_m, 5e-9);
     EXPECT_EQ(s.sensor.noiseStd_m, 0.0);
     EXPECT_EQ(s.sensor.delaySamples, 0);
@@ -272,7 +272,6 @@ TEST(ScenarioSpec, PeriodAndNames) {
     EXPECT_DOUBLE_EQ(t.period_s(), M_PI);
     t.type = TrajectoryType::Constant;
     EXPECT_EQ(t.period_s(), 1.0);
-    EXPECT_STREQ(toString(ControllerType::PI), "PI");
     EXPECT_STREQ(toString(IntegratorType::CPodes), "cpodes");
     EXPECT_STREQ(toString(IntegratorType::RungeKuttaMerson), "rk_merson");
     EXPECT_STREQ(toString(TrajectoryType::AtanSine), "atan_sine");
@@ -418,13 +417,13 @@ TEST(ScenarioLoader, OverlongOverridesAreRefusedWithAShortMessage) {
         EXPECT_LT(m.size(), 400u);
     }
     try {
-        parseOverride("controller.PI.kp");
+        parseOverride("controller.law.kp");
         ADD_FAILURE();
     } catch (const InputError& e) {
         const std::string m = e.what();
-        EXPECT_EQ(m.find("controller.PI.kp"), m.rfind("controller.PI.kp")) << "echoed twice: " << m;
+        EXPECT_EQ(m.find("controller.law.kp"), m.rfind("controller.law.kp")) << "echoed twice: " << m;
     }
-    EXPECT_EQ(parseOverride("controller.OFALuGre.theta1.min=1").path, "controller.OFALuGre.theta1.min");
+    EXPECT_EQ(parseOverride("controller.adaptation.theta1.min=1").path, "controller.adaptation.theta1.min");
 }
 
 // Beyond any servo hydraulics or liquid: Ps = 1e14 Pa let the rod pass 13.6 mm through the end
@@ -650,7 +649,7 @@ TEST(ScenarioLoader, OutOfRangeSaysTheRange) {
     EXPECT_EQ(m, "inline/t.xml:3: <mechanics> attribute 'mass': expected a mass > 0 kg, got '-3 kg'");
     expectContains(errorOf(with(R"(Ts="0.5 ms")", R"(Ts="0 ms")")), {"inline/t.xml:13:", "'Ts'", "> 0 s"});
     expectContains(errorOf(with("ki=\"500 V/(m*s)\"", "ki=\"-1\"")),
-                   {"inline/t.xml:14:", "<PI>", "'ki'", ">= 0 V/(m*s)"});
+                   {"inline/t.xml:14:", "<law>", "'ki'", ">= 0 V/(m*s)"});
 }
 
 TEST(ScenarioLoader, ChamberThatWouldEmptyNamesAreaAndStroke) {
@@ -794,7 +793,7 @@ TEST(Overrides, ParseOverride) {
 TEST(Overrides, ChangeTheValuesOfAnInlineScenario) {
     const ScenarioSpec s = parseScenario(kScenario, kFile,
                                          {{"controller.Ts", "0.25 ms"},
-                                          {"controller.PI.kp", "2000"},
+                                          {"controller.law.kp", "2000"},
                                           {"plant.valve.order", "1"},
                                           {"plant.friction.sigma0", "1e8"},
                                           {"sensor.noise_std", "2 nm"},
@@ -803,7 +802,7 @@ TEST(Overrides, ChangeTheValuesOfAnInlineScenario) {
                                           {"plant.end_stops.enabled", "false"},
                                           {"name", "renamed"}});
     EXPECT_EQ(s.controller.samplePeriod_s, 0.25e-3);
-    EXPECT_EQ(s.controller.pi.kp_V_per_m, 2000.0);
+    EXPECT_EQ(std::get<PIGains>(s.controller.composition.law).kp_V_per_m, 2000.0);
     EXPECT_EQ(s.plant.actuator.valve.order, 1);
     EXPECT_EQ(s.plant.actuator.lugre.sigma0_N_per_m, 1e8);
     EXPECT_EQ(s.sensor.noiseStd_m, 2e-9);
@@ -849,7 +848,7 @@ TEST(Overrides, AnOverrideThatBreaksACrossCheckIsBlamed) {
 
 TEST(Overrides, UnknownAttributeOrElementNamesThePathAndWhatExists) {
     expectContains(errorOf(kScenario, {{"controller.Tss", "1"}}),
-                   {"--set controller.Tss=1:", "unknown attribute 'Tss' on <controller>", "type, Ts"});
+                   {"--set controller.Tss=1:", "unknown attribute 'Tss' on <controller>", "type, name, Ts"});
     expectContains(errorOf(kScenario, {{"plant.valves.order", "1"}}),
                    {"--set plant.valves.order=1:", "unknown element <valves> in <plant>", "valve"});
 }

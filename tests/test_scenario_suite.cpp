@@ -50,7 +50,7 @@ std::string bench(const std::string& name, const std::string& expect, const std:
            "  " + (plant.empty() ? "<plant file=\"" + kPlant + "\"/>" : plant) + "\n"                  // 2
            "  <trajectory type=\"sine\" amplitude=\"5 mm\" frequency=\"6.2832 rad/s\"/>\n"             // 3
            "  <controller type=\"PI\" Ts=\"0.5 ms\">\n"                                               // 4
-           "    <PI kp=\"1500 V/m\" ki=\"500 V/(m*s)\"/>\n"                                            // 5
+           "    <law kp=\"1500 V/m\" ki=\"500 V/(m*s)\"/>\n"                                            // 5
            "  </controller>\n"                                                                        // 6
            "  <simulation duration=\"1 s\"/>\n"                                                        // 7
            "  " + expect + "\n"                                                                        // 8..
@@ -71,7 +71,7 @@ std::string boom(const std::string& name, const std::string& expect) {
            "    <barrel link=\"world\" x=\"0.15 m\" y=\"-0.30 m\" z=\"0 m\"/>\n"                       // 8
            "    <rod link=\"boom\" x=\"0.50 m\" y=\"-0.08 m\" z=\"0 m\"/>\n"                           // 9
            "    <controller type=\"PI\" Ts=\"0.5 ms\">\n"                                               // 10
-           "      <PI kp=\"1200 V/m\" ki=\"20000 V/(m*s)\"/>\n"                                         // 11
+           "      <law kp=\"1200 V/m\" ki=\"20000 V/(m*s)\"/>\n"                                         // 11
            "    </controller>\n"                                                                      // 12
            "  </actuator>\n"                                                                          // 13
            "  <reference>\n"                                                                          // 14

@@ -380,7 +380,7 @@ const std::string kFile = "inline/sr.xml";
 
 // A scenario with an inline single-rod plant; the cylinder is on line 4.
 std::string scenarioWith(const std::string& cylinder, const std::string& controller = "PI") {
-    const std::string gains = controller == "PI" ? R"x(<PI kp="1500 V/m" ki="500 V/(m*s)"/>)x" : "";
+    const std::string gains = controller == "PI" ? R"x(<law kp="1500 V/m" ki="500 V/(m*s)"/>)x" : "";
     return R"(<scenario name="sr">
   <plant>
     <mechanics mass="30 kg"/>

@@ -204,10 +204,11 @@ TrackingIndexes runOnC5030(const std::string& name, const std::string& controlle
 // there; the larger A1 of the C50/30 needs more flow for the same speed).
 TEST(SingleRodDesignModel, ESOCTracksTheC5030FarBetterThanPI) {
     const TrackingIndexes esoc = runOnC5030("c50_30_esoc", R"(<controller type="ESOC" Ts="0.5 ms">
-    <ESOC v1="500 1/s" v2="400 1/s" v3="200 1/s" omega0="200 rad/s"
-          nominal_viscous="4000 N*s/m" nominal_coulomb="100 N" coulomb_shape="900 s/m"/>
+    <estimator type="eso" omega0="200 rad/s"/>
+    <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
+    <law type="esoc" v1="500 1/s" v2="400 1/s" v3="200 1/s"/>
   </controller>)");
-    const TrackingIndexes pi = runOnC5030("c50_30_pi", R"x(<controller type="PI" Ts="0.5 ms"><PI kp="1500 V/m" ki="500 V/(m*s)"/></controller>)x");
+    const TrackingIndexes pi = runOnC5030("c50_30_pi", R"x(<controller type="PI" Ts="0.5 ms"><law kp="1500 V/m" ki="500 V/(m*s)"/></controller>)x");
     std::printf("C50/30, last period: ESOC Me %.4f mm mu %.4f mm u_max %.3f V; PI Me %.4f mm mu %.4f mm\n",
                 esoc.Me_m * 1e3, esoc.mu_m * 1e3, esoc.uMax_V, pi.Me_m * 1e3, pi.mu_m * 1e3);
     EXPECT_GT(pi.Me_m, 0.1e-3);

@@ -62,7 +62,7 @@ const char* kPiSweep =
     "<sweep name=\"pi\" samples=\"5\" seed=\"3\" design=\"random\">\n"
     "  <scenario file=\"normal_pi.xml\"/>\n"
     "  <parameter path=\"plant.friction.fs\" distribution=\"uniform\" low=\"210 N\" high=\"390 N\"/>\n"
-    "  <parameter path=\"controller.PI.kp\" values=\"1500 V/m, 1000 V/m\"/>\n"
+    "  <parameter path=\"controller.law.kp\" values=\"1500 V/m, 1000 V/m\"/>\n"
     "</sweep>\n";
 
 const std::vector<std::string> kOutputs = {"sweep.csv", "sweep.json", "sweep_plan.json", "boxplot_Me.gp", "boxplot_mu.gp"};

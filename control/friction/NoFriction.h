@@ -9,7 +9,7 @@ public:
     std::unique_ptr<FrictionCompensation> clone() const override { return std::make_unique<NoFriction>(*this); }
     bool adaptive() const override { return false; }
     Evaluation evaluate(double, double, const Theta&) const override { return {}; }
-    DirectionalScalar perMass(const FrictionArguments<DirectionalScalar>&) const override { return DirectionalScalar(0.0); }
+    DirectionalScalar perMass(const FrictionArguments<DirectionalScalar>&) const override;
 };
 
 } // namespace hydrosim

@@ -6,8 +6,6 @@
 // observer's input, frozen at the sample's x1d'. No state, nothing to adapt.
 #include <hydrosim/control/friction/FrictionCompensation.h>
 
-#include <cmath>
-
 namespace hydrosim {
 
 struct NominalFrictionParameters {
@@ -21,16 +19,10 @@ public:
     NominalFriction(const NominalFrictionParameters& p, double mass_kg);
     std::unique_ptr<FrictionCompensation> clone() const override { return std::make_unique<NominalFriction>(*this); }
     bool adaptive() const override { return false; }
-    Evaluation evaluate(double x2, double vd, const Theta&) const override { return {{}, perMass(x2, vd)}; }
-    DirectionalScalar perMass(const FrictionArguments<DirectionalScalar>& a) const override { return perMass(a.x2, a.vd); }
+    Evaluation evaluate(double x2, double vd, const Theta&) const override;
+    DirectionalScalar perMass(const FrictionArguments<DirectionalScalar>& a) const override;
     double observerViscous_Ns_per_m() const override { return p_.viscous_Ns_per_m; }
-    double observerInput(double vd, double) const override { return perMass(0.0, vd); }
-
-    template <class T> T perMass(const T& x2_m_per_s, const T& vd_m_per_s) const {
-        using std::atan2;
-        return (p_.viscous_Ns_per_m * x2_m_per_s + p_.coulomb_N * atan2(p_.coulombShape_s_per_m * vd_m_per_s, T(1.0))) /
-               mass_kg_;
-    }
+    double observerInput(double vd, double) const override;
 
 private:
     NominalFrictionParameters p_;

@@ -14,16 +14,8 @@ public:
     explicit ViscousCompensation(const ViscousCompensationParameters& p) : p_(p) {}
     std::unique_ptr<FrictionCompensation> clone() const override { return std::make_unique<ViscousCompensation>(*this); }
     bool adaptive() const override { return true; }
-    Evaluation evaluate(double x2, double vd, const Theta& theta) const override {
-        const double v = p_.velocity == FrictionVelocity::Reference ? vd : x2;
-        Evaluation e;
-        e.phi = {0.0, 0.0, v};
-        e.perMass = theta[0] * e.phi[0] + theta[1] * e.phi[1] + theta[2] * e.phi[2];
-        return e;
-    }
-    DirectionalScalar perMass(const FrictionArguments<DirectionalScalar>& a) const override {
-        return a.theta3 * (p_.velocity == FrictionVelocity::Reference ? a.vd : a.x2);
-    }
+    Evaluation evaluate(double x2, double vd, const Theta& theta) const override;
+    DirectionalScalar perMass(const FrictionArguments<DirectionalScalar>& a) const override;
 
 private:
     ViscousCompensationParameters p_;

@@ -15,7 +15,7 @@
     <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
     <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="1200 V/m" ki="20000 V/(m*s)"/>
+      <law kp="1200 V/m" ki="20000 V/(m*s)"/>
     </controller>
     <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   </actuator>

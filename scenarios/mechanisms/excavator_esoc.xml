@@ -27,8 +27,9 @@
     <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
     <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
     <controller type="ESOC" Ts="0.5 ms">
-      <ESOC v1="200 1/s" v2="200 1/s" v3="100 1/s" omega0="200 rad/s"
-            nominal_viscous="4000 N*s/m" nominal_coulomb="100 N" coulomb_shape="900 s/m"/>
+      <estimator type="eso" omega0="200 rad/s"/>
+      <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
+      <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
     </controller>
   </actuator>
 
@@ -43,8 +44,9 @@
     <barrel link="boom" x="0.45 m" y="0.10 m" z="0 m"/>
     <rod link="stick" x="-0.15 m" y="0.10 m" z="0 m"/>
     <controller type="ESOC" Ts="0.5 ms">
-      <ESOC v1="200 1/s" v2="200 1/s" v3="100 1/s" omega0="200 rad/s"
-            nominal_viscous="4000 N*s/m" nominal_coulomb="100 N" coulomb_shape="900 s/m"/>
+      <estimator type="eso" omega0="200 rad/s"/>
+      <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
+      <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
     </controller>
   </actuator>
 
@@ -57,8 +59,9 @@
     <barrel link="stick" x="0.15 m" y="0.07 m" z="0 m"/>
     <rod link="bucket" x="-0.06 m" y="0.06 m" z="0 m"/>
     <controller type="ESOC" Ts="0.5 ms">
-      <ESOC v1="200 1/s" v2="200 1/s" v3="100 1/s" omega0="400 rad/s"
-            nominal_viscous="4000 N*s/m" nominal_coulomb="100 N" coulomb_shape="900 s/m"/>
+      <estimator type="eso" omega0="400 rad/s"/>
+      <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
+      <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
     </controller>
   </actuator>
 

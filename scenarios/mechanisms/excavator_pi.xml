@@ -20,7 +20,7 @@
     <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
     <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="500 V/m" ki="20000 V/(m*s)"/>
+      <law kp="500 V/m" ki="20000 V/(m*s)"/>
     </controller>
   </actuator>
 
@@ -35,7 +35,7 @@
     <barrel link="boom" x="0.45 m" y="0.10 m" z="0 m"/>
     <rod link="stick" x="-0.15 m" y="0.10 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="500 V/m" ki="20000 V/(m*s)"/>
+      <law kp="500 V/m" ki="20000 V/(m*s)"/>
     </controller>
   </actuator>
 
@@ -48,7 +48,7 @@
     <barrel link="stick" x="0.15 m" y="0.07 m" z="0 m"/>
     <rod link="bucket" x="-0.06 m" y="0.06 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="500 V/m" ki="20000 V/(m*s)"/>
+      <law kp="500 V/m" ki="20000 V/(m*s)"/>
     </controller>
   </actuator>
 

@@ -19,7 +19,7 @@
     <barrel link="world" x="0.492403876506104 m" y="-0.0868240888334652 m" z="0 m"/>
     <rod link="platform" x="0.192836282905962 m" y="-0.229813332935693 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="1500 V/m" ki="30000 V/(m*s)"/>
+      <law kp="1500 V/m" ki="30000 V/(m*s)"/>
     </controller>
   </actuator>
 
@@ -28,7 +28,7 @@
     <barrel link="world" x="0.492403876506104 m" y="0.0868240888334652 m" z="0 m"/>
     <rod link="platform" x="0.192836282905962 m" y="0.229813332935693 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="1500 V/m" ki="30000 V/(m*s)"/>
+      <law kp="1500 V/m" ki="30000 V/(m*s)"/>
     </controller>
   </actuator>
 
@@ -37,7 +37,7 @@
     <barrel link="world" x="-0.171010071662834 m" y="0.469846310392954 m" z="0 m"/>
     <rod link="platform" x="0.102606042997701 m" y="0.281907786235773 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="1500 V/m" ki="30000 V/(m*s)"/>
+      <law kp="1500 V/m" ki="30000 V/(m*s)"/>
     </controller>
   </actuator>
 
@@ -46,7 +46,7 @@
     <barrel link="world" x="-0.32139380484327 m" y="0.383022221559489 m" z="0 m"/>
     <rod link="platform" x="-0.295442325903662 m" y="0.0520944533000791 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="1500 V/m" ki="30000 V/(m*s)"/>
+      <law kp="1500 V/m" ki="30000 V/(m*s)"/>
     </controller>
   </actuator>
 
@@ -55,7 +55,7 @@
     <barrel link="world" x="-0.32139380484327 m" y="-0.383022221559489 m" z="0 m"/>
     <rod link="platform" x="-0.295442325903662 m" y="-0.0520944533000791 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="1500 V/m" ki="30000 V/(m*s)"/>
+      <law kp="1500 V/m" ki="30000 V/(m*s)"/>
     </controller>
   </actuator>
 
@@ -64,7 +64,7 @@
     <barrel link="world" x="-0.171010071662834 m" y="-0.469846310392954 m" z="0 m"/>
     <rod link="platform" x="0.102606042997701 m" y="-0.281907786235773 m" z="0 m"/>
     <controller type="PI" Ts="0.5 ms">
-      <PI kp="1500 V/m" ki="30000 V/(m*s)"/>
+      <law kp="1500 V/m" ki="30000 V/(m*s)"/>
     </controller>
   </actuator>
 

@@ -5,14 +5,16 @@
   <plant file="../models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="1.256 rad/s" ramp_time_constant="1 s"/>
   <controller type="OFALuGre" Ts="0.5 ms">
-    <OFALuGre k1="500 1/s" k2s="3000 1/s" k3s="0.015 V*s2/m" k4s="400 1/s" omega0="300 rad/s" omega1="0.01 m/s2"
-              r1="2e-4" r2="2e-4 s" z_min="-2e-5 m" z_max="2e-5 m"
-              adaptation="true" velocity_rate="observer" friction_bandwidth="inf">
+    <estimator type="paper" omega0="300 rad/s" omega1="0.01 m/s2" k4s="400 1/s" velocity_rate="observer"/>
+    <friction type="lugre" velocity="estimate" r1="2e-4" r2="2e-4 s" z_min="-2e-5 m" z_max="2e-5 m">
+      <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
+    </friction>
+    <adaptation type="projection">
       <theta1 min="-1e7 1/s2" max="1e7 1/s2" initial="8e6 1/s2" gamma="2e7"/>
       <theta2 min="500 1/s" max="1500 1/s" initial="1200 1/s" gamma="4e8"/>
       <theta3 min="100 1/s" max="200 1/s" initial="150 1/s" gamma="2e3"/>
-      <nominal_friction fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
-    </OFALuGre>
+    </adaptation>
+    <law type="arc" k1="500 1/s" k2s="3000 1/s" k3s="0.015 V*s2/m"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>

@@ -7,8 +7,9 @@
        from -8.5 to -202 1/s, the softer position loop keeps the sampled loop stable on the
        Stribeck branch. -->
   <controller type="ESOC" Ts="0.5 ms">
-    <ESOC v1="200 1/s" v2="200 1/s" v3="100 1/s" omega0="800 rad/s"
-          nominal_viscous="4000 N*s/m" nominal_coulomb="100 N" coulomb_shape="900 s/m"/>
+    <estimator type="eso" omega0="800 rad/s"/>
+    <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
+    <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>

@@ -1,0 +1,7 @@
+#include <hydrosim/control/friction/NoFriction.h>
+
+namespace hydrosim {
+
+DirectionalScalar NoFriction::perMass(const FrictionArguments<DirectionalScalar>&) const { return DirectionalScalar(0.0); }
+
+} // namespace hydrosim
