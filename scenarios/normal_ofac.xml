@@ -3,10 +3,10 @@
 <scenario name="normal_ofac">
   <plant file="models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s" ramp_time_constant="1 s"/>
-  <!-- Retuned (README "Controllers"): the paper's law on the ESOC's extended state observer
-       (state_observer="eso"), the LuGre friction evaluated on the reference velocity and band-limited
-       to 600 rad/s, r1 = r2 = 0, k1 = 120, k2s = 150 1/s, k3s = 0.022 V*s2/m (170 rad/s through g), ESO at 1000 rad/s.
-       The paper's gains and law: paper_gains/normal_ofac.xml. -->
+  <!-- A composition of its own, not the paper's (README "Controllers"): the tuned OFALuGre's
+       blocks with the viscous friction model theta3 v instead of the LuGre one, as the paper's OFAC
+       is its OFALuGre without the friction observers. The paper's composition with its gains:
+       paper_gains/normal_ofac.xml. -->
   <controller name="OFAC" Ts="0.5 ms">
     <estimator type="eso" omega0="1000 rad/s"/>
     <friction type="viscous" velocity="reference"/>
