@@ -121,6 +121,8 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     r.rows = std::move(recorder.rows());
     r.signalNames = std::move(recorder.signalNames());
     if (options.rowSinks.empty()) r.signalValues = std::move(recorder.signalValues());
+    r.finalSignals.resize(r.signalNames.size());
+    scenario.bench().controller().signalValues(r.finalSignals.data());
     r.stats = run.stats;
     r.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;

@@ -117,10 +117,23 @@ Loaded loadFolder(const fs::path& dir) {
     return l;
 }
 
+// The names of the estimates some run ended with (theta_hat), in order of first appearance.
+std::vector<std::string> estimateNames(const Loaded& l) {
+    std::vector<std::string> names;
+    for (const auto& [i, j] : l.results)
+        for (const Json& r : j.at("runs"))
+            if (r.contains("estimates_end"))
+                for (const auto& [name, v] : r.at("estimates_end").items())
+                    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    return names;
+}
+
 std::string csvText(const Loaded& l) {
+    const std::vector<std::string> estimates = estimateNames(l);
     std::string s = "sample,controller";
     for (const std::string& p : l.paths) s += "," + p;
     for (const char* k : kIndexes) s += std::string(",") + k;
+    for (const std::string& e : estimates) s += "," + e + "_end";
     s += ",status\n";
     for (const auto& [i, j] : l.results)
         for (const Json& r : j.at("runs")) {
@@ -128,6 +141,10 @@ std::string csvText(const Loaded& l) {
             for (const Json& v : j.at("values")) s += "," + (v.at("si").is_null() ? v.at("text").get<std::string>() : number(v.at("si").get<double>()));
             const bool ok = r.at("status") == "ok";
             for (const char* k : kIndexes) s += "," + (ok ? number(r.at(k).get<double>()) : std::string());
+            for (const std::string& e : estimates) {
+                const bool has = ok && r.contains("estimates_end") && r.at("estimates_end").contains(e);
+                s += "," + (has ? number(r.at("estimates_end").at(e).get<double>()) : std::string());
+            }
             s += ok ? ",ok\n" : ",diverged at " + number(r.at("time_s").get<double>()) + " s\n";
         }
     return s;
@@ -384,6 +401,10 @@ Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, in
             const Json summary = summaryJson(runScenario(r.spec, options));
             j["status"] = "ok";
             for (const char* k : kIndexes) j[k] = summary.at(k);
+            // An adaptive controller's theta_hat at the end, to set against the sample's plant.
+            if (summary.contains("estimates_end"))
+                for (const auto& [name, value] : summary.at("estimates_end").items())
+                    if (name.rfind("theta", 0) == 0) j["estimates_end"][name] = value;
         } catch (const SimulationFailure& e) {
             j["status"] = "diverged";
             j["time_s"] = e.time_s();

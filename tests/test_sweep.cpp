@@ -14,6 +14,7 @@
 #include <fstream>
 #include <random>
 #include <regex>
+#include <sstream>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -193,7 +194,23 @@ TEST(Sweep, JobCountsGiveByteIdenticalResultsAndRankings) {
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
     EXPECT_EQ(csv.substr(0, csv.find('\n')),
               "sample,controller,plant.friction.fs,plant.mechanics.mass,sensor.noise_std,controller.Ts,"
-              "Me_mm,mu_mm,sigma_mm,u_max_V,saturated_fraction,status");
+              "Me_mm,mu_mm,sigma_mm,u_max_V,saturated_fraction,theta1_hat_per_s2_end,theta2_hat_per_s_end,"
+              "theta3_hat_per_s_end,status");
+    // theta_hat at the end: for the two adaptive controllers only, inside their projection bounds
+    // (theta3 in [100, 200] 1/s in the tuned files).
+    std::istringstream rows(csv.substr(csv.find('\n') + 1));
+    for (std::string row; std::getline(rows, row);) {
+        std::vector<std::string> f;
+        std::stringstream cells(row);
+        for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+        ASSERT_EQ(f.size(), 15u) << row;
+        const bool adaptive = f[1] == "OFALuGre" || f[1] == "OFAC";
+        EXPECT_EQ(f[13].empty(), !adaptive) << row;
+        if (adaptive) {
+            EXPECT_GE(std::stod(f[13]), 100.0) << row;
+            EXPECT_LE(std::stod(f[13]), 200.0) << row;
+        }
+    }
     const auto j = nlohmann::json::parse(slurp(d / "a" / "sweep.json"));
     std::size_t ranked = 0, best = 0;
     for (const auto& [k, n] : j["rankings_by_Me"].items()) ranked += n.get<std::size_t>();
