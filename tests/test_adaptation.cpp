@@ -5,27 +5,30 @@
 // with N from the controller's nominal LuGre curve, an ideal valve, the command held over each
 // sample Ts = 0.5 ms and y = x1 exactly.
 //
-// Configuration: an earlier tuned set (k1 = k2s = 200 1/s, k3s = 0.0131 V s^2/m, r1 = r2 = 0,
-// friction on the reference velocity, band-limited to 600 rad/s; the numbers below were measured
-// with it, while scenarios/normal_ofalugre.xml now has k1 = 120, k2s = 150 1/s, k3s = 0.022 V s^2/m
-// on the ESO at 1000 rad/s) with two choices, both measured in this plant with theta^3(0) = 180,
-// true 133.3 1/s:
-//  - state_observer = paper, not eso. On the ESO the mismatch theta~3 x2 (rms 1.07 m/s^2 here) is
+// Configuration: the OFALuGre composition in an earlier tuned set (<law type="arc" k1="200 1/s"
+// k2s="200 1/s" k3s="0.0131 V*s2/m">, <friction type="lugre" velocity="reference" r1="0" r2="0 s">,
+// <band_limit bandwidth="600 rad/s">; the numbers below were measured with it, while
+// scenarios/normal_ofalugre.xml now has k1 = 120, k2s = 150 1/s, k3s = 0.022 V s^2/m on
+// <estimator type="eso" omega0="1000 rad/s">) with two choices, both measured in this plant with
+// theta^3(0) = 180, true 133.3 1/s:
+//  - <estimator type="paper">, not "eso". On the ESO the mismatch theta~3 x2 (rms 1.07 m/s^2 here) is
 //    absorbed by the ESO's own states (x^3 - x3 follows theta~3 x2 to a residual of 0.14 m/s^2 rms)
 //    and cancelled through x^4 in u, so e^2 carries almost no information: with theta^ frozen,
 //    mean(phi3 e^2) = 2.7e-7 m^2/s^2 on the ESO against 1.4e-4 with the paper's observer (500 times
 //    less), and theta^3 moves 0.5 1/s in 10 s at Gamma3 = 2e5 (the paper's observer: 50 1/s).
-//    friction_velocity (reference or estimated) makes no difference to this.
-//  - velocity_rate = observer (the paper's computable part p'). With "measured" (y' over the
-//    last sample) theta^3 settles about 4 1/s low whatever the truth (129.5 for 133.3, 176 for 180,
-//    146 for 150), a bias from the one-sample lag of that rate; with "observer" it settles at 133.4.
+//    The friction's velocity ("reference" or "estimate") makes no difference to this.
+//  - <estimator type="paper" velocity_rate="observer"> (the paper's computable part p'). With
+//    "measured" (y' over the last sample) theta^3 settles about 4 1/s low whatever the truth
+//    (129.5 for 133.3, 176 for 180, 146 for 150), a bias from the one-sample lag of that rate;
+//    with "observer" it settles at 133.4.
 // Gamma3 is raised from the paper's 2e3 to 2e5: with x3 tracking a2, e^2' = -k2s e^2 + theta~^T phi1,
 // so at the trajectory's 0.5 Hz e^2 ~ theta~3 phi3 / k2s and theta~3' ~ -(Gamma3 mean(phi3^2) / k2s)
 // theta~3. mean(phi3^2) = 5.4e-4 m^2/s^2 on the normal trajectory (5.2e-4 over 1-10 s, 5.6e-4 over
 // 3-10 s), so the time constant is k2s / (Gamma3 mean(phi3^2)) = 185 s at Gamma3 = 2e3 and 1.9 s at
 // 2e5; with theta^ frozen the measured mean(phi3 e^2) = 1.36e-4 m^2/s^2 is within 8 % of the
 // predicted 46.7 * 5.4e-4 / 200 = 1.26e-4.
-#include <hydrosim/control/OFALuGreController.h>
+#include "ComposedHarness.h"
+
 #include <hydrosim/model/AtanSineTrajectory.h>
 
 #include <gtest/gtest.h>
@@ -36,6 +39,7 @@
 #include <cstdio>
 
 using namespace hydrosim;
+using hydrosim::testing::makeComposed;
 
 namespace {
 
@@ -49,11 +53,12 @@ struct RunResult {
 };
 
 // The closed loop for duration [s] on the normal trajectory; trueTheta the plant's [sigma0, sigma1, sigma2]/M.
-RunResult runLoop(const OFALuGreParameters& p, const std::array<double, 3>& trueTheta, double duration_s) {
+RunResult runLoop(const ControllerComposition& p, const std::array<double, 3>& trueTheta, double duration_s) {
     const HydraulicDesignModel model;
-    const LuGreFriction lugre(p.nominalFriction);
+    const LuGreFriction lugre(std::get<LuGreCompensationParameters>(p.friction).nominal);
     const double c1 = model.c1(), c2 = model.c2();
-    OFALuGreController c(p, model, kTs);
+    const std::unique_ptr<ComposedController> composed = makeComposed(p, model, kTs);
+    ComposedController& c = *composed;
     const AtanSineTrajectory ref(0.01, 3.14, 1.0);
 
     using S = std::array<double, 4>;  // x1 [m], x2 [m/s], x3 [m/s^2], z [m]
@@ -109,31 +114,38 @@ RunResult runLoop(const OFALuGreParameters& p, const std::array<double, 3>& true
 }
 
 // The tuned set the header names, with the two changes it explains.
-OFALuGreParameters adaptingConfiguration() {
-    OFALuGreParameters p;
-    p.k1_per_s = 200;
-    p.k2s_per_s = 200;
-    p.k3s_V_s2_per_m = 0.0131;
-    p.k4s_per_s = 400;
-    p.omega0_rad_per_s = 300;
-    p.omega1_m_per_s2 = 0.01;
-    p.observer.r1 = 0;
-    p.observer.r2_s = 0;
-    p.observer.zMin_m = -2e-5;
-    p.observer.zMax_m = 2e-5;
-    p.frictionBandwidth_rad_per_s = 600;
-    p.frictionFromReference = true;
-    p.esoOmega0_rad_per_s = 600;
-    p.stateObserver = OFALuGreParameters::StateObserver::Paper;       // tuned: ESO
-    p.velocityRate = OFALuGreParameters::VelocityRate::Observer;      // tuned: Measured
-    p.thetaMin = {-1e7, 500, 100};
-    p.thetaMax = {1e7, 1500, 200};
-    p.theta0 = {8e6, 1200, 180};
-    p.gamma = {2e7, 4e8, 2e5};  // Gamma3 raised from 2e3 (header)
-    return p;
+ControllerComposition adaptingConfiguration() {
+    ControllerComposition c = *namedComposition("OFALuGre");
+    PaperEstimatorParameters e;  // tuned: <estimator type="eso" omega0="600 rad/s">
+    e.omega0_rad_per_s = 300;
+    e.omega1_m_per_s2 = 0.01;
+    e.k4s_per_s = 400;
+    e.velocityRate = PaperEstimatorParameters::VelocityRate::Observer;  // tuned: "measured"
+    c.estimator = e;
+    LuGreCompensationParameters f;
+    f.velocity = FrictionVelocity::Reference;
+    f.observer.r1 = 0;
+    f.observer.r2_s = 0;
+    f.observer.zMin_m = -2e-5;
+    f.observer.zMax_m = 2e-5;
+    c.friction = f;
+    ProjectionAdaptationParameters a;
+    a.thetaMin = {-1e7, 500, 100};
+    a.thetaMax = {1e7, 1500, 200};
+    a.theta0 = {8e6, 1200, 180};
+    a.gamma = {2e7, 4e8, 2e5};  // Gamma3 raised from 2e3 (header)
+    c.adaptation = a;
+    c.bandLimit = BandLimitParameters{600};
+    c.law = ARCLawParameters{200, 200, 0.0131};  // k1, k2s [1/s], k3s [V s^2/m]
+    return c;
 }
 
-void expectInBounds(const RunResult& r, const OFALuGreParameters& p) {  // P1
+const ProjectionAdaptationParameters& adaptationOf(const ControllerComposition& c) {
+    return std::get<ProjectionAdaptationParameters>(c.adaptation);
+}
+
+void expectInBounds(const RunResult& r, const ControllerComposition& c) {  // P1
+    const ProjectionAdaptationParameters& p = adaptationOf(c);
     for (int i = 0; i < 3; ++i) {
         EXPECT_GE(r.thetaLo[i], p.thetaMin[i]) << "theta" << i + 1;
         EXPECT_LE(r.thetaHi[i], p.thetaMax[i]) << "theta" << i + 1;
@@ -143,7 +155,8 @@ void expectInBounds(const RunResult& r, const OFALuGreParameters& p) {  // P1
 } // namespace
 
 TEST(Adaptation, MovesThetaTowardThePlantsTrueValueOnAnExcitingTrajectory) {
-    const OFALuGreParameters p = adaptingConfiguration();
+    const ControllerComposition p = adaptingConfiguration();
+    const double theta3Initial = adaptationOf(p).theta0[2];
     // The plant's theta1, theta2 equal their initial estimates (sigma0 = 2.4e8 N/m, sigma1 = 3.6e4
     // N s/m over 30 kg), so the test isolates theta3; theta1 and theta2 still adapt at the paper's rates.
     const double theta3True = 4000.0 / 30.0;  // sigma2 = 4000 N s/m
@@ -162,11 +175,11 @@ TEST(Adaptation, MovesThetaTowardThePlantsTrueValueOnAnExcitingTrajectory) {
 
     // Control case: the truth equals the initial estimate, and theta^3 must stay near it
     // (measured within [177.96, 180.78], ending at 179.71; 3 1/s is 6 % of the error above).
-    const RunResult c = runLoop(p, {8e6, 1200, p.theta0[2]}, 10.0);
-    std::printf("control: theta3^ %.2f -> %.2f, true %.2f; range [%.2f, %.2f]\n", c.theta3Start, c.theta3End, p.theta0[2],
+    const RunResult c = runLoop(p, {8e6, 1200, theta3Initial}, 10.0);
+    std::printf("control: theta3^ %.2f -> %.2f, true %.2f; range [%.2f, %.2f]\n", c.theta3Start, c.theta3End, theta3Initial,
                 c.thetaLo[2], c.thetaHi[2]);
     ASSERT_TRUE(c.finite);
     expectInBounds(c, p);
-    EXPECT_LT(c.thetaHi[2] - p.theta0[2], 3.0);
-    EXPECT_LT(p.theta0[2] - c.thetaLo[2], 3.0);
+    EXPECT_LT(c.thetaHi[2] - theta3Initial, 3.0);
+    EXPECT_LT(theta3Initial - c.thetaLo[2], 3.0);
 }

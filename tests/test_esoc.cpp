@@ -1,7 +1,10 @@
 // ESOC (CONTROLLERS.md "ESOC", Yao, Jiao, Ma, IEEE TIE 2014): the extended state observer alone
 // (exact discretisation, convergence at the rate its poles give), the AutoDiff derivative of the
-// virtual control, the control law, and the closed loop on the default Simbody plant.
-#include <hydrosim/control/ESOController.h>
+// virtual control, the control law, and the closed loop on the default Simbody plant. The
+// controller is the ESOC composition (control/ControllerComposition: <estimator type="eso">,
+// <friction type="nominal">, <law type="esoc">) built by makeController.
+#include "ComposedHarness.h"
+
 #include <hydrosim/control/estimators/ExtendedStateObserver.h>
 #include <hydrosim/control/HydraulicDesignModel.h>
 #include <hydrosim/control/Sensor.h>
@@ -22,6 +25,8 @@
 #include <vector>
 
 using namespace hydrosim;
+using hydrosim::testing::Feed;
+using hydrosim::testing::makeComposed;
 
 namespace {
 
@@ -178,41 +183,49 @@ TEST(ExtendedStateObserver, OnTheDefaultModelTheHydraulicCouplingLeavesASlowErro
     EXPECT_GT(std::abs(errors[99](3)), 0.3 * std::abs(xt0(3)));
 }
 
-// (2) alpha2c' from AutoDiff is the derivative of alpha2 along the direction it is seeded with.
-TEST(ESOController, AlphaRateFromAutoDiffEqualsACentralDifference) {
+// (2) alpha2c' from AutoDiff is the derivative of alpha2 along the direction it is seeded with:
+// at every sample of a run, with the Coulomb atan steep (|x1d'| ~ 1/900 m/s, near the reversals)
+// and flat.
+TEST(ESOC, AlphaRateFromAutoDiffEqualsACentralDifference) {
     const HydraulicDesignModel m;
-    const ESOController c(ESOCParameters{}, m, kTs);
-    using Args = ESOController::Alpha2Arguments;
-    // Points with the Coulomb atan steep (x1d' ~ 1/900 m/s) and flat; directions are the rates.
-    const std::vector<std::pair<Args, Args>> cases = {
-        {{5e-3, 0.03, 0.2, 5.01e-3, 0.029}, {0.03, 0.2, 2.0, 0.029, 0.35}},
-        {{-2e-3, 1.1e-3, -0.8, -2.002e-3, 1.5e-3}, {1.1e-3, -0.8, 30.0, 1.5e-3, -4.0}},
-        {{9e-3, -4e-4, -0.1, 9.0e-3, -2e-4}, {-4e-4, -0.1, 0.5, -2e-4, 12.0}},
-    };
-    for (const auto& [at, dir] : cases) {
-        const double ad = c.alpha2Rate(at, dir);
+    const ControllerComposition p = *namedComposition("ESOC");
+    const double bs = std::get<NominalFrictionParameters>(p.friction).coulombShape_s_per_m;
+    const auto c = makeComposed(p, m, kTs);
+    Feed f;
+    double u = 0, largest = 0;
+    int steep = 0, flat = 0;
+    for (int k = 0; k < 4000; ++k) {
+        const ControllerInput in = f.at(k, u);
+        u = c->update(in);
+        const double ad = c->lastAlpha2Rate();
         const double h = 1e-6;  // [s] along the direction
-        auto shifted = [&](double s) {
-            return Args{at.x1d + s * dir.x1d, at.v1d + s * dir.v1d, at.a1d + s * dir.a1d, at.x1 + s * dir.x1, at.x2hat + s * dir.x2hat};
-        };
-        const double fd = (c.alpha2(shifted(h)) - c.alpha2(shifted(-h))) / (2 * h);
+        const double fd = (c->alpha2Along(h) - c->alpha2Along(-h)) / (2 * h);
         // Truncation h^2 f'''/6 and rounding 1e-16 |alpha2| / h are both below 1e-7 of the rate here.
-        EXPECT_NEAR(ad, fd, 1e-6 * std::abs(ad) + 1e-6) << "at x1d' = " << at.v1d;
-        EXPECT_GT(std::abs(ad), 1.0);
+        EXPECT_NEAR(ad, fd, 1e-6 * std::abs(ad) + 1e-6) << "k = " << k << ", x1d' = " << in.ref.v_m_per_s;
+        const double slope = bs * std::abs(in.ref.v_m_per_s);
+        if (slope > 0.5 && slope < 2) ++steep;
+        if (slope > 20) ++flat;
+        largest = std::max(largest, std::abs(ad));
     }
+    EXPECT_GT(steep, 3);
+    EXPECT_GT(flat, 3);
+    EXPECT_GT(largest, 1.0);
 }
 
 // The command is the law of CONTROLLERS.md with the observer's state, its own xh2', and alpha2c' by
-// central differences; reset() restores the first-sample behaviour.
-TEST(ESOController, CommandIsTheControlLawWithTheObserversOwnDerivative) {
+// central differences of alpha2 written out here; reset() restores the first-sample behaviour.
+TEST(ESOC, CommandIsTheControlLawWithTheObserversOwnDerivative) {
     HydraulicDesignModel m;
     m.flowGain_m3_per_s_V_sqrtPa = ActuatorParameters().valve.paperFlowGain();
-    const ESOCParameters p;
-    ESOController c(p, m, kTs);
-    EXPECT_EQ(c.name(), "ESOC");
+    const ControllerComposition p = *namedComposition("ESOC");
+    const double w0 = std::get<ESOEstimatorParameters>(p.estimator).omega0_rad_per_s;
+    const NominalFrictionParameters& o = std::get<NominalFrictionParameters>(p.friction);
+    const ESOCLawParameters& law = std::get<ESOCLawParameters>(p.law);
+    const auto c = makeController(p, m, kTs);
+    EXPECT_EQ(c->name(), "ESOC");
     const AtanSineTrajectory ref(0.01, 3.14, 1.0);
     auto run = [&](std::vector<double>& commands) {
-        c.reset();
+        c->reset();
         double uHeld = 0;
         for (int k = 0; k < 400; ++k) {
             ControllerInput in;
@@ -220,10 +233,10 @@ TEST(ESOController, CommandIsTheControlLawWithTheObserversOwnDerivative) {
             in.ref = ref.sample(in.t_s);
             in.y_m = in.ref.x_m + 3e-5 * std::sin(40 * in.t_s);  // a plausible tracking error
             in.uApplied_V = uHeld;
-            const double u = c.update(in);
+            const double u = c->update(in);
             commands.push_back(u);
             uHeld = std::clamp(u, -10.0, 10.0);
-            const auto sig = c.signals();
+            const auto sig = c->signals();
             ASSERT_EQ(sig.size(), 4u);
             EXPECT_EQ(sig[0].first, "eso_x1_m");
             EXPECT_EQ(sig[1].first, "eso_x2_m_per_s");
@@ -234,18 +247,20 @@ TEST(ESOController, CommandIsTheControlLawWithTheObserversOwnDerivative) {
                 EXPECT_EQ(sig[3].second, 0.0);
             }
             const double x1 = sig[0].second, x2 = sig[1].second, x3 = sig[2].second, x4 = sig[3].second;
-            const ESOParameters& o = p.observer;
-            const double x2dot = x3 - (o.nominalViscous_Ns_per_m * x2 + o.nominalCoulomb_N * std::atan(o.coulombShape_s_per_m * in.ref.v_m_per_s)) / m.mass_kg +
-                                 6 * o.omega0_rad_per_s * o.omega0_rad_per_s * (in.y_m - x1);
-            const ESOController::Alpha2Arguments at{in.ref.x_m, in.ref.v_m_per_s, in.ref.a_m_per_s2, in.y_m, x2};
-            const ESOController::Alpha2Arguments dir{in.ref.v_m_per_s, in.ref.a_m_per_s2, in.ref.j_m_per_s3, x2, x2dot};
-            const double h = 1e-6;
-            auto shifted = [&](double s) {
-                return ESOController::Alpha2Arguments{at.x1d + s * dir.x1d, at.v1d + s * dir.v1d, at.a1d + s * dir.a1d,
-                                                      at.x1 + s * dir.x1, at.x2hat + s * dir.x2hat};
+            const double x2dot = x3 - (o.viscous_Ns_per_m * x2 + o.coulomb_N * std::atan(o.coulombShape_s_per_m * in.ref.v_m_per_s)) / m.mass_kg +
+                                 6 * w0 * w0 * (in.y_m - x1);
+            // alpha2 at the sample's arguments moved by s along (x1d, x1d', x1d'', y, xh2) ->
+            // (x1d', x1d'', x1d''', xh2, xh2').
+            auto alpha2 = [&](double s) {
+                const double xd = in.ref.x_m + s * in.ref.v_m_per_s, vd = in.ref.v_m_per_s + s * in.ref.a_m_per_s2,
+                             ad = in.ref.a_m_per_s2 + s * in.ref.j_m_per_s3, y = in.y_m + s * x2, xh2 = x2 + s * x2dot;
+                const double z1 = y - xd, x2eq = vd - law.v1_per_s * z1;
+                return (o.viscous_Ns_per_m * xh2 + o.coulomb_N * std::atan(o.coulombShape_s_per_m * vd)) / m.mass_kg + ad -
+                       law.v1_per_s * xh2 + law.v1_per_s * vd - law.v2_per_s * (xh2 - x2eq);
             };
-            const double a2 = c.alpha2(at), a2dot = (c.alpha2(shifted(h)) - c.alpha2(shifted(-h))) / (2 * h);
-            const double num = m.c1() * x2 + m.c2() * x3 - x4 + a2dot - p.v3_per_s * (x3 - a2);
+            const double h = 1e-6;
+            const double a2 = alpha2(0.0), a2dot = (alpha2(h) - alpha2(-h)) / (2 * h);
+            const double num = m.c1() * x2 + m.c2() * x3 - x4 + a2dot - law.v3_per_s * (x3 - a2);
             const double expected = num / m.g(num, x3);
             EXPECT_NEAR(u, expected, 1e-6 * std::abs(expected) + 1e-9) << "k = " << k;
         }
@@ -256,7 +271,7 @@ TEST(ESOController, CommandIsTheControlLawWithTheObserversOwnDerivative) {
     EXPECT_EQ(first, second);
     ControllerInput late;
     late.t_s = 0.5;  // not one period after the last sample
-    EXPECT_THROW(c.update(late), std::logic_error);
+    EXPECT_THROW(c->update(late), std::logic_error);
 }
 
 namespace {
@@ -274,9 +289,9 @@ struct Collect : SampleSink {
     }
 };
 
-// The scenario's bench (model/BenchSystem) around an ESOController with the gains given here,
+// The scenario's bench (model/BenchSystem) around the ESOC composition given here,
 // run by RK3 at the scenario's accuracy with a TimeStepper.
-ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s) {
+ClosedLoopResult runDefaultPlant(const ControllerComposition& esoc, double duration_s) {
     using namespace SimTK;
     ScenarioSpec spec;  // defaults: the default plant, the normal trajectory, Ts = 0.5 ms, RK3 at 1e-3
     BenchParameters bp;
@@ -288,7 +303,7 @@ ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s)
     BenchSystem bench(bp,
                       std::make_shared<AtanSineTrajectory>(spec.trajectory.amplitude_m, spec.trajectory.frequency_rad_per_s,
                                                            spec.trajectory.rampTimeConstant_s),
-                      std::make_shared<ESOController>(gains, design, spec.controller.samplePeriod_s),
+                      std::shared_ptr<Controller>(makeController(esoc, design, spec.controller.samplePeriod_s)),
                       std::make_shared<Sensor>(spec.sensor, spec.simulation.seed), spec.controller.samplePeriod_s, sink);
     MultibodySystem& system = bench.system();
     State s = bench.makeInitialState();
@@ -317,8 +332,8 @@ ClosedLoopResult runDefaultPlant(const ESOCParameters& gains, double duration_s)
 // LuGre): Me = 41 um, mu = 7.2 um, peak |u| 1.02 V. What makes Me exceed the quasi-static 33 um
 // are bursts of a ~80 Hz oscillation after each reversal, the hydraulic mode that the LuGre
 // curve's negative (Stribeck) slope destabilises (see the next test).
-TEST(ESOController, TracksTheNormalTrajectoryOnTheDefaultPlantWithThePapersGains) {
-    const ClosedLoopResult r = runDefaultPlant(ESOCParameters{}, 6.0);
+TEST(ESOC, TracksTheNormalTrajectoryOnTheDefaultPlantWithThePapersGains) {
+    const ClosedLoopResult r = runDefaultPlant(*namedComposition("ESOC"), 6.0);
     EXPECT_NEAR(double(r.samples), 6.0 / kTs, 1.0);  // one sample every Ts from t = 0
     EXPECT_NEAR(r.indexes.windowEnd_s - r.indexes.windowStart_s, 2 * M_PI / 3.14, 1e-3);
     EXPECT_LT(r.indexes.Me_m, 50e-6);
@@ -333,12 +348,10 @@ TEST(ESOController, TracksTheNormalTrajectoryOnTheDefaultPlantWithThePapersGains
 // v1 + v2 = 400 instead of 900, v3 = 100), so that the linearised sampled loop with the 2nd-order
 // valve stays stable down to a total friction slope of about -3000 N s/m instead of +1100 N s/m.
 // Measured: Me = 16 um, mu = 2.4 um.
-TEST(ESOController, RetunedGainsDampTheFrictionInducedBursts) {
-    ESOCParameters retuned;
-    retuned.observer.omega0_rad_per_s = 800;
-    retuned.v1_per_s = 200;
-    retuned.v2_per_s = 200;
-    retuned.v3_per_s = 100;
+TEST(ESOC, RetunedGainsDampTheFrictionInducedBursts) {
+    ControllerComposition retuned = *namedComposition("ESOC");
+    retuned.estimator = ESOEstimatorParameters{800};  // <estimator type="eso" omega0="800 rad/s">
+    retuned.law = ESOCLawParameters{200, 200, 100};   // <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s">
     const ClosedLoopResult r = runDefaultPlant(retuned, 6.0);
     EXPECT_LT(r.indexes.Me_m, 25e-6);
     EXPECT_LT(r.indexes.mu_m, 4e-6);

@@ -1,11 +1,12 @@
 // OFALuGre / OFAC building blocks: the AD rate of a2, projection, the velocity observer's
 // frequency response, the friction observer against the plant's bristle, OFAC = OFALuGre with
-// the observers forced to zero.
+// the observers forced to zero. The controllers are the named compositions (control/
+// ControllerComposition) built by makeController.
+#include "ComposedHarness.h"
+
 #include <hydrosim/control/estimators/DualFrictionObserver.h>
-#include <hydrosim/control/OFALuGreController.h>
 #include <hydrosim/control/numerics/Projection.h>
 #include <hydrosim/control/estimators/VelocityObserver.h>
-#include <hydrosim/model/AtanSineTrajectory.h>
 
 #include <gtest/gtest.h>
 
@@ -15,52 +16,36 @@
 #include <random>
 
 using namespace hydrosim;
+using hydrosim::testing::Feed;
+using hydrosim::testing::makeComposed;
 
 namespace {
 
-// A plausible closed-loop-like input sequence: the reference plus a lagging, slightly noisy y.
-struct Feed {
-    AtanSineTrajectory ref{0.01, 3.14, 1.0};
-    double Ts = 5e-4;
-    ControllerInput at(int k, double u) const {
-        ControllerInput in;
-        in.t_s = k * Ts;
-        in.ref = ref.sample(in.t_s);
-        in.y_m = ref.sample(in.t_s - 0.004).x_m + 2e-6 * std::sin(37.0 * in.t_s);
-        in.uApplied_V = std::clamp(u, -10.0, 10.0);
-        return in;
-    }
-};
-
-OFALuGreParameters moderateGains() {
-    OFALuGreParameters p;
-    p.k2s_per_s = 300;
-    return p;
+// The paper's composition (OFALuGre or OFAC) with <law type="arc" k2s="300 1/s"> and
+// <estimator type="paper" velocity_rate="measured"> (x^2' = p' + w0 (y' - x^2) for a2'c).
+ControllerComposition moderateGains(const char* name = "OFALuGre") {
+    ControllerComposition c = *namedComposition(name);
+    std::get<ARCLawParameters>(c.law).k2s_per_s = 300;
+    std::get<PaperEstimatorParameters>(c.estimator).velocityRate = PaperEstimatorParameters::VelocityRate::Measured;
+    return c;
 }
 
 } // namespace
 
 TEST(OFALuGre, AutoDiffRateOfAlpha2EqualsACentralDifferenceAlongTheSameDirection) {
     for (bool filtered : {false, true}) {
-        OFALuGreParameters p = moderateGains();
-        if (filtered) p.frictionBandwidth_rad_per_s = 200;
-        OFALuGreController c(p, HydraulicDesignModel{}, 5e-4);
+        ControllerComposition p = moderateGains();
+        if (filtered) p.bandLimit = BandLimitParameters{200};  // <band_limit bandwidth="200 rad/s">
+        const auto c = makeComposed(p, HydraulicDesignModel{}, 5e-4);
         Feed f;
         double u = 0;
         int checked = 0;
         for (int k = 0; k < 4000; ++k) {
-            u = c.update(f.at(k, u));
+            u = c->update(f.at(k, u));
             if (k % 250 != 249) continue;
-            using A = OFALuGreController::Alpha2Args<double>;
-            const A a = c.lastArgs(), d = c.lastDirection();
-            auto along = [&](double h) {
-                return A{a.x1 + h * d.x1, a.x2 + h * d.x2, a.theta1 + h * d.theta1, a.theta2 + h * d.theta2,
-                         a.theta3 + h * d.theta3, a.z1 + h * d.z1, a.z2 + h * d.z2, a.xd + h * d.xd,
-                         a.vd + h * d.vd, a.ad + h * d.ad, a.F + h * d.F};
-            };
             const double h = 1e-7;  // s: the direction is a rate, so h is a time step
-            const double fd = (c.alpha2(along(h)) - c.alpha2(along(-h))) / (2 * h);
-            EXPECT_NEAR(c.lastAlpha2Rate(), fd, 1e-5 * std::abs(fd) + 1e-3) << "k = " << k << " filtered " << filtered;
+            const double fd = (c->alpha2Along(h) - c->alpha2Along(-h)) / (2 * h);
+            EXPECT_NEAR(c->lastAlpha2Rate(), fd, 1e-5 * std::abs(fd) + 1e-3) << "k = " << k << " filtered " << filtered;
             ++checked;
         }
         EXPECT_EQ(checked, 16);
@@ -142,30 +127,32 @@ TEST(DualFrictionObserver, TracksTheBristleStateInOpenLoopSliding) {
 }
 
 TEST(OFAC, EqualsOFALuGreWithTheObserversForcedToZero) {
-    OFALuGreParameters a = moderateGains();
-    OFALuGreParameters b = a;
-    b.frictionCompensation = false;  // OFAC
-    // OFALuGre with z^ pinned at 0 and no theta2 (the z' regressor OFAC drops):
-    a.observer.zMin_m = a.observer.zMax_m = 0;
-    a.thetaMin[1] = a.thetaMax[1] = a.theta0[1] = 0;
-    OFALuGreController ofalugre(a, HydraulicDesignModel{}, 5e-4), ofac(b, HydraulicDesignModel{}, 5e-4);
-    EXPECT_EQ(ofalugre.name(), "OFALuGre");
-    EXPECT_EQ(ofac.name(), "OFAC");
+    ControllerComposition a = moderateGains("OFALuGre");
+    const ControllerComposition b = moderateGains("OFAC");
+    // OFALuGre with z^ pinned at 0 (<friction type="lugre" z_min="0 m" z_max="0 m">) and no theta2
+    // (the z' regressor OFAC drops: <theta2 min="0" max="0" initial="0">):
+    auto& lugre = std::get<LuGreCompensationParameters>(a.friction);
+    lugre.observer.zMin_m = lugre.observer.zMax_m = 0;
+    auto& adaptation = std::get<ProjectionAdaptationParameters>(a.adaptation);
+    adaptation.thetaMin[1] = adaptation.thetaMax[1] = adaptation.theta0[1] = 0;
+    const auto ofalugre = makeController(a, HydraulicDesignModel{}, 5e-4), ofac = makeController(b, HydraulicDesignModel{}, 5e-4);
+    EXPECT_EQ(ofalugre->name(), "OFALuGre");
+    EXPECT_EQ(ofac->name(), "OFAC");
     Feed f;
     double ua = 0, ub = 0;
     for (int k = 0; k < 4000; ++k) {
-        ua = ofalugre.update(f.at(k, ua));
-        ub = ofac.update(f.at(k, ub));
+        ua = ofalugre->update(f.at(k, ua));
+        ub = ofac->update(f.at(k, ub));
         ASSERT_NEAR(ua, ub, 1e-12 * (1 + std::abs(ub))) << "k = " << k;
     }
     // And with the observers live the two differ (the test could fail).
-    OFALuGreController live(moderateGains(), HydraulicDesignModel{}, 5e-4);
+    const auto live = makeController(moderateGains(), HydraulicDesignModel{}, 5e-4);
     double ul = 0, diff = 0;
     ub = 0;
-    OFALuGreController ofac2(b, HydraulicDesignModel{}, 5e-4);
+    const auto ofac2 = makeController(b, HydraulicDesignModel{}, 5e-4);
     for (int k = 0; k < 4000; ++k) {
-        ul = live.update(f.at(k, ul));
-        ub = ofac2.update(f.at(k, ub));
+        ul = live->update(f.at(k, ul));
+        ub = ofac2->update(f.at(k, ub));
         diff = std::max(diff, std::abs(ul - ub));
     }
     EXPECT_GT(diff, 1e-3);
