@@ -8,10 +8,11 @@
 #include <hydrosim/physics/LuGreFriction.h>
 #include <hydrosim/physics/OrificeFlow.h>
 
+#include <hydrosim/control/ComposedController.h>
 #include <hydrosim/control/Controller.h>
-#include <hydrosim/control/ESOController.h>
+#include <hydrosim/control/ControllerComposition.h>
+#include <hydrosim/control/ControllerFactory.h>
 #include <hydrosim/control/HydraulicDesignModel.h>
-#include <hydrosim/control/OFALuGreController.h>
 #include <hydrosim/control/PIController.h>
 #include <hydrosim/control/Sensor.h>
 

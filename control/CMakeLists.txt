@@ -3,8 +3,6 @@ hydrosim_layer(control
   SOURCES
     PIController.cpp
     Sensor.cpp
-    ESOController.cpp
-    OFALuGreController.cpp
     ComposedController.cpp
     ControllerComposition.cpp
     ControllerFactory.cpp

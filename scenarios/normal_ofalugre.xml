@@ -4,7 +4,7 @@
   <plant file="models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s" ramp_time_constant="1 s"/>
   <!-- Retuned (README "Controllers"): the paper's law on the ESOC's extended state observer
-       (state_observer="eso"), the LuGre friction evaluated on the reference velocity and band-limited
+       (<estimator type="eso">), the LuGre friction evaluated on the reference velocity and band-limited
        to 600 rad/s, r1 = r2 = 0, k1 = 120, k2s = 150 1/s, k3s = 0.022 V*s2/m (170 rad/s through g), ESO at 1000 rad/s.
        The paper's gains and law: paper_gains/normal_ofalugre.xml. -->
   <controller name="OFALuGre" Ts="0.5 ms">
