@@ -49,8 +49,12 @@ std::string compositionError(const ControllerComposition& c) {
                           std::holds_alternative<ViscousCompensationParameters>(c.friction);
     const bool adapts = !std::holds_alternative<NoAdaptation>(c.adaptation);
     if (c.isPI()) {
-        if (!std::holds_alternative<NoEstimator>(c.estimator) || !none || adapts || c.bandLimit)
-            return law + " takes no other block: PI feeds back the sampled position alone";
+        const char* extra = !std::holds_alternative<NoEstimator>(c.estimator) ? "<estimator>"
+                            : !none                                          ? "<friction>"
+                            : adapts                                         ? "<adaptation>"
+                            : c.bandLimit                                    ? "<band_limit>"
+                                                                             : nullptr;
+        if (extra) return law + " takes no " + extra + " (nor any other block): PI feeds back the sampled position alone";
         return "";
     }
     if (std::holds_alternative<NoEstimator>(c.estimator))
