@@ -332,7 +332,7 @@ namespace {
 // = 500 1/s both have e1 = 1e-4 m, x2eq = 0.02 - 500 * 1e-4 = -0.03 m/s, e^2 = 0.051 m/s.
 struct LawPoint {
     HydraulicDesignModel m;
-    DesignFormulas d{m};
+    DesignFormulas formulas{m};
     double y = 0.0101, xd = 0.01, vd = 0.02, x2 = 0.021, ad = 0.1, F = 5.0, x3 = 20.0, d = 300.0, a2dot = 1000.0;
     double e2 = 0.051;
     // e^2 checked; a2 returned.
@@ -348,7 +348,7 @@ TEST(ARCLaw, AlphaTwoAndCommandAreTheHeadersFormulas) {
     const ARCLaw law(ARCLawParameters{500, 3000, 0.015});
     const LawPoint p;
     const HydraulicDesignModel& m = p.m;
-    const DesignFormulas& d = p.d;
+    const DesignFormulas& d = p.formulas;
     // a2 = F/M + x1d'' - k1 (x^2 - x1d') - k2s e^2 = 5 + 0.1 - 500 * 0.001 - 3000 * 0.051 = -148.4 m/s^2.
     EXPECT_NEAR(p.alpha2(law), -148.4, 1e-11);
     // u = (c1 x^2 + c2 x^3 + a2'c - d) / g(+, x^3) - k3s (x^3 - a2), the numerator > 0.
@@ -362,7 +362,7 @@ TEST(ESOCLaw, AlphaTwoAndCommandAreTheHeadersFormulas) {
     const ESOCLaw law(ESOCLawParameters{500, 400, 200});
     const LawPoint p;
     const HydraulicDesignModel& m = p.m;
-    const DesignFormulas& d = p.d;
+    const DesignFormulas& d = p.formulas;
     // a2 = F/M + x1d'' - v1 xh2 + v1 x1d' - v2 e^2 = 5 + 0.1 - 10.5 + 10 - 400 * 0.051 = -15.8 m/s^2.
     EXPECT_NEAR(p.alpha2(law), -15.8, 1e-12);
     // u = [c1 xh2 + c2 xh3 - xh4 + a2'c - v3 (xh3 - a2)] / g(its sign, xh3), the numerator < 0 here.
