@@ -4,17 +4,19 @@
   <plant file="models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="1.256 rad/s" ramp_time_constant="1 s"/>
   <!-- A composition of its own, not the paper's (README "Controllers"): the ARC law on the ESOC's
-       extended state observer at 1000 rad/s, the LuGre friction evaluated on the reference velocity
+       extended state observer at 700 rad/s, the LuGre friction evaluated on the reference velocity
        (r1 = r2 = 0) and band-limited to 600 rad/s, k1 = 120, k2s = 150 1/s, k3s = 0.022 V*s2/m
-       (170 rad/s through g); the paper's theta bounds, theta(0) and Gamma. The paper's composition
-       with its gains: paper_gains/slow_ofalugre.xml. -->
+       (170 rad/s through g). theta1 (the bristle stiffness per unit mass) adapts at Gamma1 = 1e15
+       within [3.5e6, 1.05e7] 1/s2, sigma0 = 2.4e8 N/m +-30 % over 30-45 kg: its regressor z1 is about
+       1e-6 m, so the paper's Gamma1 = 2e7 leaves theta1 where it starts (README "Sweeps"). theta2,
+       theta3 as the paper. The paper's composition with its gains: paper_gains/slow_ofalugre.xml. -->
   <controller name="OFALuGre" Ts="0.5 ms">
-    <estimator type="eso" omega0="1000 rad/s"/>
+    <estimator type="eso" omega0="700 rad/s"/>
     <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
       <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
     </friction>
     <adaptation type="projection">
-      <theta1 min="-1e7 1/s2" max="1e7 1/s2" initial="8e6 1/s2" gamma="2e7"/>
+      <theta1 min="3.5e6 1/s2" max="1.05e7 1/s2" initial="8e6 1/s2" gamma="1e15"/>
       <theta2 min="500 1/s" max="1500 1/s" initial="1200 1/s" gamma="4e8"/>
       <theta3 min="100 1/s" max="200 1/s" initial="150 1/s" gamma="2e3"/>
     </adaptation>
@@ -26,7 +28,7 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="baselines/slow_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.028"/>
+    <index name="Me_mm" max="0.024"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>
