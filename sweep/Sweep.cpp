@@ -10,6 +10,7 @@
 #include <hydrosim/spec/XmlFile.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -134,6 +135,7 @@ std::string csvText(const Loaded& l) {
     for (const std::string& p : l.paths) s += "," + p;
     for (const char* k : kIndexes) s += std::string(",") + k;
     for (const std::string& e : estimates) s += "," + e + "_end";
+    if (!estimates.empty()) s += ",theta1_true_per_s2,theta2_true_per_s,theta3_true_per_s";
     s += ",status\n";
     for (const auto& [i, j] : l.results)
         for (const Json& r : j.at("runs")) {
@@ -145,6 +147,9 @@ std::string csvText(const Loaded& l) {
                 const bool has = ok && r.contains("estimates_end") && r.at("estimates_end").contains(e);
                 s += "," + (has ? number(r.at("estimates_end").at(e).get<double>()) : std::string());
             }
+            if (!estimates.empty())
+                for (std::size_t k = 0; k < 3; ++k)
+                    s += "," + (ok && r.contains("theta_true") ? number(r.at("theta_true")[k].get<double>()) : std::string());
             s += ok ? ",ok\n" : ",diverged at " + number(r.at("time_s").get<double>()) + " s\n";
         }
     return s;
@@ -159,6 +164,84 @@ std::vector<std::vector<double>> indexValues(const Loaded& l, const char* k) {
             if (runs[c].at("status") == "ok") v[c].push_back(runs[c].at(k).get<double>());
     }
     return v;
+}
+
+// theta_hat at the end against the plant's theta, per component: pairs (true, end) of the
+// controller's finished runs.
+std::array<std::vector<std::pair<double, double>>, 3> thetaPairs(const Loaded& l, std::size_t c) {
+    static const char* const names[3] = {"theta1_hat_per_s2", "theta2_hat_per_s", "theta3_hat_per_s"};
+    std::array<std::vector<std::pair<double, double>>, 3> pairs;
+    for (const auto& [i, s] : l.results) {
+        const Json& r = s.at("runs")[c];
+        if (r.at("status") != "ok" || !r.contains("theta_true") || !r.contains("estimates_end")) continue;
+        for (std::size_t k = 0; k < 3; ++k)
+            if (r.at("estimates_end").contains(names[k]))
+                pairs[k].push_back({r.at("theta_true")[k].get<double>(), r.at("estimates_end").at(names[k]).get<double>()});
+    }
+    return pairs;
+}
+
+// Per component: the medians of the true and the final theta, and their Pearson correlation over
+// the samples (null when either does not vary); null for a controller that does not adapt.
+Json thetaAgainstTrue(const Loaded& l, std::size_t c) {
+    const auto pairs = thetaPairs(l, c);
+    if (pairs[0].empty()) return nullptr;
+    Json j;
+    for (std::size_t k = 0; k < 3; ++k) {
+        const auto& p = pairs[k];
+        std::vector<double> t, e;
+        double mt = 0, me = 0;
+        for (const auto& [a, b] : p) {
+            t.push_back(a);
+            e.push_back(b);
+            mt += a / double(p.size());
+            me += b / double(p.size());
+        }
+        double stt = 0, see = 0, ste = 0;
+        for (const auto& [a, b] : p) {
+            stt += (a - mt) * (a - mt);
+            see += (b - me) * (b - me);
+            ste += (a - mt) * (b - me);
+        }
+        std::sort(t.begin(), t.end());
+        std::sort(e.begin(), e.end());
+        Json x;
+        x["true_median"] = quantile(t, 0.5);
+        x["end_median"] = quantile(e, 0.5);
+        x["correlation"] = stt > 0 && see > 0 ? Json(ste / std::sqrt(stt * see)) : Json(nullptr);
+        j["theta" + std::to_string(k + 1)] = x;
+    }
+    return j;
+}
+
+// theta_hat at the end against the true theta, one panel per component, a colour per adaptive
+// controller, with the line theta_hat = theta.
+std::string thetaScript(const Loaded& l, const std::string& stem) {
+    static const char* const labels[3] = {"theta1 = sigma0/M (1/s^2)", "theta2 = sigma1/M (1/s)", "theta3 = sigma2/M (1/s)"};
+    std::string blocks;
+    std::vector<std::size_t> adaptive;
+    for (std::size_t c = 0; c < l.controllers.size(); ++c) {
+        const auto pairs = thetaPairs(l, c);
+        if (pairs[0].empty()) continue;
+        adaptive.push_back(c);
+        for (std::size_t k = 0; k < 3; ++k) {
+            blocks += "$c" + std::to_string(c) + "k" + std::to_string(k) + " << EOD\n";
+            for (const auto& [a, b] : pairs[k]) blocks += number(a) + " " + number(b) + "\n";
+            blocks += "EOD\n";
+        }
+    }
+    if (adaptive.empty()) return "";
+    std::string s = plotHeader(stem, 1500, 500) + blocks + "set multiplot layout 1,3 title " +
+                    gnuplotQuoted(l.plan.at("name").get<std::string>() + ": theta_hat at the end against the plant's theta") + "\n";
+    for (std::size_t k = 0; k < 3; ++k) {
+        s += "set xlabel " + gnuplotQuoted("true " + std::string(labels[k])) + "\nset ylabel " +
+             gnuplotQuoted("theta_hat at the end") + "\nplot x with lines dt 2 lc rgb 'gray' title 'theta_hat = theta'";
+        for (std::size_t c : adaptive)
+            s += ", $c" + std::to_string(c) + "k" + std::to_string(k) + " using 1:2 with points pt 7 ps 0.6 lc " +
+                 std::to_string(c + 1) + " title " + gnuplotQuoted(l.controllers[c]);
+        s += "\n";
+    }
+    return s + "unset multiplot\n";
 }
 
 Json summaryOf(const Loaded& l, std::size_t& diverged) {
@@ -189,6 +272,7 @@ Json summaryOf(const Loaded& l, std::size_t& diverged) {
                     {"max", v.back()}};
         }
         cj["quantiles"] = q;
+        if (const Json t = thetaAgainstTrue(l, c); !t.is_null()) cj["theta_end_against_true"] = t;
         controllers[l.controllers[c]] = cj;
     }
     j["controllers"] = controllers;
@@ -405,6 +489,12 @@ Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, in
             if (summary.contains("estimates_end"))
                 for (const auto& [name, value] : summary.at("estimates_end").items())
                     if (name.rfind("theta", 0) == 0) j["estimates_end"][name] = value;
+            if (j.contains("estimates_end")) {
+                // The plant's true theta in the grouping of CONTROLLERS.md: [sigma0, sigma1, sigma2]/M.
+                const LuGreParameters& f = r.spec.plant.actuator.lugre;
+                const double M = r.spec.plant.mass_kg;
+                j["theta_true"] = {f.sigma0_N_per_m / M, f.sigma1_Ns_per_m / M, f.sigma2_Ns_per_m / M};
+            }
         } catch (const SimulationFailure& e) {
             j["status"] = "diverged";
             j["time_s"] = e.time_s();
@@ -450,6 +540,7 @@ SweepTotals writeSweepOutputs(const fs::path& dir) {
     };
     draw("boxplot_Me", boxplotScript(l, "Me_mm", "Me (mm)", "boxplot_Me"));
     draw("boxplot_mu", boxplotScript(l, "mu_mm", "mu (mm)", "boxplot_mu"));
+    draw("theta_against_true", thetaScript(l, "theta_against_true"));
     for (std::size_t k = 0; k < l.paths.size(); ++k) {
         const std::string stem = "scatter_" + safeStem(l.paths[k]);
         draw(stem, scatterScript(l, k, stem));

@@ -195,20 +195,26 @@ TEST(Sweep, JobCountsGiveByteIdenticalResultsAndRankings) {
     EXPECT_EQ(csv.substr(0, csv.find('\n')),
               "sample,controller,plant.friction.fs,plant.mechanics.mass,sensor.noise_std,controller.Ts,"
               "Me_mm,mu_mm,sigma_mm,u_max_V,saturated_fraction,theta1_hat_per_s2_end,theta2_hat_per_s_end,"
-              "theta3_hat_per_s_end,status");
+              "theta3_hat_per_s_end,theta1_true_per_s2,theta2_true_per_s,theta3_true_per_s,status");
     // theta_hat at the end: for the two adaptive controllers only, inside their projection bounds
-    // (theta3 in [100, 200] 1/s in the tuned files).
+    // (theta3 in [100, 200] 1/s in the tuned files); the true theta is [sigma0, sigma1, sigma2]/M of
+    // the sample's plant (bench_default's sigmas over the sampled mass).
     std::istringstream rows(csv.substr(csv.find('\n') + 1));
     for (std::string row; std::getline(rows, row);) {
         std::vector<std::string> f;
         std::stringstream cells(row);
         for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
-        ASSERT_EQ(f.size(), 15u) << row;
+        ASSERT_EQ(f.size(), 18u) << row;
         const bool adaptive = f[1] == "OFALuGre" || f[1] == "OFAC";
         EXPECT_EQ(f[13].empty(), !adaptive) << row;
+        EXPECT_EQ(f[16].empty(), !adaptive) << row;
         if (adaptive) {
             EXPECT_GE(std::stod(f[13]), 100.0) << row;
             EXPECT_LE(std::stod(f[13]), 200.0) << row;
+            const double M = std::stod(f[3]);
+            EXPECT_NEAR(std::stod(f[14]), 2.4e8 / M, 1e-9 * 2.4e8 / M) << row;
+            EXPECT_NEAR(std::stod(f[15]), 3.6e4 / M, 1e-9 * 3.6e4 / M) << row;
+            EXPECT_NEAR(std::stod(f[16]), 4000 / M, 1e-9 * 4000 / M) << row;
         }
     }
     const auto j = nlohmann::json::parse(slurp(d / "a" / "sweep.json"));
@@ -221,6 +227,11 @@ TEST(Sweep, JobCountsGiveByteIdenticalResultsAndRankings) {
     EXPECT_LE(j["controllers"]["PI"]["quantiles"]["Me_mm"]["min"].get<double>(),
               j["controllers"]["PI"]["quantiles"]["Me_mm"]["median"].get<double>());
     EXPECT_TRUE(fs::exists(d / "a" / "boxplot_Me.png"));
+    EXPECT_TRUE(fs::exists(d / "a" / "theta_against_true.png"));
+    EXPECT_TRUE(j["controllers"]["OFALuGre"].contains("theta_end_against_true"));
+    EXPECT_FALSE(j["controllers"]["PI"].contains("theta_end_against_true"));
+    // The mass varies over the samples, so the true theta3 does, and so its correlation is a number.
+    EXPECT_TRUE(j["controllers"]["OFALuGre"]["theta_end_against_true"]["theta3"]["correlation"].is_number());
 }
 
 TEST(Sweep, AnInterruptedSweepResumesRunningOnlyTheRestToTheSameFiles) {
