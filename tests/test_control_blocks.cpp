@@ -514,3 +514,33 @@ TEST(ComposedController, ResetGivesTheCommandsOfAFreshController) {
         }
     }
 }
+
+// The sweeps' frozen-adaptation comparison (scenarios/sweeps/uncertainty_*_frozen.xml) sets
+// Gamma = 0 on the projection: that is <adaptation type="frozen">, bit for bit, while the same
+// composition with its Gamma gives other commands (its theta_hat moves).
+TEST(ComposedController, ProjectionWithZeroGammaIsTheFrozenAdaptationBitForBit) {
+    const HydraulicDesignModel m(ActuatorParameters{}, 30.0);
+    const Feed f;
+    for (ControllerComposition c : composedControllers()) {
+        auto* projection = std::get_if<ProjectionAdaptationParameters>(&c.adaptation);
+        if (!projection) continue;
+        SCOPED_TRACE(c.name + " on " + kindName(c.estimator));
+        ControllerComposition zero = c, frozen = c;
+        std::get<ProjectionAdaptationParameters>(zero.adaptation).gamma = {0.0, 0.0, 0.0};
+        frozen.adaptation = FrozenAdaptationParameters{projection->theta0};
+        const auto a = makeComposed(zero, m, kTs), b = makeComposed(frozen, m, kTs), adapting = makeComposed(c, m, kTs);
+        double u = 0, uAdapting = 0;
+        bool differs = false;
+        for (int k = 0; k < 3000; ++k) {
+            const ControllerInput in = f.at(k, u);
+            const double ua = a->update(in), ub = b->update(in);
+            ASSERT_TRUE(sameBits(ua, ub)) << "sample " << k << ": " << ua << " vs " << ub;
+            expectSameSignals(*a, *b, k);
+            uAdapting = adapting->update(in);
+            differs = differs || !sameBits(ua, uAdapting);
+            u = ua;
+        }
+        EXPECT_TRUE(differs) << "the adapting controller gave the frozen one's commands";
+        EXPECT_NE(adapting->theta(), b->theta());
+    }
+}
