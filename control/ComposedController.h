@@ -29,6 +29,7 @@ public:
     ComposedController& operator=(const ComposedController&) = delete;
 
     std::string name() const override { return name_; }
+    std::unique_ptr<Controller> clone() const override { return std::make_unique<ComposedController>(*this); }
     void reset() override;
     double update(const ControllerInput& in) override;
     // The ARC law logs the paper's variables (theta1..3_hat, x2_hat, x3_hat, z1_hat, z2_hat,

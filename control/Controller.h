@@ -2,6 +2,7 @@
 // The digital controller interface: one update per sample period maps the sampled position (and
 // the reference with its derivatives) to a valve command. No Simbody here, so the same object can
 // run on a real rig; model/ControllerEventHandler adapts it to a Simbody PeriodicEventHandler.
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,8 @@ class Controller {
 public:
     virtual ~Controller() = default;
     virtual std::string name() const = 0;
+    // A copy with its state as it is now: to checkpoint a run, or to try a branch from here.
+    virtual std::unique_ptr<Controller> clone() const = 0;
     // Back to the state at t = 0 (integrators, observers, estimates).
     virtual void reset() = 0;
     // One sample: returns the unsaturated command [V]; the caller saturates and holds it.

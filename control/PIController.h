@@ -15,6 +15,7 @@ class PIController : public Controller {
 public:
     PIController(const PIGains& gains, double samplePeriod_s);
     std::string name() const override { return "PI"; }
+    std::unique_ptr<Controller> clone() const override { return std::make_unique<PIController>(*this); }
     void reset() override;
     double update(const ControllerInput& in) override;
     std::vector<std::string> signalNames() const override;

@@ -477,16 +477,27 @@ TEST(ComposedController, ACopyMadeMidRunGivesBitIdenticalCommands) {
         const auto original = makeComposed(c, m, kTs);
         double u = 0;
         for (int k = 0; k < 1500; ++k) u = original->update(f.at(k, u));
-        ComposedController copy(*original);
-        expectSameSignals(*original, copy, 1500);
+        const std::unique_ptr<Controller> copy = original->clone();
+        expectSameSignals(*original, *copy, 1500);
         for (int k = 1500; k < 3000; ++k) {
             const ControllerInput in = f.at(k, u);
-            const double ua = original->update(in), ub = copy.update(in);
+            const double ua = original->update(in), ub = copy->update(in);
             ASSERT_TRUE(std::isfinite(ua)) << "sample " << k;
             ASSERT_TRUE(sameBits(ua, ub)) << "sample " << k << ": " << ua << " vs " << ub;
-            expectSameSignals(*original, copy, k);
+            expectSameSignals(*original, *copy, k);
             u = ua;
         }
+    }
+    // PI's integral travels with its clone too.
+    PIController pi(PIGains{}, kTs);
+    double u = 0;
+    for (int k = 0; k < 100; ++k) u = pi.update(f.at(k, u));
+    const std::unique_ptr<Controller> copy = pi.clone();
+    for (int k = 100; k < 200; ++k) {
+        const ControllerInput in = f.at(k, u);
+        const double ua = pi.update(in), ub = copy->update(in);
+        ASSERT_TRUE(sameBits(ua, ub)) << "sample " << k;
+        u = ua;
     }
 }
 
