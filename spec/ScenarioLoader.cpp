@@ -369,6 +369,12 @@ int readKind(ElementReader& e, const std::vector<std::string>& kinds, int curren
 
 std::vector<std::string> kindNames(std::initializer_list<const char*> names) { return {names.begin(), names.end()}; }
 
+// The slot's parameters of kind T: its own if it has that kind, else T's defaults (the paper's).
+template <class T, class Slot> T& parametersOf(Slot& slot) {
+    if (!std::holds_alternative<T>(slot)) slot = T{};
+    return std::get<T>(slot);
+}
+
 void readVelocity(ElementReader& e, FrictionVelocity& v) {
     e.choice("velocity", {{"estimate", FrictionVelocity::Estimate}, {"reference", FrictionVelocity::Reference}}, v);
 }
@@ -377,8 +383,7 @@ void readEstimator(ElementReader& e, EstimatorChoice& slot, const Field& named) 
     const int kind = readKind(e, kindNames({"none", "paper", "eso"}), int(slot.index()), named);
     if (kind == 0) slot = NoEstimator{};
     if (kind == 1) {
-        if (!std::holds_alternative<PaperEstimatorParameters>(slot)) slot = PaperEstimatorParameters{};
-        auto& p = std::get<PaperEstimatorParameters>(slot);
+        auto& p = parametersOf<PaperEstimatorParameters>(slot);
         e.quantity("omega0", D::AngularFrequency, p.omega0_rad_per_s, Range::between(1.0, false, INFINITY, false));
         e.quantity("omega1", D::Acceleration, p.omega1_m_per_s2, Range::nonNegative());
         e.quantity("k4s", D::Rate, p.k4s_per_s, Range::nonNegative());
@@ -388,8 +393,7 @@ void readEstimator(ElementReader& e, EstimatorChoice& slot, const Field& named) 
                  p.velocityRate);
     }
     if (kind == 2) {
-        if (!std::holds_alternative<ESOEstimatorParameters>(slot)) slot = ESOEstimatorParameters{};
-        e.quantity("omega0", D::AngularFrequency, std::get<ESOEstimatorParameters>(slot).omega0_rad_per_s, Range::positive());
+        e.quantity("omega0", D::AngularFrequency, parametersOf<ESOEstimatorParameters>(slot).omega0_rad_per_s, Range::positive());
     }
 }
 
@@ -397,8 +401,7 @@ void readFriction(ElementReader& e, FrictionChoice& slot, const Field& named) {
     const int kind = readKind(e, kindNames({"none", "lugre", "viscous", "nominal"}), int(slot.index()), named);
     if (kind == 0) slot = NoFrictionParameters{};
     if (kind == 1) {
-        if (!std::holds_alternative<LuGreCompensationParameters>(slot)) slot = LuGreCompensationParameters{};
-        auto& p = std::get<LuGreCompensationParameters>(slot);
+        auto& p = parametersOf<LuGreCompensationParameters>(slot);
         readVelocity(e, p.velocity);
         e.quantity("r1", D::Dimensionless, p.observer.r1, Range::nonNegative());
         e.quantity("r2", D::Time, p.observer.r2_s, Range::nonNegative());
@@ -407,12 +410,10 @@ void readFriction(ElementReader& e, FrictionChoice& slot, const Field& named) {
         e.child("nominal", [&](ElementReader& f) { readStribeckCurve(f, p.nominal); });
     }
     if (kind == 2) {
-        if (!std::holds_alternative<ViscousCompensationParameters>(slot)) slot = ViscousCompensationParameters{};
-        readVelocity(e, std::get<ViscousCompensationParameters>(slot).velocity);
+        readVelocity(e, parametersOf<ViscousCompensationParameters>(slot).velocity);
     }
     if (kind == 3) {
-        if (!std::holds_alternative<NominalFrictionParameters>(slot)) slot = NominalFrictionParameters{};
-        auto& p = std::get<NominalFrictionParameters>(slot);
+        auto& p = parametersOf<NominalFrictionParameters>(slot);
         e.quantity("viscous", D::Damping, p.viscous_Ns_per_m, Range::nonNegative());
         e.quantity("coulomb", D::Force, p.coulomb_N, Range::nonNegative());
         e.quantity("coulomb_shape", D::InverseVelocity, p.coulombShape_s_per_m, Range::nonNegative());
@@ -442,13 +443,11 @@ void readAdaptation(ElementReader& e, AdaptationChoice& slot, const Field& named
     const int kind = readKind(e, kindNames({"none", "projection", "frozen"}), int(slot.index()), named);
     if (kind == 0) slot = NoAdaptation{};
     if (kind == 1) {
-        if (!std::holds_alternative<ProjectionAdaptationParameters>(slot)) slot = ProjectionAdaptationParameters{};
-        auto& p = std::get<ProjectionAdaptationParameters>(slot);
+        auto& p = parametersOf<ProjectionAdaptationParameters>(slot);
         readThetas(e, p.theta0, &p.thetaMin, &p.thetaMax, &p.gamma);
     }
     if (kind == 2) {
-        if (!std::holds_alternative<FrozenAdaptationParameters>(slot)) slot = FrozenAdaptationParameters{};
-        readThetas(e, std::get<FrozenAdaptationParameters>(slot).theta0, nullptr, nullptr, nullptr);
+        readThetas(e, parametersOf<FrozenAdaptationParameters>(slot).theta0, nullptr, nullptr, nullptr);
     }
 }
 
@@ -456,21 +455,18 @@ void readLaw(ElementReader& e, LawChoice& slot, const Field& named) {
     const int kind = readKind(e, kindNames({"pi", "arc", "esoc"}), int(slot.index()), named);
     const Range positive = Range::positive(), nonNegative = Range::nonNegative();
     if (kind == 0) {
-        if (!std::holds_alternative<PIGains>(slot)) slot = PIGains{};
-        auto& p = std::get<PIGains>(slot);
+        auto& p = parametersOf<PIGains>(slot);
         e.quantity("kp", D::ProportionalGain, p.kp_V_per_m, nonNegative);
         e.quantity("ki", D::IntegralGain, p.ki_V_per_m_s, nonNegative);
     }
     if (kind == 1) {
-        if (!std::holds_alternative<ARCLawParameters>(slot)) slot = ARCLawParameters{};
-        auto& p = std::get<ARCLawParameters>(slot);
+        auto& p = parametersOf<ARCLawParameters>(slot);
         e.quantity("k1", D::Rate, p.k1_per_s, positive);
         e.quantity("k2s", D::Rate, p.k2s_per_s, nonNegative);
         e.quantity("k3s", D::VoltPerAcceleration, p.k3s_V_s2_per_m, nonNegative);
     }
     if (kind == 2) {
-        if (!std::holds_alternative<ESOCLawParameters>(slot)) slot = ESOCLawParameters{};
-        auto& p = std::get<ESOCLawParameters>(slot);
+        auto& p = parametersOf<ESOCLawParameters>(slot);
         e.quantity("v1", D::Rate, p.v1_per_s, positive);
         e.quantity("v2", D::Rate, p.v2_per_s, nonNegative);
         e.quantity("v3", D::Rate, p.v3_per_s, nonNegative);
