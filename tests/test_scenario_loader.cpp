@@ -859,3 +859,71 @@ TEST(Overrides, CannotCreateARequiredElement) {
     expectContains(errorOf(noTrajectory, {{"trajectory.type", "constant"}}),
                    {"--set trajectory.type=constant:", "no <trajectory>", "required"});
 }
+
+// Controllers as compositions (README "Controllers"): a meaningless combination cannot be written,
+// and each refusal names the file, the line and the block.
+TEST(ControllerCompositions, MeaninglessOrContradictoryBlocksAreRefusedNamingTheLine) {
+    const std::string ctl = "  <controller type=\"PI\" Ts=\"0.5 ms\">\n    <law kp=\"1500 V/m\" ki=\"500 V/(m*s)\"/>\n  </controller>";
+    auto controller = [&](const std::string& text) { return with(ctl, text); };
+    // Neither type= nor name=, and both.
+    expectContains(errorOf(controller("  <controller Ts=\"0.5 ms\">\n    <law kp=\"1\"/>\n  </controller>")),
+                   {"inline/t.xml:13:", "needs type= (OFALuGre, OFAC, ESOC, PI", "or name="});
+    expectContains(errorOf(controller("  <controller type=\"PI\" name=\"mine\" Ts=\"0.5 ms\">\n    <law kp=\"1\"/>\n  </controller>")),
+                   {"inline/t.xml:13", "'name'", "either type=", "not both"});
+    // A named composition's kinds are fixed: another kind is a contradiction naming type=.
+    expectContains(errorOf(controller("  <controller type=\"PI\" Ts=\"0.5 ms\">\n    <law type=\"arc\" k1=\"100 1/s\"/>\n  </controller>")),
+                   {"inline/t.xml:14", "<law> attribute 'type'", "'pi', the kind of the paper's 'PI'", "name="});
+    expectContains(errorOf(controller("  <controller type=\"ESOC\" Ts=\"0.5 ms\">\n    <band_limit bandwidth=\"600 rad/s\"/>\n  </controller>")),
+                   {"inline/t.xml:14", "<band_limit> contradicts", "the paper's ESOC has none"});
+    // Own compositions: the law is required, the blocks must fit it.
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\"/>\n  </controller>")),
+                   {"inline/t.xml:13", "missing required element <law>"});
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"paper\"/>\n    <law type=\"esoc\"/>\n  </controller>")),
+                   {"inline/t.xml:13", "'mine'", "<law type=\"esoc\"> needs <estimator type=\"eso\">"});
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\"/>\n    <friction type=\"lugre\"/>\n    <law type=\"arc\"/>\n  </controller>")),
+                   {"inline/t.xml:13", "<friction type=\"lugre\"> needs an <adaptation>"});
+    // An option that does nothing for the kind is an unknown attribute.
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\" omega1=\"0.01 m/s2\"/>\n    <law type=\"esoc\"/>\n  </controller>")),
+                   {"inline/t.xml:14", "unknown attribute 'omega1' on <estimator>"});
+    // The frozen adaptation takes theta(0) only.
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\"/>\n    <friction type=\"viscous\"/>\n"
+                                      "    <adaptation type=\"frozen\">\n      <theta3 initial=\"150 1/s\" gamma=\"2e3\"/>\n    </adaptation>\n"
+                                      "    <law type=\"arc\"/>\n  </controller>")),
+                   {"inline/t.xml:17", "unknown attribute 'gamma' on <theta3>"});
+    // And a well-formed own composition loads, its blocks as written.
+    const ScenarioSpec s = parseScenario(
+        controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\" omega0=\"700 rad/s\"/>\n"
+                   "    <friction type=\"viscous\" velocity=\"reference\"/>\n    <adaptation type=\"frozen\">\n"
+                   "      <theta3 initial=\"120 1/s\"/>\n    </adaptation>\n    <band_limit bandwidth=\"300 rad/s\"/>\n"
+                   "    <law type=\"arc\" k1=\"100 1/s\"/>\n  </controller>"),
+        kFile);
+    const ControllerComposition& c = s.controller.composition;
+    EXPECT_EQ(c.name, "mine");
+    EXPECT_EQ(std::get<ESOEstimatorParameters>(c.estimator).omega0_rad_per_s, 700.0);
+    EXPECT_EQ(std::get<ViscousCompensationParameters>(c.friction).velocity, FrictionVelocity::Reference);
+    EXPECT_EQ(std::get<FrozenAdaptationParameters>(c.adaptation).theta0[2], 120.0);
+    EXPECT_EQ(std::get<FrozenAdaptationParameters>(c.adaptation).theta0[0], 8e6);  // the paper's, not given
+    EXPECT_EQ(c.bandLimit->bandwidth_rad_per_s, 300.0);
+    EXPECT_EQ(std::get<ARCLawParameters>(c.law).k1_per_s, 100.0);
+    EXPECT_EQ(std::get<ARCLawParameters>(c.law).k2s_per_s, 3000.0);
+}
+
+// --set reaches the blocks, and can switch a kind of an own composition's block.
+TEST(ControllerCompositions, OverridesReachTheBlocks) {
+    const ScenarioSpec s = loadScenario(kSourceDir + "/scenarios/normal_ofalugre.xml",
+                                        {parseOverride("controller.law.k1=150"), parseOverride("controller.estimator.omega0=800"),
+                                         parseOverride("controller.adaptation.theta3.gamma=2e5")});
+    const ControllerComposition& c = s.controller.composition;
+    EXPECT_EQ(std::get<ARCLawParameters>(c.law).k1_per_s, 150.0);
+    EXPECT_EQ(std::get<ESOEstimatorParameters>(c.estimator).omega0_rad_per_s, 800.0);
+    EXPECT_EQ(std::get<ProjectionAdaptationParameters>(c.adaptation).gamma[2], 2e5);
+    // The tuned OFAC with the LuGre model instead of the viscous one: the block's velocity= stays.
+    const ScenarioSpec lugre = loadScenario(kSourceDir + "/scenarios/normal_ofac.xml", {parseOverride("controller.friction.type=lugre")});
+    EXPECT_EQ(std::get<LuGreCompensationParameters>(lugre.controller.composition.friction).velocity, FrictionVelocity::Reference);
+    // An attribute the new kind does not have is refused, as in a file.
+    expectContains(loadErrorOf(kSourceDir + "/scenarios/normal_ofac.xml", {parseOverride("controller.friction.type=none")}),
+                   {"normal_ofac.xml:12", "unknown attribute 'velocity' on <friction>"});
+    // A named composition's kind cannot be switched: the --set is blamed.
+    expectContains(loadErrorOf(kSourceDir + "/scenarios/normal_esoc.xml", {parseOverride("controller.friction.type=lugre")}),
+                   {"--set controller.friction.type=lugre", "'nominal', the kind of the paper's 'ESOC'"});
+}
