@@ -169,12 +169,13 @@ std::vector<std::vector<double>> indexValues(const Loaded& l, const char* k) {
 // theta_hat at the end against the plant's theta, per component: pairs (true, end) of the
 // controller's finished runs.
 std::array<std::vector<std::pair<double, double>>, 3> thetaPairs(const Loaded& l, std::size_t c) {
-    static const char* const names[3] = {"theta1_hat_per_s2", "theta2_hat_per_s", "theta3_hat_per_s"};
+    // The estimates the runs logged (theta1..3_hat, in their order), paired with theta_true's.
+    const std::vector<std::string> names = estimateNames(l);
     std::array<std::vector<std::pair<double, double>>, 3> pairs;
     for (const auto& [i, s] : l.results) {
         const Json& r = s.at("runs")[c];
         if (r.at("status") != "ok" || !r.contains("theta_true") || !r.contains("estimates_end")) continue;
-        for (std::size_t k = 0; k < 3; ++k)
+        for (std::size_t k = 0; k < std::min<std::size_t>(3, names.size()); ++k)
             if (r.at("estimates_end").contains(names[k]))
                 pairs[k].push_back({r.at("theta_true")[k].get<double>(), r.at("estimates_end").at(names[k]).get<double>()});
     }

@@ -31,13 +31,4 @@ double PaperStateEstimator::velocityRate(double, double) const {
                                                                                : observer_.velocityRateMeasured();
 }
 
-std::vector<std::string> PaperStateEstimator::signalNames() const {
-    return {"x1_hat_m", "x2_hat_m_per_s", "x3_hat_m_per_s2"};
-}
-void PaperStateEstimator::signalValues(double* out) const {
-    out[0] = observer_.position();
-    out[1] = observer_.velocity();
-    out[2] = x3_;
-}
-
 } // namespace hydrosim

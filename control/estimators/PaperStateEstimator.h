@@ -29,8 +29,6 @@ public:
     double velocity() const override { return observer_.velocity(); }
     double velocityRate(double y_m, double friction_m_per_s2) const override;
     double pressureAcceleration() const override { return x3_; }
-    std::vector<std::string> signalNames() const override;
-    void signalValues(double* out) const override;
 
     const VelocityObserver& velocityObserver() const { return observer_; }
     const PaperEstimatorParameters& parameters() const { return p_; }

@@ -38,9 +38,10 @@ public:
     virtual double pressureAcceleration() const = 0;    // x^3 [m/s^2]
     virtual double disturbance() const { return 0.0; }  // d [m/s^3]
 
-    // Its own states for logging, SI units in the names (fixed for its life; no allocation in values).
-    virtual std::vector<std::string> signalNames() const = 0;
-    virtual void signalValues(double* out) const = 0;
+    // Its own states for logging, SI units in the names (fixed for its life; no allocation in
+    // values): the ESOC law logs its estimator's; the ARC law logs x^2 and x^3 among its own.
+    virtual std::vector<std::string> signalNames() const { return {}; }
+    virtual void signalValues(double*) const {}
 };
 
 } // namespace hydrosim
