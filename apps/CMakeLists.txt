@@ -7,7 +7,7 @@ target_link_libraries(hydrosim PRIVATE hydrosim::hydrosim CLI11::CLI11)
 target_compile_definitions(hydrosim PRIVATE HYDROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(hydrosim-bench bench_integrators.cpp)
-target_link_libraries(hydrosim-bench PRIVATE hydrosim::hydrosim)
+target_link_libraries(hydrosim-bench PRIVATE hydrosim::hydrosim CLI11::CLI11)
 target_compile_definitions(hydrosim-bench PRIVATE HYDROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Executables land at the top of the build folder, where the README's commands run them.

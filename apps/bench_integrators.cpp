@@ -20,12 +20,11 @@
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 
-#include <algorithm>
+#include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -96,17 +95,22 @@ int main(int argc, char** argv) {
     double duration = 0;
     bool skipReference = false, mechanisms = false;
     int runs = 3;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--scenario") && i + 1 < argc) file = argv[++i];
-        else if (!std::strcmp(argv[i], "--duration") && i + 1 < argc) duration = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--skip-reference")) skipReference = true;
-        else if (!std::strcmp(argv[i], "--mechanisms")) mechanisms = true;
-        else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-        else {
-            std::fprintf(stderr, "usage: hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference]\n"
-                                 "       hydrosim-bench --mechanisms [--runs N]\n");
-            return 2;
-        }
+    CLI::App app{"hydrosim-bench: speed and accuracy of the integrators on one scenario, or of the reference "
+                 "mechanisms; prints figures, is not a test"};
+    auto* scenario = app.add_option("--scenario", file, "scenario XML file (default scenarios/normal_pi.xml)")
+                         ->check(CLI::ExistingFile);
+    auto* durationOpt = app.add_option("--duration", duration, "simulated seconds instead of the scenario's")
+                            ->check(CLI::PositiveNumber);
+    auto* skip = app.add_flag("--skip-reference", skipReference, "no reference run, so no d* columns");
+    auto* mech = app.add_flag("--mechanisms", mechanisms, "one row per reference mechanism instead");
+    app.add_option("--runs", runs, "with --mechanisms: runs per mechanism, the median is shown")
+        ->check(CLI::Range(1, 1000))
+        ->needs(mech);
+    mech->excludes(scenario)->excludes(durationOpt)->excludes(skip);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;  // 2: bad input, as hydrosim's own
     }
     try {
         if (mechanisms) return benchMechanisms(runs);

@@ -139,6 +139,20 @@ TEST(Cli, MissingFileAndUnknownOptionAreBadInput) {
     EXPECT_EQ(runHydrosim("run " + kNormal + " --frobnicate", d).exitCode, 2);
 }
 
+TEST(Cli, TheBenchRefusesBadOptionsWithExitCode2) {
+    const fs::path d = scratch("bench");
+    Result r = runHydrosim("--runs 0 --mechanisms", d, "", HYDROSIM_BENCH_EXE);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--runs: Value 0 not in range 1 to 1000"), std::string::npos) << r.err;
+    r = runHydrosim("--mechanisms --scenario " + kNormal, d, "", HYDROSIM_BENCH_EXE);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
+    r = runHydrosim("--scenario " + (d / "nope.xml").string(), d, "", HYDROSIM_BENCH_EXE);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("nope.xml"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");  // nothing run
+}
+
 TEST(Cli, DivergenceStopsWithExitCode3AndNoOutputs) {
     // A load above Ps*A (9 kN) overwhelms the cylinder: the chamber it pulls on drops below the
     // return pressure until the oil would cavitate, where the model stops (before, without end
