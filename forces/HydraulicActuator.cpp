@@ -228,13 +228,11 @@ public:
         switch (p_.friction) {
         case FrictionModel::LuGre: {
             const double zb = frictionScale_ * z[iZ_];
-            const double N = friction_.relaxationRate(v);
-            double zr = v - N * zb;
-            if (N > p_.bristleRateCap_per_s) zr *= p_.bristleRateCap_per_s / N;
+            const LuGreFriction::CappedBristle b = friction_.capped(v, zb, p_.bristleRateCap_per_s);
             r.bristle_m = zb;
-            r.bristleRate_m_per_s = zr;
-            r.frictionForce_N = friction_.force(v, zb, zr);
-            if (zdot) zdot[iZ_] = zr / frictionScale_;
+            r.bristleRate_m_per_s = b.zdot_m_per_s;
+            r.frictionForce_N = b.force_N;
+            if (zdot) zdot[iZ_] = b.zdot_m_per_s / frictionScale_;
             break;
         }
         case FrictionModel::Viscous:

@@ -73,11 +73,13 @@ struct ActuatorParameters {
     ValveParameters valve;
     FrictionModel friction = FrictionModel::LuGre;
     LuGreParameters lugre;
-    // Numerical treatment of the bristle state: where N(v) exceeds this rate [1/s], z relaxes to
-    // its steady state g_s(v)/sigma0 at this rate instead of N(v). The steady-state curve and all
-    // dynamics with N(v) <= cap (pre-sliding, reversals, the Stribeck peak up to ~4.7 mm/s) are
-    // unchanged, while an explicit integrator can step over z at 2 kHz sampling. INFINITY = exact.
-    double bristleRateCap_per_s = 5000.0;
+    // Numerical treatment of the bristle state (LuGreFriction::capped): where N(v) exceeds this
+    // rate [1/s], z relaxes to its steady state g_s(v)/sigma0 at this rate instead of N(v), with
+    // the bristle damping raised so that the friction on the slow manifold stays LuGre's to first
+    // order in 1/N. Above N(0) = sigma0/g_s'(0) (1379 1/s for the paper's curve), pre-sliding and
+    // reversals are exact LuGre, and the explicit Runge-Kutta 3 steps over z at 2 kHz sampling
+    // without chatter (h cap = 1 at Ts = 0.5 ms). INFINITY = exact LuGre.
+    double bristleRateCap_per_s = 2000.0;
     EndStopParameters endStops;
 
     // Area of a circle of diameter d [m^2]: A1 = circleArea(bore), A2 = A1 - circleArea(rod).

@@ -8,6 +8,8 @@
 //   Ff     = sigma0 z + sigma1 zdot + sigma2 v                         [N]
 //
 // State (owned by whoever integrates it): z, bristle deflection [m].
+// capped(): the plant's numerical treatment of the stiff z equation (a relaxation rate capped with
+// the slow manifold kept, see there).
 // No Simbody here: the plant (forces/HydraulicActuator) and the controllers' friction observers
 // (control/) evaluate the same curve. Every function is a template on the scalar so that the
 // controllers can differentiate it with Eigen's AutoDiff.
@@ -70,6 +72,28 @@ public:
     template <class T> T force(const T& v, const T& z) const { return force(v, z, bristleRate(v, z)); }
 
     // Steady sliding at constant v: z = g_s(v)/sigma0, Ff = g_s(v) + sigma2 v [N].
+    // The plant's rate-capped bristle (ActuatorParameters::bristleRateCap_per_s), at velocity v [m/s]
+    // and deflection z [m]. Where N(v) <= cap it is LuGre itself. Where N(v) > cap, z relaxes to
+    // its steady state g_s(v)/sigma0 at the rate cap instead of N(v), and the bristle damping is
+    //   sigma1' = sigma1 + sigma0 (1/cap - 1/N(v))
+    // so that the friction on the slow manifold (z within O(1/N) of g_s/sigma0) is LuGre's to
+    // first order: Ff = g_s + sigma2 v + (sigma1 - sigma0/N) d(g_s/sigma0)/dt for either rate.
+    // Scaling zdot alone would turn that coefficient into sigma1 - sigma0/cap and change the
+    // friction every time the velocity changes, not only in the fast transient.
+    struct CappedBristle {
+        double zdot_m_per_s;   // the state's rate
+        double force_N;        // Ff = sigma0 z + sigma1' zdot + sigma2 v
+    };
+    CappedBristle capped(double v, double z, double cap_per_s) const {
+        const double N = relaxationRate(v);
+        double zdot = v - N * z, sigma1 = p_.sigma1_Ns_per_m;
+        if (N > cap_per_s) {
+            zdot *= cap_per_s / N;
+            sigma1 += p_.sigma0_N_per_m * (1.0 / cap_per_s - 1.0 / N);
+        }
+        return {zdot, p_.sigma0_N_per_m * z + sigma1 * zdot + p_.sigma2_Ns_per_m * v};
+    }
+
     double steadyStateForce(double v) const { return staticCurve(v) + p_.sigma2_Ns_per_m * v; }
     double steadyStateBristle(double v) const { return staticCurve(v) / p_.sigma0_N_per_m; }
 

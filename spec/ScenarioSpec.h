@@ -63,7 +63,7 @@ struct SimulationSpec {
     // Runge-Kutta 3 at 1e-3: integration error 1e-4 of the tracking error at 4 realizations a
     // sample (README "Accuracy and speed", hydrosim-bench).
     IntegratorType integrator = IntegratorType::RungeKutta3;
-    double accuracy = 1e-3;           // Simbody relative accuracy on the scaled states
+    double accuracy = 3e-3;           // Simbody relative accuracy on the scaled states
     double outputInterval_s = 1e-3;   // one row of timeseries.csv per interval; a multiple of Ts
     std::uint64_t seed = 1;           // sensor noise
 };

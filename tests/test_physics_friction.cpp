@@ -2,6 +2,7 @@
 // number derived here from the formulas (g_s, N, the bristle ODE), never from the program:
 //   - the steady-sliding force g_s(v) + sigma2 v at prescribed velocities, exact and rate-capped,
 //   - the bristle transient, and that the rate cap acts only where N(v) exceeds it,
+//   - the capped bristle's friction under acceleration, LuGre's slow manifold to first order,
 //   - the pre-sliding stiffness sigma0, from the force-displacement slope and from the free
 //     pre-sliding oscillation of the mass on its bristles.
 #include "physics_bench.h"
@@ -102,6 +103,53 @@ TEST(PhysicsFriction, BristleTransientFollowsNOrTheCapWhereNExceedsIt) {
         EXPECT_NEAR(exact.bench.read(re.stepTo(t1)).bristle_m, z, 1e-5 * zss);
         EXPECT_NEAR(capped.bench.read(rc.stepTo(t1)).bristle_m, z, 1e-5 * zss);
     }
+}
+
+// Test 2 (slow manifold). Under a constant acceleration a where N(v) > cap, exact LuGre's bristle
+// lags its steady state g_s(v)/sigma0 by about (g_s'(v)/sigma0) a / N, so its friction leaves the
+// steady curve by (sigma1 - sigma0/N) g_s'(v) a / sigma0 to first order in 1/N. The capped bristle
+// (LuGreFriction::capped) lags by (g_s'/sigma0) a / cap instead; its raised damping must keep the
+// friction LuGre's: within a tenth of what scaling zdot alone would change it by,
+// -(1/cap - 1/N) g_s'(v) a. Here v ramps from 4 to 6 mm/s at a = 0.1 m/s^2 through the Stribeck
+// dip (g_s' ~ -1e4 N s/m, N ~ 7e3..1e4 1/s > cap = 2e3 1/s). Both bristle ODEs start on their
+// steady states and are integrated with classical RK4 at h = 1e-7 s (h N <= 1e-3); 20 ms is 40
+// time constants of the cap, so the start's transient is gone.
+TEST(PhysicsFriction, TheCappedBristleKeepsLuGresFrictionUnderAcceleration) {
+    const LuGreFriction f(lugrePlant(2000.0).lugre);
+    const double cap = 2000.0, a = 0.1, v0 = 4e-3, h = 1e-7, T = 0.02;
+    auto v = [&](double t) { return v0 + a * t; };
+    auto exactRate = [&](double t, double z) { return v(t) - relaxationRate(v(t)) * z; };
+    auto cappedRate = [&](double t, double z) { return f.capped(v(t), z, cap).zdot_m_per_s; };
+    auto rk4 = [h](auto rate, double t, double z) {
+        const double k1 = rate(t, z), k2 = rate(t + h / 2, z + h / 2 * k1), k3 = rate(t + h / 2, z + h / 2 * k2),
+                     k4 = rate(t + h, z + h * k3);
+        return z + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    };
+    double ze = gStatic(v0) / pm::sigma0, zc = ze, t = 0;
+    for (int i = 0; i < int(std::lround(T / h)); ++i, t = i * h) {
+        ze = rk4(exactRate, t, ze);
+        zc = rk4(cappedRate, t, zc);
+    }
+    t = T;
+    const double vT = v(t), N = relaxationRate(vT), slope = (gStatic(vT + 1e-7) - gStatic(vT - 1e-7)) / 2e-7;
+    ASSERT_GT(N, 3 * cap);
+    ASSERT_LT(slope, -5e3);
+    const double exact = pm::sigma0 * ze + pm::sigma1 * exactRate(t, ze) + pm::sigma2 * vT;
+    const LuGreFriction::CappedBristle c = f.capped(vT, zc, cap);
+    const double zdotOnly = c.force_N - pm::sigma0 * (1 / cap - 1 / N) * c.zdot_m_per_s;
+    const double steady = gStatic(vT) + pm::sigma2 * vT;
+    // Exact LuGre against its first-order slow manifold (to 10 %), and that the effect is there.
+    const double firstOrder = (pm::sigma1 - pm::sigma0 / N) * slope * a / pm::sigma0;
+    EXPECT_NEAR(exact - steady, firstOrder, 0.1 * std::abs(firstOrder));
+    const double zdotOnlyError = -(1 / cap - 1 / N) * slope * a;
+    EXPECT_NEAR(zdotOnly - exact, zdotOnlyError, 0.1 * std::abs(zdotOnlyError));
+    EXPECT_NEAR(c.force_N, exact, 0.1 * std::abs(zdotOnlyError))
+        << "exact " << exact << " N, capped " << c.force_N << " N, zdot scaled alone " << zdotOnly << " N";
+    // Where N <= cap, capped() is LuGre itself.
+    const double vs = 0.2e-3, zs = 0.3 * gStatic(vs) / pm::sigma0;
+    ASSERT_LT(relaxationRate(vs), cap);
+    EXPECT_EQ(f.capped(vs, zs, cap).zdot_m_per_s, f.bristleRate(vs, zs));
+    EXPECT_EQ(f.capped(vs, zs, cap).force_N, f.force(vs, zs));
 }
 
 // Test 3a. Pre-sliding stiffness with sigma1 = sigma2 = 0: Ff = sigma0 z, and from rest at a

@@ -130,7 +130,7 @@ TEST(ShippedScenarios, NormalPiGivesThePlantMdNumbersInSi) {
     EXPECT_EQ(a.lugre.sigma0_N_per_m, 2.4e8);
     EXPECT_EQ(a.lugre.sigma1_Ns_per_m, 3.6e4);
     EXPECT_EQ(a.lugre.sigma2_Ns_per_m, 4000.0);
-    EXPECT_EQ(a.bristleRateCap_per_s, 5000.0);
+    EXPECT_EQ(a.bristleRateCap_per_s, 2000.0);
     EXPECT_TRUE(a.endStops.enabled);
     EXPECT_EQ(a.endStops.stiffness_N_per_m, 2e8);
     EXPECT_EQ(a.endStops.damping_s_per_m, 5.0);
@@ -148,7 +148,7 @@ TEST(ShippedScenarios, NormalPiGivesThePlantMdNumbersInSi) {
     EXPECT_EQ(s.sensor.delaySamples, 0);
     EXPECT_EQ(s.simulation.duration_s, 50.0);
     EXPECT_EQ(s.simulation.integrator, IntegratorType::RungeKutta3);
-    EXPECT_EQ(s.simulation.accuracy, 1e-3);
+    EXPECT_EQ(s.simulation.accuracy, 3e-3);
     EXPECT_EQ(s.simulation.outputInterval_s, 1e-3);
     EXPECT_EQ(s.simulation.seed, 1u);
     EXPECT_EQ(fs::path(s.plant.sourceFile), fs::path(kSourceDir) / "scenarios/models/bench_default.xml");
@@ -460,7 +460,7 @@ TEST(ScenarioLoader, TheDefaultPlantsTimeScalesAreFarBelowTheStepBudget) {
     EXPECT_NEAR(t.endStop_rad_per_s, std::sqrt(2e8 / 30.0), 1e-9);
     EXPECT_NEAR(p.actuator.noLoadSpeed_m_per_s(), 0.418, 1e-3);   // PLANT.md: about 0.42 m/s
     EXPECT_NEAR(t.bristleUncapped_per_s, 2.4e8 * p.actuator.noLoadSpeed_m_per_s() / 100.0, 1.0);
-    EXPECT_EQ(t.bristle_per_s, 5000.0);
+    EXPECT_EQ(t.bristle_per_s, 2000.0);
     EXPECT_NEAR(t.preSliding_rad_per_s, std::sqrt(2.4e8 / 30.0), 1e-9);
     EXPECT_NEAR(t.viscous_per_s, 4000.0 / 30.0, 1e-9);
     EXPECT_NEAR(t.leakage_per_s, 2e8 * 7e-12 * 4.0 / 1.2e-4, 1e-12);
@@ -518,13 +518,15 @@ TEST(ScenarioLoader, PlantsTooFastForTheStepBudgetAreBadInput) {
                     "is 4.18e+09 1/s", "<friction> attribute 'bristle_rate_cap' at --set plant.friction.bristle_rate_cap=inf is 'inf'"});
     expectContains(set({"plant.friction.sigma0=1e12", "plant.friction.bristle_rate_cap=1e7"}),
                    {"--set plant.friction.bristle_rate_cap=1e7:", "capped at bristle_rate_cap is 1e+07 1/s", "2e+03 steps"});
-    EXPECT_EQ(set({"plant.friction.sigma0=1e12"}), "");   // capped at the default 5000 1/s
+    EXPECT_EQ(set({"plant.friction.sigma0=1e12"}), "");   // capped at the default 2000 1/s
     EXPECT_EQ(set({"plant.friction.sigma0=1e12", "plant.friction.model=viscous", "plant.friction.bristle_rate_cap=inf"}), "");
-    // The sample period multiplies every scale: exact LuGre at 10 ms, the default plant at 1 s.
+    // The sample period multiplies every scale: exact LuGre at 10 ms, the default plant at 1 s
+    // (where the bristles' pre-sliding frequency, 2.83e3 rad/s, is the fastest, above the cap).
     expectContains(set({"plant.friction.bristle_rate_cap=inf", "controller.Ts=10 ms", "simulation.output_interval=10 ms"}),
                    {"--set plant.friction.bristle_rate_cap=inf:", "uncapped", "4.02e+03 steps per sample of Ts = 0.01 s"});
     expectContains(set({"controller.Ts=1 s", "simulation.output_interval=1 s"}),
-                   {"--set controller.Ts=1 s:", "capped at bristle_rate_cap is 5e+03 1/s", "2e+03 steps per sample of Ts = 1 s"});
+                   {"--set controller.Ts=1 s:", "the pre-sliding frequency sqrt(sigma0/M) of the bristles is 2.83e+03 rad/s",
+                    "1.13e+03 steps per sample of Ts = 1 s"});
     // The valve and a sine load at their bounds, sampled at 20 Hz.
     expectContains(set({"plant.valve.natural_frequency=1e5", "controller.Ts=50 ms", "simulation.output_interval=50 ms"}),
                    {"--set plant.valve.natural_frequency=1e5:", "the valve's natural frequency is 1e+05 rad/s", "2e+03 steps"});

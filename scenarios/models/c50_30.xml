@@ -26,7 +26,7 @@
 
   <!-- The bench's LuGre friction (PLANT.md), as MECHANISMS.md asks. -->
   <friction model="lugre" fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m"
-            sigma0="2.4e8 N/m" sigma1="3.6e4 N*s/m" sigma2="4000 N*s/m" bristle_rate_cap="5000 1/s"/>
+            sigma0="2.4e8 N/m" sigma1="3.6e4 N*s/m" sigma2="4000 N*s/m" bristle_rate_cap="2000 1/s"/>
 
   <!-- The bench's end stops beyond +-stroke/2 (assumed). -->
   <end_stops enabled="true" stiffness="2e8 N/m" damping="5 s/m"/>

@@ -15,7 +15,7 @@
     <law type="arc" k1="500 1/s" k2s="3000 1/s" k3s="0.015 V*s2/m"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
-  <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+  <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/paper_gains/slow_ofac.json" tolerance="5 %">

@@ -12,7 +12,7 @@
     <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
-  <simulation duration="50 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+  <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/retuned/slow_esoc.json" tolerance="5 %">
