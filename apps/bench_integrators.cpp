@@ -1,7 +1,7 @@
 // hydrosim-bench: speed and accuracy of each supported integrator on one scenario (default: the
 // 50 s normal-motion PI scenario), so that both are seen together. Not a test: it prints figures.
 //
-//   hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference]
+//   hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference] [--default-only]
 //   hydrosim-bench --mechanisms [--runs N]
 //
 // --mechanisms: one row per reference mechanism (scenarios/mechanisms/*_pi.xml) with its default
@@ -11,7 +11,8 @@
 // reference run (Runge-Kutta-Merson at accuracy 1e-8), the integration error next to the
 // tracking error.
 //
-// Each row runs the scenario with one integrator, accuracy and bristle treatment, and prints
+// Each row runs the scenario with one integrator, accuracy and bristle treatment (the first: the
+// scenario's own; --default-only: that one alone), and prints
 // wall time, real-time factor, steps, realizations per controller sample and the tracking indexes
 // over the last period, with their difference from a reference run (exact LuGre, Runge-Kutta-
 // Merson at accuracy 1e-8) so that integration error is read next to tracking error.
@@ -40,7 +41,8 @@ struct Config {
 
 std::string capText(double cap) { return std::isfinite(cap) ? std::to_string(int(cap)) : "exact"; }
 
-void printRow(const Config& c, const RunResult& r, const RunResult* ref) {
+// ref: the reference run to take d* from; none for the reference itself ("ref") or without one ("-").
+void printRow(const Config& c, const RunResult& r, const RunResult* ref, bool isReference = false) {
     const double samples = r.simTime_s / r.spec.controller.samplePeriod_s;
     const TrackingIndexes& m = r.indexes;
     std::printf("| %-9s | %-7g | %-6s | %7.2f | %6.1fx | %8lld | %5.2f | %8.3f | %8.3f | %8.3f |",
@@ -52,7 +54,8 @@ void printRow(const Config& c, const RunResult& r, const RunResult* ref) {
         std::printf(" %+8.4f | %+8.4f | %+8.4f |\n", (m.Me_m - q.Me_m) * 1e6, (m.mu_m - q.mu_m) * 1e6,
                     (m.sigma_m - q.sigma_m) * 1e6);
     } else {
-        std::printf(" %8s | %8s | %8s |\n", "ref", "ref", "ref");
+        const char* mark = isReference ? "ref" : "-";
+        std::printf(" %8s | %8s | %8s |\n", mark, mark, mark);
     }
     std::fflush(stdout);
 }
@@ -101,12 +104,14 @@ int main(int argc, char** argv) {
                          ->check(CLI::ExistingFile);
     auto* durationOpt = app.add_option("--duration", duration, "simulated seconds instead of the scenario's")
                             ->check(CLI::PositiveNumber);
+    bool defaultOnly = false;
     auto* skip = app.add_flag("--skip-reference", skipReference, "no reference run, so no d* columns");
+    auto* onlyDefault = app.add_flag("--default-only", defaultOnly, "only the scenario's own numerics (and the reference)");
     auto* mech = app.add_flag("--mechanisms", mechanisms, "one row per reference mechanism instead");
     app.add_option("--runs", runs, "with --mechanisms: runs per mechanism, the median is shown")
         ->check(CLI::Range(1, 1000))
         ->needs(mech);
-    mech->excludes(scenario)->excludes(durationOpt)->excludes(skip);
+    mech->excludes(scenario)->excludes(durationOpt)->excludes(skip)->excludes(onlyDefault);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -135,10 +140,12 @@ int main(int argc, char** argv) {
         const Config refConfig{IntegratorType::RungeKuttaMerson, 1e-8, INFINITY};
         if (!skipReference) {
             ref = run(refConfig);
-            printRow(refConfig, ref, nullptr);
+            printRow(refConfig, ref, nullptr, /*isReference=*/true);
         }
         const double cap = std::isfinite(defaultCap) ? defaultCap : 5000.0;
+        // The scenario's own numerics first, then each integrator around it.
         const std::vector<Config> configs = {
+            {base.simulation.integrator, base.simulation.accuracy, defaultCap},
             {IntegratorType::RungeKuttaMerson, 1e-3, cap}, {IntegratorType::RungeKuttaMerson, 1e-4, cap},
             {IntegratorType::RungeKuttaMerson, 1e-5, cap}, {IntegratorType::RungeKutta3, 1e-3, cap},
             {IntegratorType::RungeKutta3, 1e-4, cap},      {IntegratorType::RungeKutta2, 1e-3, cap},
@@ -146,6 +153,7 @@ int main(int argc, char** argv) {
             {IntegratorType::RungeKuttaMerson, 1e-4, INFINITY}, {IntegratorType::CPodes, 1e-4, INFINITY},
         };
         for (const Config& c : configs) {
+            if (defaultOnly && &c != &configs.front()) break;
             try {
                 const RunResult r = run(c);
                 printRow(c, r, skipReference ? nullptr : &ref);
