@@ -57,3 +57,10 @@ endif()
 add_test(NAME HydrosimTest.EveryShippedScenarioMeetsItsExpectations
          COMMAND hydrosim test ${PROJECT_SOURCE_DIR}/scenarios --jobs 2
                  --junit ${CMAKE_CURRENT_BINARY_DIR}/scenario-tests.junit.xml)
+
+# The executables run on mimalloc (apps/CMakeLists.txt): its start-up message under MIMALLOC_VERBOSE.
+if(HYDROSIM_MIMALLOC)
+  add_test(NAME Apps.TheExecutablesRunOnMimalloc
+           COMMAND ${CMAKE_COMMAND} -E env MIMALLOC_VERBOSE=1 $<TARGET_FILE:hydrosim> --help)
+  set_tests_properties(Apps.TheExecutablesRunOnMimalloc PROPERTIES PASS_REGULAR_EXPRESSION "mimalloc: process init")
+endif()
