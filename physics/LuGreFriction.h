@@ -71,7 +71,6 @@ public:
     }
     template <class T> T force(const T& v, const T& z) const { return force(v, z, bristleRate(v, z)); }
 
-    // Steady sliding at constant v: z = g_s(v)/sigma0, Ff = g_s(v) + sigma2 v [N].
     // The plant's rate-capped bristle (ActuatorParameters::bristleRateCap_per_s), at velocity v [m/s]
     // and deflection z [m]. Where N(v) <= cap it is LuGre itself. Where N(v) > cap, z relaxes to
     // its steady state g_s(v)/sigma0 at the rate cap instead of N(v), and the bristle damping is
@@ -94,6 +93,7 @@ public:
         return {zdot, p_.sigma0_N_per_m * z + sigma1 * zdot + p_.sigma2_Ns_per_m * v};
     }
 
+    // Steady sliding at constant v: z = g_s(v)/sigma0, Ff = g_s(v) + sigma2 v [N].
     double steadyStateForce(double v) const { return staticCurve(v) + p_.sigma2_Ns_per_m * v; }
     double steadyStateBristle(double v) const { return staticCurve(v) / p_.sigma0_N_per_m; }
 

@@ -50,7 +50,9 @@ TEST(PaperGainFiles, EachControllerCarriesThePapersGains) {
                 EXPECT_EQ(std::get<ESOEstimatorParameters>(c.estimator).omega0_rad_per_s, 200.0);
                 EXPECT_EQ(std::get<NominalFrictionParameters>(c.friction).viscous_Ns_per_m, 4000.0);
             }
-            if (const auto* p = std::get_if<PIGains>(&c.law)) EXPECT_EQ(p->kp_V_per_m, 1500.0);
+            if (const auto* p = std::get_if<PIGains>(&c.law)) {
+                EXPECT_EQ(p->kp_V_per_m, 1500.0);
+            }
         }
         EXPECT_EQ(o.trajectory.frequency_rad_per_s, std::string(t) == "normal" ? 3.14 : 1.256);
     }
