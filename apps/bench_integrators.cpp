@@ -16,6 +16,7 @@
 // wall time, real-time factor, steps, realizations per controller sample and the tracking indexes
 // over the last period, with their difference from a reference run (exact LuGre, Runge-Kutta-
 // Merson at accuracy 1e-8) so that integration error is read next to tracking error.
+#include <hydrosim/physics/ActuatorParameters.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/spec/ScenarioLoader.h>
@@ -142,7 +143,8 @@ int main(int argc, char** argv) {
             ref = run(refConfig);
             printRow(refConfig, ref, nullptr, /*isReference=*/true);
         }
-        const double cap = std::isfinite(defaultCap) ? defaultCap : 5000.0;
+        // For a scenario with exact LuGre, the other rows take the plant's default cap.
+        const double cap = std::isfinite(defaultCap) ? defaultCap : ActuatorParameters().bristleRateCap_per_s;
         // The scenario's own numerics first, then each integrator around it.
         const std::vector<Config> configs = {
             {base.simulation.integrator, base.simulation.accuracy, defaultCap},
@@ -152,8 +154,9 @@ int main(int argc, char** argv) {
             {IntegratorType::Verlet, 1e-3, cap},           {IntegratorType::CPodes, 1e-4, cap},
             {IntegratorType::RungeKuttaMerson, 1e-4, INFINITY}, {IntegratorType::CPodes, 1e-4, INFINITY},
         };
-        for (const Config& c : configs) {
-            if (defaultOnly && &c != &configs.front()) break;
+        const size_t rows = defaultOnly ? 1 : configs.size();
+        for (size_t i = 0; i < rows; ++i) {
+            const Config& c = configs[i];
             try {
                 const RunResult r = run(c);
                 printRow(c, r, skipReference ? nullptr : &ref);

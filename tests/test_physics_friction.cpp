@@ -136,7 +136,8 @@ TEST(PhysicsFriction, TheCappedBristleKeepsLuGresFrictionUnderAcceleration) {
     ASSERT_LT(slope, -5e3);
     const double exact = pm::sigma0 * ze + pm::sigma1 * exactRate(t, ze) + pm::sigma2 * vT;
     const LuGreFriction::CappedBristle c = f.capped(vT, zc, cap);
-    const double zdotOnly = c.force_N - pm::sigma0 * (1 / cap - 1 / N) * c.zdot_m_per_s;
+    // The same bristle with sigma1 unchanged (zdot scaled alone), from PLANT.md's force formula.
+    const double zdotOnly = pm::sigma0 * zc + pm::sigma1 * c.zdot_m_per_s + pm::sigma2 * vT;
     const double steady = gStatic(vT) + pm::sigma2 * vT;
     // Exact LuGre against its first-order slow manifold (to 10 %), and that the effect is there.
     const double firstOrder = (pm::sigma1 - pm::sigma0 / N) * slope * a / pm::sigma0;
