@@ -8,7 +8,7 @@ namespace hydrosim {
 
 namespace {
 
-const Theta kNoTheta{0.0, 0.0, 0.0};
+const Theta kNoTheta{};
 
 } // namespace
 
@@ -30,7 +30,7 @@ ComposedController::ComposedController(const ComposedController& o)
       adaptation_(o.adaptation_ ? o.adaptation_->clone() : nullptr), bandLimit_(o.bandLimit_), law_(o.law_),
       model_(o.model_), Ts_(o.Ts_), started_(o.started_), thetaRate_(o.thetaRate_), x2_(o.x2_), vd_(o.vd_), e2_(o.e2_),
       friction_m_per_s2_(o.friction_m_per_s2_), observerFriction_(o.observerFriction_), a2_(o.a2_), a2dot_(o.a2dot_),
-      at_(o.at_), dir_(o.dir_) {}
+      load_m_per_s2_(o.load_m_per_s2_), at_(o.at_), dir_(o.dir_) {}
 
 const Theta& ComposedController::theta() const { return adaptation_ ? adaptation_->theta() : kNoTheta; }
 
@@ -40,8 +40,8 @@ void ComposedController::reset() {
     if (adaptation_) adaptation_->reset();
     if (bandLimit_) bandLimit_->reset();
     started_ = false;
-    thetaRate_ = {0, 0, 0};
-    x2_ = vd_ = e2_ = friction_m_per_s2_ = observerFriction_ = a2_ = a2dot_ = 0;
+    thetaRate_ = {};
+    x2_ = vd_ = e2_ = friction_m_per_s2_ = observerFriction_ = a2_ = a2dot_ = load_m_per_s2_ = 0;
     at_ = dir_ = Point{};
 }
 
@@ -73,28 +73,34 @@ template <class T> T ComposedController::alpha2(const Point& a, const Point& d, 
                        c(arg(&Point::z1)), c(arg(&Point::z2))})
                        .value();
     }
+    // The load: on the bench 0 + 0 * 0, which leaves the friction's bits as they are.
+    friction = friction + (arg(&Point::p) + arg(&Point::theta4) * arg(&Point::gamma));
     return std::visit([&](const auto& law) { return law.alpha2(x1, x2, xd, vd, ad, friction); }, law_);
 }
 
 double ComposedController::alpha2Along(double s) const { return alpha2<double>(at_, dir_, s); }
 
 double ComposedController::update(const ControllerInput& in) {
+    const double M = model_.mass_kg;
+    const LoadSample& load = in.load;
     if (started_) advance(in);
-    else estimator_->start(in.y_m, in.t_s);
+    else estimator_->start(in.y_m, in.t_s, (load.force_N + theta()[kPayload] * M * load.payloadRegressor_N_per_kg) / M);
     started_ = true;
 
     const ReferenceSample& r = in.ref;
     const double x1 = in.y_m, x2 = estimator_->velocity(), x3 = estimator_->pressureAcceleration();
     const double e2 = std::visit([&](const auto& law) { return law.velocityError(x1, x2, r.x_m, r.v_m_per_s); }, law_);
     const Theta& theta = this->theta();
-    const FrictionCompensation::Evaluation f = friction_->evaluate(x2, r.v_m_per_s, theta);
-    thetaRate_ = adaptation_ ? adaptation_->rates(f.phi, e2) : Theta{0.0, 0.0, 0.0};
+    FrictionCompensation::Evaluation f = friction_->evaluate(x2, r.v_m_per_s, theta);
+    f.phi[kPayload] = load.payloadRegressor_N_per_kg;
+    const double L = load.force_N / M + theta[kPayload] * load.payloadRegressor_N_per_kg;
+    thetaRate_ = adaptation_ ? adaptation_->rates(f.phi, e2) : Theta{};
     const std::array<double, 2> z = friction_->states(), zRate = friction_->stateRates(x2, r.v_m_per_s, e2);
 
     at_ = {x1, x2, theta[0], theta[1], theta[2], z[0], z[1], r.x_m, r.v_m_per_s, r.a_m_per_s2,
-           bandLimit_ ? bandLimit_->value() : 0.0};
+           bandLimit_ ? bandLimit_->value() : 0.0, theta[kPayload], load.force_N / M, load.payloadRegressor_N_per_kg};
     dir_ = {x2,
-            estimator_->velocityRate(in.y_m, f.perMass),
+            estimator_->velocityRate(in.y_m, f.perMass + L),
             thetaRate_[0],
             thetaRate_[1],
             thetaRate_[2],
@@ -103,7 +109,10 @@ double ComposedController::update(const ControllerInput& in) {
             r.v_m_per_s,
             r.a_m_per_s2,
             r.j_m_per_s3,
-            bandLimit_ ? bandLimit_->rate(f.perMass) : 0.0};
+            bandLimit_ ? bandLimit_->rate(f.perMass) : 0.0,
+            thetaRate_[kPayload],
+            load.rate_N_per_s / M,
+            load.payloadRegressorRate_N_per_kg_s};
     const DirectionalScalar a2 = alpha2<DirectionalScalar>(at_, dir_, 0.0);
     a2_ = a2.value();
     a2dot_ = rateOf(a2);
@@ -115,7 +124,8 @@ double ComposedController::update(const ControllerInput& in) {
     vd_ = r.v_m_per_s;
     e2_ = e2;
     friction_m_per_s2_ = f.perMass;
-    observerFriction_ = friction_->observerInput(r.v_m_per_s, f.perMass);
+    load_m_per_s2_ = L;
+    observerFriction_ = friction_->observerInput(r.v_m_per_s, f.perMass) + L;
     return u;
 }
 

@@ -4,7 +4,11 @@
 // on the friction feedforward, and a backstepping law (ARCLaw or ESOCLaw). At each sample:
 //   estimates   x^2, x^3, d from the estimator; e^2 from the law
 //   friction    phi and F/M = theta^T phi (or the fixed model) at x^2 or x1d'
-//   adaptation  theta' = Proj(-Gamma phi e^2)
+//   load        L = (p + m^_p gamma)/M, the mechanism's known load p(q) and the payload's
+//               estimate m^_p/M = theta4 on its regressor gamma(q) (ControllerInput::load;
+//               MECHANISM-CONTROL.md), added to the friction wherever the law and the
+//               estimator use it; 0 on the bench
+//   adaptation  theta' = Proj(-Gamma phi e^2), phi4 = gamma
 //   a2, a2'c    the law's alpha2 evaluated once on AutoDiff scalars seeded with the rates
 //               (x1 -> x^2, x^2 -> x^2', theta -> theta', z^ -> z^', x1d -> its rates, F -> F')
 //   command     the law's u
@@ -50,6 +54,7 @@ private:
     // Everything a2 depends on; at a sample as values, and their rates as the direction.
     struct Point {
         double x1, x2, theta1, theta2, theta3, z1, z2, xd, vd, ad, F;
+        double theta4, p, gamma;   // payload m_p/M [-], load p/M [m/s^2], payload regressor [m/s^2]
     };
     template <class T> T alpha2(const Point& at, const Point& dir, double s) const;
     DirectionalScalar alpha2AD() const;
@@ -68,6 +73,7 @@ private:
     // Held from the last sample for the advance across the next one.
     Theta thetaRate_{};
     double x2_ = 0, vd_ = 0, e2_ = 0, friction_m_per_s2_ = 0, observerFriction_ = 0, a2_ = 0, a2dot_ = 0;
+    double load_m_per_s2_ = 0;  // L at the last sample
     Point at_{}, dir_{};
 };
 

@@ -42,18 +42,22 @@ std::unique_ptr<Controller> makeController(const ControllerComposition& c, const
         c.estimator);
     std::unique_ptr<Adaptation> adaptation = std::visit(
         Overloaded{[](const NoAdaptation&) -> std::unique_ptr<Adaptation> { return nullptr; },
-                   [](const ProjectionAdaptationParameters& p) -> std::unique_ptr<Adaptation> {
-                       return std::make_unique<ProjectionAdaptation>(p);
+                   [&](const ProjectionAdaptationParameters& p) -> std::unique_ptr<Adaptation> {
+                       return std::make_unique<ProjectionAdaptation>(perUnitMass(p, model.mass_kg));
                    },
-                   [](const FrozenAdaptationParameters& p) -> std::unique_ptr<Adaptation> {
-                       return std::make_unique<FrozenAdaptation>(p);
+                   [&](const FrozenAdaptationParameters& p) -> std::unique_ptr<Adaptation> {
+                       return std::make_unique<FrozenAdaptation>(perUnitMass(p, model.mass_kg));
                    }},
         c.adaptation);
     std::optional<BandLimit> band;
     if (c.bandLimit) band.emplace(*c.bandLimit);
     ComposedController::Law law = std::visit(
         Overloaded{[](const PIGains&) -> ComposedController::Law { throw std::logic_error("makeController: PI"); },
-                   [](const ARCLawParameters& p) -> ComposedController::Law { return ARCLaw(p); },
+                   [&](ARCLawParameters p) -> ComposedController::Law {
+                       if (p.k3sPhysical) p.k3s_V_s2_per_m *= model.mass_kg;
+                       p.k3sPhysical = false;
+                       return ARCLaw(p);
+                   },
                    [](const ESOCLawParameters& p) -> ComposedController::Law { return ESOCLaw(p); }},
         c.law);
     return std::make_unique<ComposedController>(c.name, std::move(estimator), std::move(friction), std::move(adaptation),

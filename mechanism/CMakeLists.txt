@@ -13,6 +13,7 @@ hydrosim_layer(mechanism
     MechanismLoader.cpp
     MechanismSystem.cpp
     MechanismSimulation.cpp
+    MechanismLoadModel.cpp
     MechanismOutputs.cpp
   PUBLIC hydrosim::report hydrosim::run hydrosim::model hydrosim::forces hydrosim::spec)
 target_link_libraries(hydrosim_mechanism PRIVATE urdfdom::urdfdom_model)

@@ -141,6 +141,17 @@ MechanismSpec readMechanismScenario(ElementReader& r) {
             const char* axes[] = {"x", "y", "z"};
             for (int i = 0; i < 3; ++i) g.quantity(axes[i], D::Acceleration, m.gravity[i]);
         });
+        // A payload the plant carries and the controllers do not know: link=, mass=, x= y= z=.
+        e.child("payload", [&](ElementReader& p) {
+            PayloadSpec payload;
+            payload.where = p.where();
+            const Field mass = p.quantity("mass", D::Mass, payload.mass_kg, Range::nonNegative());
+            if (!mass.present) throw InputError(mass.where + ": " + mass.name() + " is required");
+            payload.point = readStation(p, *m.urdf);
+            if (payload.point.link == m.urdf->rootLink() && m.urdf->rootIsGround())
+                throw InputError(payload.where + ": <payload> attribute 'link': expected a link that moves, got 'world' (Ground)");
+            m.payload = payload;
+        });
         const Coordinates coordinates{*map};
         std::vector<std::string> seen;
         e.child("initial_pose", [&](ElementReader& p) {

@@ -9,6 +9,7 @@
 #include <hydrosim/spec/ScenarioSpec.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,15 @@ struct CoordinateReferenceSpec {
     TrajectorySpec offset;              // q(t) = q(0) + offset(t), SI (rad or m)
 };
 
+// A payload the plant carries and the controllers do not know (MECHANISM-CONTROL.md "Payload"):
+// a point mass on a link. The controllers know where it is, not its mass, which an adaptation
+// may estimate.
+struct PayloadSpec {
+    Station point;                      // the link and the point in its frame [m]
+    double mass_kg = 0;
+    std::string where;                  // "FILE:LINE" of <payload>, for messages
+};
+
 struct MechanismSpec {
     std::string name;                   // from the file name unless the file gives one
     std::string sourceFile;
@@ -44,6 +54,7 @@ struct MechanismSpec {
     SimTK::Vec3 gravity{0, 0, 0};       // [m/s^2] in Ground
     std::vector<double> initialPose;    // per KinematicMap coordinate, SI; unlisted ones 0
     std::vector<MechanismActuatorSpec> actuators;
+    std::optional<PayloadSpec> payload; // none: the mechanism carries nothing but its links
     std::vector<CoordinateReferenceSpec> references;  // coordinates without one stay at q(0)
     std::string referenceWhere;         // "FILE:LINE" of <reference> (or <scenario>), for messages
     SimulationSpec simulation;

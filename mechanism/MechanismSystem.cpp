@@ -3,6 +3,7 @@
 #include <hydrosim/mechanism/StaticForces.h>
 #include <hydrosim/mechanism/StrokeReference.h>
 #include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/run/Simulation.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 
 #include <cmath>
@@ -52,24 +53,37 @@ void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const Coor
     }
 }
 
-// Every controller's sample at one instant, in order, then the callback.
+// Every actuator's sample at one instant, in order; then the controllers' model of the mechanism
+// finds the pose the sampled strokes give and the load there (if a controller uses it); then
+// every controller commands, in order, and the callback runs.
 class Sampler : public PeriodicEventHandler {
 public:
-    Sampler(double Ts, const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers,
+    Sampler(double Ts, const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers, MechanismLoadModel* model,
             const MechanismSystem::SampleCallback& after)
-        : PeriodicEventHandler(Ts), handlers_(handlers), after_(after) {}
-    void handleEvent(State& s, Real accuracy, bool& shouldTerminate) const override {
-        for (const auto& h : handlers_) {
-            bool stop = false;
-            h->handleEvent(s, accuracy, stop);
-            shouldTerminate = shouldTerminate || stop;
+        : PeriodicEventHandler(Ts), handlers_(handlers), model_(model), after_(after), records_(handlers.size()),
+          strokes_(handlers.size()) {}
+    void handleEvent(State& s, Real, bool& shouldTerminate) const override {
+        for (std::size_t i = 0; i < handlers_.size(); ++i) records_[i] = handlers_[i]->sample(s);
+        const std::vector<LoadSample>* loads = nullptr;
+        if (model_) {
+            for (std::size_t i = 0; i < handlers_.size(); ++i) strokes_[i] = records_[i].yMeasured_m;
+            try {
+                loads = &model_->update(strokes_, s.getTime());
+            } catch (const std::runtime_error& e) {
+                throw SimulationFailure(s.getTime(), e.what());
+            }
         }
+        for (std::size_t i = 0; i < handlers_.size(); ++i)
+            if (!handlers_[i]->command(s, records_[i], loads ? (*loads)[i] : LoadSample{})) shouldTerminate = true;
         if (after_ && !after_(s, std::lround(s.getTime() / getEventInterval()))) shouldTerminate = true;
     }
 
 private:
     const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers_;
+    MechanismLoadModel* model_;
     const MechanismSystem::SampleCallback& after_;
+    mutable std::vector<SampleRecord> records_;
+    mutable std::vector<double> strokes_;
 };
 
 } // namespace
@@ -81,6 +95,17 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
         throw std::invalid_argument("MechanismSystem: one sink (or null) per actuator");
     checkStrokes(spec_, *map_, *motion_);
     urdf_.addTo(matter_);
+    if (spec_.payload) {
+        // The payload as a point mass on its link: mass, centre of mass and inertia about the
+        // link origin combined (the parallel-axis term of a point mass).
+        MobilizedBody& body = urdf_.updBody(spec_.payload->point.link);
+        const MassProperties& mp = body.getDefaultMassProperties();
+        const double m = mp.getMass(), mp_kg = spec_.payload->mass_kg;
+        const Vec3& r = spec_.payload->point.point;
+        const Vec3 com = (m * mp.getMassCenter() + mp_kg * r) / (m + mp_kg);
+        body.setDefaultMassProperties(
+            MassProperties(m + mp_kg, com, mp.calcInertia() + Inertia::pointMassAt(r, mp_kg)));
+    }
     Force::Gravity(forces_, matter_, spec_.gravity);
     for (const MechanismActuatorSpec& a : spec_.actuators) {
         const MobilizedBody &barrel = urdf_.body(a.barrel.link), &rod = urdf_.body(a.rod.link);
@@ -120,9 +145,27 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
     // setRestState's pressure force P1 A1 - P2 A2 is 0 by construction (P1 A1 = P2 A2), so the
     // static forces above balance gravity alone.
 
+    // The model-based controllers' model of the mechanism: its load at the sampled pose and their
+    // design masses, without the payload they do not know.
+    bool modelBased = false;
+    for (const MechanismActuatorSpec& a : spec_.actuators) modelBased = modelBased || !a.controller.composition.isPI();
+    designMasses_ = effectiveMasses_;
+    if (modelBased) {
+        std::vector<std::pair<Station, Station>> stations;
+        std::vector<double> mids;
+        for (const MechanismActuatorSpec& a : spec_.actuators) {
+            stations.emplace_back(a.barrel, a.rod);
+            mids.push_back(a.midLength_m);
+        }
+        std::optional<Station> payloadPoint;
+        if (spec_.payload) payloadPoint = spec_.payload->point;
+        loadModel_ = std::make_unique<MechanismLoadModel>(*spec.urdf, spec_.gravity, stations, mids, payloadPoint);
+        designMasses_ = loadModel_->effectiveMasses_kg(initialPose_.getQ());
+    }
+
     for (std::size_t i = 0; i < spec_.actuators.size(); ++i) {
         const MechanismActuatorSpec& a = spec_.actuators[i];
-        if (!std::isfinite(effectiveMasses_[i]) && !a.controller.composition.isPI() && a.designMass_kg == 0)
+        if (!std::isfinite(designMasses_[i]) && !a.controller.composition.isPI() && a.designMass_kg == 0)
             throw InputError(a.where + ": <actuator name='" + a.name +
                              "'>: the mechanism cannot move along this actuator at the initial pose, so it has no "
                              "effective mass for a design model: give design_mass=");
@@ -135,7 +178,8 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
         handlers_.push_back(std::make_unique<ControllerEventHandler>(system_, actuators_[i], reference, controllers_[i],
                                                                      sensors_[i], a.controller.samplePeriod_s, sinks[i]));
     }
-    system_.addEventHandler(new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, onSample_));
+    system_.addEventHandler(
+        new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, loadModel_.get(), onSample_));
 
     for (const UrdfJoint& j : urdf_.joints()) {
         if (j.type == UrdfJointType::Floating)
@@ -147,7 +191,7 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
 
 double MechanismSystem::designMass_kg(std::size_t i) const {
     const double given = spec_.actuators.at(i).designMass_kg;
-    return given > 0 ? given : effectiveMasses_.at(i);
+    return given > 0 ? given : designMasses_.at(i);
 }
 
 State MechanismSystem::makeInitialState() {
@@ -159,6 +203,7 @@ State MechanismSystem::makeInitialState() {
     for (std::size_t i = 0; i < actuators_.size(); ++i) actuators_[i].setStaticState(s, staticForces_[i]);
     for (auto& c : controllers_) c->reset();
     for (auto& sensor : sensors_) sensor->reset();
+    if (loadModel_) loadModel_->reset(s.getQ());
     return s;
 }
 

@@ -16,6 +16,7 @@
 #include <hydrosim/mechanism/ActuatorJacobian.h>
 #include <hydrosim/mechanism/CoordinateMotion.h>
 #include <hydrosim/mechanism/KinematicMap.h>
+#include <hydrosim/mechanism/MechanismLoadModel.h>
 #include <hydrosim/mechanism/MechanismSpec.h>
 #include <hydrosim/model/ControllerEventHandler.h>
 
@@ -46,10 +47,13 @@ public:
     const HydraulicActuator& actuator(std::size_t i) const { return actuators_.at(i); }
     const ActuatorMount& mount(std::size_t i) const { return mounts_.at(i); }
     const Controller& controller(std::size_t i) const { return *controllers_.at(i); }
+    // The model-based controllers' model of the mechanism; null when every controller is PI.
+    MechanismLoadModel* loadModel() const { return loadModel_.get(); }
 
     // At the initial pose [kg]: (J M^-1 J^T)^-1 per actuator.
     double effectiveMass_kg(std::size_t i) const { return effectiveMasses_.at(i); }
-    // The design model's mass: the file's design_mass, else the effective mass [kg].
+    // The design model's mass: the file's design_mass, else the effective mass at the initial pose
+    // of the controllers' model of the mechanism (without a payload) [kg].
     double designMass_kg(std::size_t i) const;
     // The pressure force that holds the initial pose at rest [N], extending positive.
     double staticForce_N(std::size_t i) const { return staticForces_.at(i); }
@@ -89,7 +93,8 @@ private:
     std::vector<std::shared_ptr<Sensor>> sensors_;
     std::vector<std::unique_ptr<ControllerEventHandler>> handlers_;   // run by the one sampler
     SampleCallback onSample_;
-    std::vector<double> effectiveMasses_, staticForces_;
+    std::vector<double> effectiveMasses_, designMasses_, staticForces_;
+    std::unique_ptr<MechanismLoadModel> loadModel_;   // null when every controller is PI
     std::vector<std::string> jointColumns_;
     SimTK::State initialPose_;   // at the initial pose, before any controller was added
 };

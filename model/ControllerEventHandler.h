@@ -45,7 +45,14 @@ public:
                            std::shared_ptr<Controller> controller, std::shared_ptr<Sensor> sensor,
                            double samplePeriod_s, std::shared_ptr<SampleSink> sink = nullptr);
 
+    // One sample: sample() then command() with no load (the bench's).
     void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
+    // The two halves of a sample, for a caller that samples several actuators and gives their
+    // controllers the load its model finds at the pose their sensors give (MechanismSystem):
+    // the plant at the sample instant, the reference and the sensor's reading (realizes s to
+    // Stage::Velocity); then the controller's command, saturated and held. false: stop the run.
+    SampleRecord sample(SimTK::State& s) const;
+    bool command(SimTK::State& s, SampleRecord& r, const LoadSample& load) const;
 
 private:
     const SimTK::MultibodySystem& system_;

@@ -420,21 +420,44 @@ void readFriction(ElementReader& e, FrictionChoice& slot, const Field& named) {
     }
 }
 
-// <theta1> .. <theta3>: initial= always; min=, max= and gamma= for the projection only.
-void readThetas(ElementReader& e, Theta& initial, Theta* lo, Theta* hi, Theta* gamma) {
-    const D dims[3] = {D::RateSquared, D::Rate, D::Rate};
-    for (int i = 0; i < 3; ++i) {
-        const std::string name = "theta" + std::to_string(i + 1);
+// <theta1> .. <theta3>: initial= always; min=, max= and gamma= for the projection only. Each in
+// the paper's units per unit design mass (1/s2, 1/s; a bare number) or physical ones (N/m,
+// N*s/m), the same for all of one theta's fields; physical[i] says which. <payload>: the payload
+// mass [kg] (MECHANISM-CONTROL.md), physical always.
+void readThetas(ElementReader& e, Theta& initial, Theta* lo, Theta* hi, Theta* gamma, std::array<bool, 4>& physical) {
+    const D perMass[3] = {D::RateSquared, D::Rate, D::Rate}, force[3] = {D::Stiffness, D::Damping, D::Damping};
+    for (int i = 0; i < 4; ++i) {
+        const std::string name = i < 3 ? "theta" + std::to_string(i + 1) : "payload";
         e.child(name.c_str(), [&](ElementReader& t) {
-            if (!lo) {
-                t.quantity("initial", dims[i], initial[i]);
-                return;
+            std::vector<Field> fields;
+            int units = -1;
+            const auto read = [&](const char* attribute, double& value) {
+                int which = physical[i] ? 1 : 0;
+                const Field f = i < 3 ? t.quantityEither(attribute, perMass[i], force[i], value, which)
+                                      : t.quantity(attribute, D::Mass, value, Range::nonNegative());
+                if (!f.present) return f;
+                if (i < 3 && units >= 0 && which != units)
+                    failContradiction(f, {fields.front()}, "the units of " + fields.front().name() +
+                                                               " (per unit mass or physical, not both in one <" + name + ">)");
+                if (i < 3) units = which;
+                fields.push_back(f);
+                return f;
+            };
+            const std::size_t expected = lo ? 3 : 1;
+            Field min, max;
+            if (lo) {
+                min = read("min", (*lo)[i]);
+                max = read("max", (*hi)[i]);
             }
-            const Field min = t.quantity("min", dims[i], (*lo)[i]);
-            const Field max = t.quantity("max", dims[i], (*hi)[i]);
-            const Field init = t.quantity("initial", dims[i], initial[i]);
-            t.quantity("gamma", D::Dimensionless, (*gamma)[i], Range::nonNegative());
-            if (!((*lo)[i] <= initial[i] && initial[i] <= (*hi)[i])) failContradiction(init, {min, max}, "min <= initial <= max");
+            const Field init = read("initial", initial[i]);
+            if (lo) t.quantity("gamma", D::Dimensionless, (*gamma)[i], Range::nonNegative());
+            // Units that change leave no default behind in the others.
+            if (i < 3 && units >= 0 && (units == 1) != physical[i] && fields.size() != expected)
+                t.failHere("<" + name + "> in " + (units ? "physical units" : "units per unit mass") +
+                           " needs " + (lo ? "min=, max= and initial=" : "initial=") +
+                           " all in them: the defaults are " + (physical[i] ? "physical" : "per unit mass"));
+            if (i < 3 && units >= 0) physical[i] = units == 1;
+            if (lo && !((*lo)[i] <= initial[i] && initial[i] <= (*hi)[i])) failContradiction(init, {min, max}, "min <= initial <= max");
         });
     }
 }
@@ -444,10 +467,11 @@ void readAdaptation(ElementReader& e, AdaptationChoice& slot, const Field& named
     if (kind == 0) slot = NoAdaptation{};
     if (kind == 1) {
         auto& p = parametersOf<ProjectionAdaptationParameters>(slot);
-        readThetas(e, p.theta0, &p.thetaMin, &p.thetaMax, &p.gamma);
+        readThetas(e, p.theta0, &p.thetaMin, &p.thetaMax, &p.gamma, p.physical);
     }
     if (kind == 2) {
-        readThetas(e, parametersOf<FrozenAdaptationParameters>(slot).theta0, nullptr, nullptr, nullptr);
+        auto& p = parametersOf<FrozenAdaptationParameters>(slot);
+        readThetas(e, p.theta0, nullptr, nullptr, nullptr, p.physical);
     }
 }
 
@@ -463,7 +487,9 @@ void readLaw(ElementReader& e, LawChoice& slot, const Field& named) {
         auto& p = parametersOf<ARCLawParameters>(slot);
         e.quantity("k1", D::Rate, p.k1_per_s, positive);
         e.quantity("k2s", D::Rate, p.k2s_per_s, nonNegative);
-        e.quantity("k3s", D::VoltPerAcceleration, p.k3s_V_s2_per_m, nonNegative);
+        int which = p.k3sPhysical ? 1 : 0;
+        e.quantityEither("k3s", D::VoltPerAcceleration, D::VoltPerForce, p.k3s_V_s2_per_m, which, nonNegative);
+        p.k3sPhysical = which == 1;
     }
     if (kind == 2) {
         auto& p = parametersOf<ESOCLawParameters>(slot);

@@ -49,6 +49,7 @@ const std::vector<DimensionInfo>& table() {
         {Dimension::Acceleration, "acceleration", {{"m/s2"}}},
         {Dimension::RateSquared, "squared rate", {{"1/s2"}}},
         {Dimension::VoltPerAcceleration, "command per acceleration", {{"V*s2/m"}}},
+        {Dimension::VoltPerForce, "command per force", {{"V/N"}}},
         {Dimension::Angle, "angle", {{"rad"}, {"deg", 0, M_PI, 180.0}}},
     };
     return t;

@@ -30,6 +30,7 @@ enum class Dimension {
     Acceleration,       // m/s2
     RateSquared,        // 1/s2
     VoltPerAcceleration,  // V*s2/m: the paper's k3s
+    VoltPerForce,       // V/N: k3s in physical units
     Angle,              // rad
 };
 

@@ -140,6 +140,29 @@ Field ElementReader::quantity(const char* attribute, Dimension d, double& value,
     return f;
 }
 
+Field ElementReader::quantityEither(const char* attribute, Dimension first, Dimension second, double& value, int& which,
+                                    const Range& range) {
+    Field f = makeField(attribute, "the default " + formatQuantity(value, first));
+    if (!f.present) return f;
+    double v = 0;
+    int w = 0;
+    try {
+        v = parseQuantity(e_.Attribute(attribute), first);
+    } catch (const QuantityError&) {
+        try {
+            v = parseQuantity(e_.Attribute(attribute), second);
+            w = 1;
+        } catch (const QuantityError&) {
+            fail(f, describeDimension(first) + ", or " + describeDimension(second));
+        }
+    }
+    const Dimension d = w ? second : first;
+    if (!range.contains(v)) fail(f, dimensionNoun(d) + " " + range.describe(d));
+    value = v;
+    which = w;
+    return f;
+}
+
 Field ElementReader::integer(const char* attribute, long long& value, long long low, long long high) {
     Field f = makeField(attribute, "the default " + std::to_string(value));
     if (!f.present) return f;

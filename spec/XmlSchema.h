@@ -75,6 +75,10 @@ public:
     Field text(const char* attribute, std::string& value);
     Field quantity(const char* attribute, Dimension d, double& value, const Range& range = Range::any(),
                    bool allowInfinity = false);
+    // A quantity in either of two dimensions (a bare number is in the first's SI unit); which is
+    // set to 0 or 1, the one it is written in, when the attribute is present.
+    Field quantityEither(const char* attribute, Dimension first, Dimension second, double& value, int& which,
+                         const Range& range = Range::any());
     Field integer(const char* attribute, long long& value, long long low, long long high);
     Field integer(const char* attribute, int& value, long long low, long long high);
     Field integer(const char* attribute, std::uint64_t& value, long long low, long long high);

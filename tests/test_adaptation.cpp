@@ -47,7 +47,7 @@ constexpr double kTs = 5e-4;
 
 struct RunResult {
     double theta3Start = 0, theta3End = 0;
-    std::array<double, 3> thetaLo{}, thetaHi{};  // extremes of theta^ over the run
+    Theta thetaLo{}, thetaHi{};  // extremes of theta^ over the run
     double maxAbsE1 = 0, maxAbsU = 0;            // after the first second
     bool finite = true;
 };

@@ -59,7 +59,7 @@ TEST(PaperStateEstimator, PressureEstimateAcrossASampleIsTheExponentialSolutionW
     const DesignFormulas d(m);
     const PaperEstimatorParameters p;
     PaperStateEstimator e(p, m, kTs);
-    e.start(1e-3, 0.0);
+    e.start(1e-3, 0.0, 0.0);
     // 20 samples of a 20 mm/s motion with a held 0.5 V and a2 = 3 m/s^2: x^2 and x^3 move off zero.
     for (int k = 1; k <= 20; ++k) e.advance(1e-3 + 0.02 * k * kTs, k * kTs, HeldSample{0.5, 0.0, 3.0});
     const double x3 = e.pressureAcceleration(), x2 = e.velocity();
@@ -87,8 +87,8 @@ TEST(PaperStateEstimator, VelocityRateIsTheObserversPRateOrItWithTheMeasuredRate
     measured.velocityRate = PaperEstimatorParameters::VelocityRate::Measured;
     PaperStateEstimator a(observer, m, kTs), b(measured, m, kTs);
     auto y = [](int k) { return 2e-3 * std::sin(40.0 * k * kTs); };
-    a.start(y(0), 0.0);
-    b.start(y(0), 0.0);
+    a.start(y(0), 0.0, 0.0);
+    b.start(y(0), 0.0, 0.0);
     double largest = 0;
     for (int k = 1; k <= 200; ++k) {
         const HeldSample held{0.3 * std::cos(30.0 * k * kTs), 0.0, 1.0};
@@ -111,7 +111,7 @@ TEST(ESOStateEstimator, VelocityRateIsTheObserversOwnDerivative) {
     const HydraulicDesignModel m;
     const ESOEstimatorParameters p{200};
     ESOStateEstimator e(p, 4000.0, m, kTs);
-    e.start(1e-3, 0.0);
+    e.start(1e-3, 0.0, 0.0);
     for (int k = 1; k <= 30; ++k) e.advance(1e-3 + 0.01 * k * kTs, k * kTs, HeldSample{0.2, 1.5, 0.0});
     const ExtendedStateObserver::Vector4& x = e.observer().state();
     ASSERT_GT(std::abs(x(2)), 1e-3);
@@ -128,7 +128,7 @@ TEST(ESOStateEstimator, VelocityRateIsTheObserversOwnDerivative) {
 TEST(ESOStateEstimator, RefusesASampleThatDoesNotComeOneTsAfterTheLast) {
     const HydraulicDesignModel m;
     ESOStateEstimator e(ESOEstimatorParameters{}, 4000.0, m, kTs);
-    e.start(0.0, 0.0);
+    e.start(0.0, 0.0, 0.0);
     EXPECT_THROW(e.advance(0.0, 2 * kTs, HeldSample{}), std::logic_error);
     EXPECT_NO_THROW(e.advance(0.0, kTs, HeldSample{}));
     EXPECT_NO_THROW(e.advance(0.0, 2 * kTs, HeldSample{}));

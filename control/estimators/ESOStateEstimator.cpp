@@ -14,8 +14,8 @@ void ESOStateEstimator::reset() {
     eso_.initialize(ExtendedStateObserver::Vector4::Zero(), 0.0);
 }
 
-void ESOStateEstimator::start(double y, double t) {
-    eso_.initialize(ExtendedStateObserver::Vector4(y, 0.0, 0.0, 0.0), y);
+void ESOStateEstimator::start(double y, double t, double x3_0) {
+    eso_.initialize(ExtendedStateObserver::Vector4(y, 0.0, x3_0, 0.0), y);
     tPrev_s_ = t;
 }
 

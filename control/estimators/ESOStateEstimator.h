@@ -4,8 +4,8 @@
 // x^2' = xh3 - f + 6 w0^2 (y - xh1), its own derivative with the controller's friction per unit
 // mass f now. Its friction model: a viscous coefficient in its linear part (the ESOC's nominal
 // bv; 0 with an adaptive friction estimate) and the friction block's observerInput held over each
-// sample. States: xh = [xh1 m, xh2 m/s, xh3 m/s^2, xh4 m/s^3]. At the first sample xh = [y0, 0, 0, 0]
-// (the plant starts at rest with PL = 0); samples must come every Ts (std::logic_error otherwise).
+// sample. States: xh = [xh1 m, xh2 m/s, xh3 m/s^2, xh4 m/s^3]. At the first sample xh = [y0, 0, x3_0, 0]
+// (the plant starts at rest holding its load: PL = 0 on the bench); samples must come every Ts (std::logic_error otherwise).
 #include <hydrosim/control/HydraulicDesignModel.h>
 #include <hydrosim/control/estimators/ExtendedStateObserver.h>
 #include <hydrosim/control/estimators/StateEstimator.h>
@@ -23,7 +23,7 @@ public:
                       double samplePeriod_s);
     std::unique_ptr<StateEstimator> clone() const override { return std::make_unique<ESOStateEstimator>(*this); }
     void reset() override;
-    void start(double y_m, double t_s) override;
+    void start(double y_m, double t_s, double x3_0_m_per_s2) override;
     void advance(double yNext_m, double t_s, const HeldSample& held) override;
     double velocity() const override { return eso_.state()(1); }
     double velocityRate(double y_m, double friction_m_per_s2) const override;

@@ -15,7 +15,10 @@ void PaperStateEstimator::reset() {
     x3_ = 0;
 }
 
-void PaperStateEstimator::start(double y, double) { observer_.update(y); }
+void PaperStateEstimator::start(double y, double, double x3_0) {
+    x3_ = x3_0;
+    observer_.update(y);
+}
 
 void PaperStateEstimator::advance(double yNext, double, const HeldSample& held) {
     // x^3' = -lambda x^3 + f with f held: exact over Ts. x^2 is still the last sample's.

@@ -24,7 +24,7 @@ public:
     PaperStateEstimator(const PaperEstimatorParameters& p, const HydraulicDesignModel& model, double samplePeriod_s);
     std::unique_ptr<StateEstimator> clone() const override { return std::make_unique<PaperStateEstimator>(*this); }
     void reset() override;
-    void start(double y_m, double t_s) override;
+    void start(double y_m, double t_s, double x3_0_m_per_s2) override;
     void advance(double yNext_m, double t_s, const HeldSample& held) override;
     double velocity() const override { return observer_.velocity(); }
     double velocityRate(double y_m, double friction_m_per_s2) const override;

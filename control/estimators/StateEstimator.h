@@ -27,8 +27,9 @@ public:
     virtual ~StateEstimator() = default;
     virtual std::unique_ptr<StateEstimator> clone() const = 0;
     virtual void reset() = 0;
-    // The first sample after reset(), y [m] at t [s].
-    virtual void start(double y_m, double t_s) = 0;
+    // The first sample after reset(), y [m] at t [s], the plant at rest holding its load with
+    // x3 = x3_0 [m/s^2] (0 on the bench; on a mechanism its load at the initial pose over M).
+    virtual void start(double y_m, double t_s, double x3_0_m_per_s2) = 0;
     // Across the sample period that ended at t [s], whose new sample is yNext [m].
     virtual void advance(double yNext_m, double t_s, const HeldSample& held) = 0;
 

@@ -15,8 +15,12 @@
 
 namespace hydrosim {
 
-using Theta = std::array<double, 3>;      // [1/s^2, 1/s, 1/s]
-using Regressor = std::array<double, 3>;  // [m, m/s, m/s]
+// theta = [sigma0, sigma1, sigma2, m_p]/M [1/s^2, 1/s, 1/s, -]: the friction parameters and a
+// payload's mass per unit design mass; the friction blocks fill phi's first three, the payload's
+// regressor is the mechanism's gamma(q) [N/kg] (control/ComposedController).
+using Theta = std::array<double, 4>;
+using Regressor = std::array<double, 4>;  // [m, m/s, m/s, m/s^2]
+inline constexpr std::size_t kPayload = 3;  // theta's and phi's payload entry
 
 // The arguments of the friction term inside a2, as values or (DirectionalScalar) with rates.
 template <class T> struct FrictionArguments {

@@ -1,0 +1,133 @@
+#include <hydrosim/mechanism/MechanismLoadModel.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace hydrosim {
+
+using namespace SimTK;
+
+namespace {
+
+// The pose fits the strokes when every length is within this of its stroke [m]: far below any
+// sensor's resolution (5 nm), so the load is that of the pose the sensors give.
+constexpr double kPoseTolerance_m = 1e-10;
+constexpr int kMaxNewtonSteps = 20;
+
+} // namespace
+
+MechanismLoadModel::MechanismLoadModel(const UrdfMechanism& urdf, const Vec3& gravity,
+                                       const std::vector<std::pair<Station, Station>>& actuators,
+                                       const std::vector<double>& midLengths, const std::optional<Station>& payload)
+    : urdf_(urdf), matter_(system_), forces_(system_), gravity_(forces_, matter_, gravity), g_(gravity), mid_(midLengths) {
+    if (actuators.size() != midLengths.size() || actuators.empty())
+        throw std::invalid_argument("MechanismLoadModel: one mid-stroke length per actuator, at least one actuator");
+    urdf_.addTo(matter_);
+    for (const auto& [barrel, rod] : actuators)
+        mounts_.push_back({{urdf_.body(barrel.link).getMobilizedBodyIndex(), barrel.point},
+                           {urdf_.body(rod.link).getMobilizedBodyIndex(), rod.point}});
+    if (payload) payload_ = BodyStation{urdf_.body(payload->link).getMobilizedBodyIndex(), payload->point};
+    system_.realizeTopology();
+    state_ = system_.getDefaultState();
+    system_.realizeModel(state_);
+    loads_.resize(mounts_.size());
+    previous_.resize(mounts_.size());
+}
+
+void MechanismLoadModel::reset(const Vector& q) {
+    state_.updQ() = q;
+    started_ = false;
+    tPrevious_s_ = 0;
+}
+
+std::vector<double> MechanismLoadModel::lengths() const {
+    std::vector<double> l;
+    for (const ActuatorMount& m : mounts_) {
+        const Vec3 a = matter_.getMobilizedBody(m.barrel.body).findStationLocationInGround(state_, m.barrel.point);
+        const Vec3 b = matter_.getMobilizedBody(m.rod.body).findStationLocationInGround(state_, m.rod.point);
+        l.push_back((b - a).norm());
+    }
+    return l;
+}
+
+void MechanismLoadModel::evaluate(std::vector<LoadSample>& out) {
+    const int nu = state_.getNU(), n = int(mounts_.size());
+    const Eigen::MatrixXd J = actuatorLengthJacobian(matter_, state_, mounts_);
+    // The generalized forces of gravity on the links, and of one kilogram at the payload point.
+    Vector f, fp(nu, 0.0);
+    matter_.multiplyBySystemJacobianTranspose(state_, gravity_.getBodyForces(state_), f);
+    if (payload_) matter_.multiplyByStationJacobianTranspose(state_, payload_->body, payload_->point, g_, fp);
+    Eigen::MatrixXd rhs(nu, 2);
+    for (int k = 0; k < nu; ++k) {
+        rhs(k, 0) = -f[k];
+        rhs(k, 1) = -fp[k];
+    }
+    const Eigen::MatrixXd F = J.transpose().completeOrthogonalDecomposition().solve(rhs);
+    for (int i = 0; i < n; ++i) {
+        out[std::size_t(i)].force_N = F(i, 0);
+        out[std::size_t(i)].payloadRegressor_N_per_kg = F(i, 1);
+        out[std::size_t(i)].rate_N_per_s = out[std::size_t(i)].payloadRegressorRate_N_per_kg_s = 0;
+    }
+}
+
+const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<double>& strokes, double t) {
+    if (strokes.size() != mounts_.size()) throw std::invalid_argument("MechanismLoadModel: one stroke per actuator");
+    const int n = int(mounts_.size());
+    Vector du(state_.getNU()), dq;
+    for (int step = 0;; ++step) {
+        system_.realize(state_, Stage::Position);
+        const std::vector<double> l = lengths();
+        Eigen::VectorXd r(n);
+        double worst = 0;
+        for (int i = 0; i < n; ++i) {
+            r(i) = strokes[std::size_t(i)] + mid_[std::size_t(i)] - l[std::size_t(i)];
+            worst = std::max(worst, std::abs(r(i)));
+        }
+        if (worst <= kPoseTolerance_m) break;
+        if (step == kMaxNewtonSteps || !std::isfinite(worst)) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf,
+                          "the controllers' model finds no pose for the sampled strokes at t = %.6f s (a length %.3g m off "
+                          "after %d Newton steps)",
+                          t, worst, step);
+            throw std::runtime_error(buf);
+        }
+        const Eigen::VectorXd step_u = actuatorLengthJacobian(matter_, state_, mounts_).completeOrthogonalDecomposition().solve(r);
+        for (int k = 0; k < du.size(); ++k) du[k] = step_u(k);
+        matter_.multiplyByN(state_, false, du, dq);
+        state_.updQ() += dq;
+        matter_.normalizeQuaternions(state_);
+    }
+    evaluate(loads_);
+    if (started_ && t > tPrevious_s_) {
+        const double dt = t - tPrevious_s_;
+        for (std::size_t i = 0; i < loads_.size(); ++i) {
+            loads_[i].rate_N_per_s = (loads_[i].force_N - previous_[i].force_N) / dt;
+            loads_[i].payloadRegressorRate_N_per_kg_s =
+                (loads_[i].payloadRegressor_N_per_kg - previous_[i].payloadRegressor_N_per_kg) / dt;
+        }
+    }
+    previous_ = loads_;
+    tPrevious_s_ = t;
+    started_ = true;
+    return loads_;
+}
+
+std::vector<LoadSample> MechanismLoadModel::at(const Vector& q) {
+    state_.updQ() = q;
+    system_.realize(state_, Stage::Position);
+    std::vector<LoadSample> out(mounts_.size());
+    evaluate(out);
+    return out;
+}
+
+std::vector<double> MechanismLoadModel::effectiveMasses_kg(const Vector& q) {
+    state_.updQ() = q;
+    system_.realize(state_, Stage::Position);
+    return effectiveActuatorMasses(matter_, state_, mounts_);
+}
+
+} // namespace hydrosim
