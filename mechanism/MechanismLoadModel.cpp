@@ -116,17 +116,20 @@ const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<doub
     return loads_;
 }
 
-std::vector<LoadSample> MechanismLoadModel::at(const Vector& q) {
+void MechanismLoadModel::setPose(const Vector& q) {
     state_.updQ() = q;
     system_.realize(state_, Stage::Position);
+}
+
+std::vector<LoadSample> MechanismLoadModel::at(const Vector& q) {
+    setPose(q);
     std::vector<LoadSample> out(mounts_.size());
     evaluate(out);
     return out;
 }
 
 std::vector<double> MechanismLoadModel::effectiveMasses_kg(const Vector& q) {
-    state_.updQ() = q;
-    system_.realize(state_, Stage::Position);
+    setPose(q);
     return effectiveActuatorMasses(matter_, state_, mounts_);
 }
 

@@ -42,12 +42,14 @@ public:
     // The pose estimate's Q (Simbody's coordinates of the plant) after the last update.
     const SimTK::Vector& pose() const { return state_.getQ(); }
 
-    // At the plant state's Q without any estimate (for tests and the static check): p and gamma.
+    // At the plant state's Q without any estimate (for tests and the design masses; both move the
+    // pose estimate there, so call reset() before a run): p and gamma.
     std::vector<LoadSample> at(const SimTK::Vector& q);
     // The effective mass (J_i M^-1 J_i^T)^-1 of each actuator at Q [kg] (the model's, no payload).
     std::vector<double> effectiveMasses_kg(const SimTK::Vector& q);
 
 private:
+    void setPose(const SimTK::Vector& q);          // state_ at Q, realized to Stage::Position
     void evaluate(std::vector<LoadSample>& out);   // at state_ realized to Stage::Position
     std::vector<double> lengths() const;           // at state_ (Stage::Position)
 
