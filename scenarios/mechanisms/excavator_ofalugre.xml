@@ -5,10 +5,11 @@
      30 kg; k3s in V/N), compensating the load p(q) that gravity puts on it through the linkage at
      the pose the three stroke sensors give (README "The paper's controllers on a mechanism"); each
      design mass the cylinder's effective mass at the initial pose (431.1, 389.1, 30.2 kg).
-     Tuned per actuator by one rule, the observer and the pressure loop scaled to its hydraulic
-     frequency: the boom and the stick (about 107 and 113 rad/s) omega0 = 350 rad/s, k3s = 4e-4 V/N;
-     the light bucket (about 400 rad/s, near the bench's 426) omega0 = 1000 rad/s, k3s = 7e-4 V/N
-     (the bench's 700 rad/s and 7.3e-4 V/N). -->
+     Tuned per actuator by one rule: the observer and the pressure loop scaled to its hydraulic
+     frequency (the boom and the stick, about 107 and 113 rad/s: omega0 = 350 rad/s, k3s = 4e-4 V/N;
+     the light bucket, about 400 rad/s: omega0 = 1000 rad/s, k3s = 1e-3 V/N), then the velocity
+     loop's k2s lowered from the bench's 150 1/s where the arm's coupled modes ring (stick 100, bucket
+     80 1/s). The bucket is held back by its valve: its 120 Hz spool rings with the loop (README). -->
 <scenario name="excavator_ofalugre">
   <mechanism urdf="excavator.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -60,7 +61,7 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="4e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="4e-4 V/N"/>
     </controller>
   </actuator>
 
@@ -83,7 +84,7 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="7e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N"/>
     </controller>
   </actuator>
 
@@ -97,8 +98,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/excavator_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.058"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.0033"/>
+    <index name="Me_mm" max="0.053"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0032"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

@@ -1,0 +1,89 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Reference mechanism 2 of MECHANISMS.md (the arm, cylinders and reference of excavator_pi.xml)
+     under the paper's OFAC (Sect. 4): excavator_ofalugre.xml's ARC law on the extended state
+     observer with the same per-actuator gains and the same load p(q) from the pose the stroke
+     sensors give, each design mass the cylinder's effective mass at the initial pose.
+     OFAC is the paper's comparison without the LuGre model: the same ARC law, observer and gains
+     as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity). -->
+<scenario name="excavator_ofac">
+  <mechanism urdf="excavator.urdf">
+    <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
+    <initial_pose>
+      <coordinate name="boom_joint" value="30 deg"/>
+      <coordinate name="stick_joint" value="-100 deg"/>
+      <coordinate name="bucket_joint" value="-60 deg"/>
+    </initial_pose>
+  </mechanism>
+
+  <!-- The boom's cylinder is the model file's C50/30 (stroke 200 mm). -->
+  <actuator name="boom" mid_length="initial_pose">
+    <plant file="../models/c50_30.xml"/>
+    <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
+    <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
+    <controller name="OFAC" Ts="0.5 ms">
+      <estimator type="eso" omega0="350 rad/s"/>
+      <friction type="viscous" velocity="reference"/>
+      <adaptation type="projection">
+        <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
+      </adaptation>
+      <band_limit bandwidth="600 rad/s"/>
+      <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="4e-4 V/N"/>
+    </controller>
+  </actuator>
+
+  <!-- The stick's and the bucket's are C50/30 with shorter strokes, given inline: the plant's
+       other elements default to PLANT.md's valve, fluid, leakage, friction and end stops. -->
+  <actuator name="stick" mid_length="initial_pose">
+    <plant>
+      <cylinder model="two_chamber" type="single_rod" bore="50 mm" rod="30 mm" stroke="120 mm"
+                dead_volume_cap="5e-5 m3" dead_volume_rod="5e-5 m3"/>
+      <supply Ps="16 MPa" Pr="0 Pa"/>
+    </plant>
+    <barrel link="boom" x="0.45 m" y="0.10 m" z="0 m"/>
+    <rod link="stick" x="-0.15 m" y="0.10 m" z="0 m"/>
+    <controller name="OFAC" Ts="0.5 ms">
+      <estimator type="eso" omega0="350 rad/s"/>
+      <friction type="viscous" velocity="reference"/>
+      <adaptation type="projection">
+        <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
+      </adaptation>
+      <band_limit bandwidth="600 rad/s"/>
+      <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="4e-4 V/N"/>
+    </controller>
+  </actuator>
+
+  <actuator name="bucket" mid_length="initial_pose">
+    <plant>
+      <cylinder model="two_chamber" type="single_rod" bore="50 mm" rod="30 mm" stroke="100 mm"
+                dead_volume_cap="5e-5 m3" dead_volume_rod="5e-5 m3"/>
+      <supply Ps="16 MPa" Pr="0 Pa"/>
+    </plant>
+    <barrel link="stick" x="0.15 m" y="0.07 m" z="0 m"/>
+    <rod link="bucket" x="-0.06 m" y="0.06 m" z="0 m"/>
+    <controller name="OFAC" Ts="0.5 ms">
+      <estimator type="eso" omega0="1000 rad/s"/>
+      <friction type="viscous" velocity="reference"/>
+      <adaptation type="projection">
+        <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
+      </adaptation>
+      <band_limit bandwidth="600 rad/s"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N"/>
+    </controller>
+  </actuator>
+
+  <reference>
+    <coordinate name="boom_joint" type="atan_sine" amplitude="10 deg" frequency="1.5708 rad/s" ramp_time_constant="0.5 s"/>
+    <coordinate name="stick_joint" type="atan_sine" amplitude="-10 deg" frequency="1.5708 rad/s" ramp_time_constant="0.5 s"/>
+    <coordinate name="bucket_joint" type="atan_sine" amplitude="-10 deg" frequency="1.5708 rad/s" ramp_time_constant="0.5 s"/>
+  </reference>
+
+  <simulation duration="8 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+       1.5 times this run's indexes, and every index within 5 % of its baseline. -->
+  <expect baseline="../baselines/mechanisms/excavator_ofac.json" tolerance="5 %">
+    <index name="Me_mm" max="0.053"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0034"/>
+    <index name="saturated_fraction" max="0"/>
+    <status is="ok"/>
+  </expect>
+</scenario>
