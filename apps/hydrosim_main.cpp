@@ -1,6 +1,6 @@
 // hydrosim: runs scenario files.
 //   hydrosim run SCENARIO.xml [--out DIR] [--set PATH=VALUE ...]
-//   hydrosim compare normal|slow [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
+//   hydrosim compare normal|slow|boom|excavator|hexapod [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
 //   hydrosim test PATH... [--jobs N] [--junit FILE] [--update-baselines]
 //   hydrosim sweep SPEC.xml [--out DIR] [--jobs N] [--shard I/N]
 //   hydrosim sweep merge DIR... --out DIR
@@ -9,6 +9,7 @@
 // after writing everything else; test: a run failed that was not expected to; sweep: never, its
 // diverged runs are counted in its results and on stdout).
 // --verbose (before the command): on an integrator failure, also Simbody's own message.
+#include <hydrosim/mechanism/MechanismComparison.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/report/Comparison.h>
 #include <hydrosim/mechanism/MechanismOutputs.h>
@@ -129,9 +130,57 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
     return 0;
 }
 
+// `compare boom`: the four files <dir>/<mechanism>_*.xml, dir the scenarios folder's mechanisms/
+// (or the folder itself when it holds them).
+int compareMechanismCommand(const std::string& mechanism, std::string outDir, const std::vector<std::string>& sets,
+                            const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
+    using namespace hydrosim;
+    const std::filesystem::path dir = MechanismComparison::available(mechanism, scenariosDir)
+                                          ? std::filesystem::path(scenariosDir)
+                                          : std::filesystem::path(scenariosDir) / "mechanisms";
+    if (!MechanismComparison::available(mechanism, dir))
+        throw InputError("compare: expected normal, slow or a mechanism with its four files " + mechanism +
+                         "_{ofalugre,ofac,esoc,pi}.xml in " + scenariosDir + " or " + (dir).string() + ", got '" +
+                         mechanism + "' (no " + (dir / (mechanism + "_ofalugre.xml")).string() + ")");
+    MechanismComparison comparison(mechanism, dir, parseOverrides(sets));
+    if (outDir.empty()) outDir = "out/compare_" + mechanism;
+    OutputSet out(outDir, comparison.outputNames());
+    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    std::printf("hydrosim: comparing %s (%s/%s_*.xml, %zu actuator%s, %.1f s) with %u parallel run%s\n", mechanism.c_str(),
+                dir.string().c_str(), mechanism.c_str(), comparison.actuators().size(),
+                comparison.actuators().size() == 1 ? "" : "s",
+                comparison.runs().front().spec.simulation.duration_s, jobs, jobs == 1 ? "" : "s");
+    std::fflush(stdout);
+    const bool progress = ::isatty(STDERR_FILENO);
+    comparison.run(jobs, out.staging(), [progress](const ComparedMechanismRun& r) {
+        if (!progress) return;
+        if (r.result) std::fprintf(stderr, "  %s done (%.2f s wall)\n", r.controller.c_str(), r.result->stats.wallTime_s);
+        else std::fprintf(stderr, "  %s diverged\n", r.controller.c_str());
+    }, maxWall_s);
+    comparison.writeData(out.staging());
+    std::printf("%s", comparison.table().c_str());
+    std::printf("outputs: %s/compare.json, %s/<controller>/{timeseries.csv,summary.json}\n", outDir.c_str(), outDir.c_str());
+    std::fflush(stdout);
+    const std::size_t diverged = comparison.divergedControllers().size();
+    if (diverged) std::fprintf(stderr, "hydrosim: %zu of %zu runs diverged (see the table)\n", diverged, comparison.runs().size());
+    Comparison::PlotsWritten plots;
+    try {
+        drawOrCommitData(out, [&] { plots = comparison.writePlots(out.staging()); });
+    } catch (const PlotError& e) {
+        if (!diverged) throw;
+        std::fprintf(stderr, "hydrosim: error: %s (the data files are written, without it)\n", e.what());
+        return kExitSimulationFailure;
+    }
+    for (const auto& f : plots.files) std::printf("plot: %s/%s\n", outDir.c_str(), f.c_str());
+    for (const auto& note : plots.notes) std::printf("note: %s\n", note.c_str());
+    return diverged ? kExitSimulationFailure : 0;
+}
+
 int compareCommand(const std::string& trajectory, std::string outDir, const std::vector<std::string>& sets,
                    const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
     using namespace hydrosim;
+    if (trajectory != "normal" && trajectory != "slow")
+        return compareMechanismCommand(trajectory, outDir, sets, scenariosDir, jobs, maxWall_s);
     // Every file is loaded and checked before anything runs, so bad input writes nothing.
     Comparison comparison(trajectory, scenariosDir, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/compare_" + trajectory;
@@ -268,12 +317,15 @@ int main(int argc, char** argv) {
     std::string trajectory, scenariosDir = HYDROSIM_SOURCE_DIR "/scenarios";
     unsigned jobs = 0;
     CLI::App* compare = app.add_subcommand(
-        "compare", "run the four controllers' scenario files of one trajectory and compare them with the paper");
-    compare->add_option("trajectory", trajectory, "normal or slow")->required()->check(CLI::IsMember({"normal", "slow"}));
-    compare->add_option("--out", outDir, "output directory (default out/compare_<trajectory>)");
+        "compare", "run the four controllers' scenario files of one trajectory (and compare them with the paper) or of "
+                   "one mechanism");
+    compare->add_option("trajectory", trajectory, "normal or slow (the bench), or boom, excavator, hexapod")->required();
+    compare->add_option("--out", outDir, "output directory (default out/compare_<trajectory or mechanism>)");
     compare->add_option("--set", sets, "override a field in all four scenario files, e.g. controller.Ts=2e-4")
         ->type_name("PATH=VALUE");
-    compare->add_option("--scenarios", scenariosDir, "folder of <trajectory>_<controller>.xml")->capture_default_str();
+    compare->add_option("--scenarios", scenariosDir,
+                        "folder of <trajectory>_<controller>.xml (a mechanism's: the folder or its mechanisms/)")
+        ->capture_default_str();
     compare->add_option("--jobs", jobs, "parallel runs (default: the number of cores, at most 4)")
         ->check(CLI::Range(1u, 1000u));
     compare->add_option("--max-wall", maxWall_s, "stop runs still going after this many seconds of wall time (exit 3)")

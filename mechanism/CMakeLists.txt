@@ -15,5 +15,6 @@ hydrosim_layer(mechanism
     MechanismSimulation.cpp
     MechanismLoadModel.cpp
     MechanismOutputs.cpp
+    MechanismComparison.cpp
   PUBLIC hydrosim::report hydrosim::run hydrosim::model hydrosim::forces hydrosim::spec)
 target_link_libraries(hydrosim_mechanism PRIVATE urdfdom::urdfdom_model)
