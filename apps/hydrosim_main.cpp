@@ -71,8 +71,8 @@ int runMechanismCommand(const std::string& scenarioFile, const std::string& text
     RunOptions options;
     options.showProgress = ::isatty(STDERR_FILENO);
     options.maxWall_s = maxWall_s;
-    std::printf("hydrosim: running %s (%s, %zu actuators, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(),
-                spec.actuators.size(), spec.simulation.duration_s);
+    std::printf("hydrosim: running %s (%s, %zu actuator%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(),
+                spec.actuators.size(), spec.actuators.size() == 1 ? "" : "s", spec.simulation.duration_s);
     std::fflush(stdout);
     MechanismRunResult result;
     try {

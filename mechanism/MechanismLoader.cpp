@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <map>
+
 namespace hydrosim {
 
 using tinyxml2::XMLElement;
@@ -68,7 +70,12 @@ struct ActuatorFields {
     Field name, midLength, ts, delay;
 };
 
-MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, ActuatorFields& af) {
+// --set overrides of actuator[<name>].plant.* for an actuator whose plant is a file: written into
+// that file's document, as plant.* is on the bench.
+using PlantFileOverrides = std::map<std::string, std::vector<Override>>;
+
+MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, ActuatorFields& af,
+                                   const PlantFileOverrides& plantOverrides) {
     MechanismActuatorSpec a;
     a.where = e.where();
     af.name = e.text("name", a.name);
@@ -94,6 +101,8 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
     std::unique_ptr<XmlDocument> plantDoc;
     if (const XMLElement* plant = e.element().FirstChildElement("plant"))
         plantDoc = loadReferencedPlant(*plant, e.origin());
+    if (const auto it = plantOverrides.find(a.name); plantDoc && it != plantOverrides.end())
+        applyOverrides(plantDoc->root(), plantDoc->origin, it->second, 2);
     e.requiredChild("plant", [&](ElementReader& p) { a.plant = readPlantElement(p, plantDoc.get(), pf); });
     if (a.plant.externalLoad.type != ExternalLoadType::None)
         fail(pf.externalLoadType, "'none' in a mechanism, whose loads are its bodies and gravity");
@@ -117,7 +126,7 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
     return a;
 }
 
-MechanismSpec readMechanismScenario(ElementReader& r) {
+MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& plantOverrides) {
     MechanismSpec m;
     m.sourceFile = r.origin().fileName();
     m.name = readScenarioName(r);
@@ -172,7 +181,7 @@ MechanismSpec readMechanismScenario(ElementReader& r) {
     std::vector<ActuatorFields> fields;
     const int count = r.children("actuator", [&](ElementReader& e) {
         ActuatorFields af;
-        MechanismActuatorSpec a = readActuator(e, *m.urdf, af);
+        MechanismActuatorSpec a = readActuator(e, *m.urdf, af, plantOverrides);
         for (const MechanismActuatorSpec& other : m.actuators)
             if (other.name == a.name) fail(af.name, "a name no other <actuator> has ('" + a.name + "' is at " + other.where + ")");
         m.actuators.push_back(std::move(a));
@@ -239,9 +248,29 @@ bool isMechanismScenario(const std::string& xmlText) {
 MechanismSpec parseMechanismScenario(const std::string& xmlText, const std::string& fileNameForMessages,
                                      const std::vector<Override>& overrides) {
     const auto doc = parseXmlDocument(xmlText, fileNameForMessages, "scenario");
-    applyOverrides(doc->root(), doc->origin, overrides);
+    // actuator[<name>].plant.<...> (but .plant.file) may reach into a plant file, known only once
+    // the rest is applied: those go last, into the file's document or, inline, into the scenario's.
+    std::vector<Override> direct, plantPaths;
+    for (const Override& o : overrides) {
+        const std::size_t close = o.path.find("].plant.");
+        const bool plant = o.path.rfind("actuator[", 0) == 0 && close != std::string::npos &&
+                           o.path.find('.') == close + 1 && o.path.substr(close + 8) != "file";
+        (plant ? plantPaths : direct).push_back(o);
+    }
+    applyOverrides(doc->root(), doc->origin, direct);
+    PlantFileOverrides intoFiles;
+    std::vector<Override> inline_;
+    for (const Override& o : plantPaths) {
+        const std::string name = o.path.substr(9, o.path.find("].plant.") - 9);
+        const XMLElement* a = doc->root().FirstChildElement("actuator");
+        while (a && !(a->Attribute("name") && name == a->Attribute("name"))) a = a->NextSiblingElement("actuator");
+        const XMLElement* plant = a ? a->FirstChildElement("plant") : nullptr;
+        if (plant && plant->Attribute("file")) intoFiles[name].push_back(o);
+        else inline_.push_back(o);
+    }
+    applyOverrides(doc->root(), doc->origin, inline_);
     ElementReader reader(doc->root(), doc->origin);
-    return readMechanismScenario(reader);
+    return readMechanismScenario(reader, intoFiles);
 }
 
 MechanismSpec loadMechanismScenario(const std::string& file, const std::vector<Override>& overrides) {

@@ -222,8 +222,8 @@ nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
 
 std::string mechanismSummaryTable(const MechanismRunResult& r) {
     char buf[512];
-    std::snprintf(buf, sizeof buf, "  scenario      %s (%zu actuators), indexes over t = %.3f .. %.3f s\n",
-                  r.spec.name.c_str(), r.actuators.size(), r.worst.windowStart_s, r.worst.windowEnd_s);
+    std::snprintf(buf, sizeof buf, "  scenario      %s (%zu actuator%s), indexes over t = %.3f .. %.3f s\n",
+                  r.spec.name.c_str(), r.actuators.size(), r.actuators.size() == 1 ? "" : "s", r.worst.windowStart_s, r.worst.windowEnd_s);
     std::string out = buf;
     out += "  actuator      controller   Me [mm]   mu [mm]  sigma [mm]  |u|max [V]  sat. [%]  m_eff [kg]  F_static [N]\n";
     auto line = [&](const std::string& name, const char* controller, const TrackingIndexes& m, double meff, double F) {

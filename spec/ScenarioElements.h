@@ -83,8 +83,11 @@ ExpectSpec readExpect(ElementReader& e, const std::vector<std::string>& qualifie
 
 // --set overrides written into a scenario's DOM below root (spec/ScenarioLoader.h Override), so
 // that validation then treats them as the file. A path part "name[key]" selects the child
-// <name name="key">, which must exist.
-void applyOverrides(tinyxml2::XMLElement& root, XmlOrigin& origin, const std::vector<Override>& overrides);
+// <name name="key">, which must exist. skipParts: the first path parts name where root is (as
+// "actuator[boom].plant" for the root of that actuator's plant file) and are not followed;
+// messages still quote the whole path.
+void applyOverrides(tinyxml2::XMLElement& root, XmlOrigin& origin, const std::vector<Override>& overrides,
+                    std::size_t skipParts = 0);
 
 // The run's sampling checked: output_interval a multiple of Ts, at least 2 samples, at most the
 // samples and output rows a run may hold, fewer delay samples than samples.

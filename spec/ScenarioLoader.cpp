@@ -973,12 +973,14 @@ void checkOverride(const Override& o, const std::string& text) {
 
 } // namespace
 
-void applyOverrides(XMLElement& root, XmlOrigin& origin, const std::vector<Override>& overrides) {
+void applyOverrides(XMLElement& root, XmlOrigin& origin, const std::vector<Override>& overrides, std::size_t skipParts) {
     for (const Override& o : overrides) {
         checkOverride(o, o.path + "=" + o.value);
         std::vector<std::string> elements = splitPath(o.path);
         const std::string attribute = elements.back();
         elements.pop_back();
+        if (skipParts > elements.size()) throw std::logic_error("applyOverrides: a path shorter than the parts to skip");
+        elements.erase(elements.begin(), elements.begin() + std::ptrdiff_t(skipParts));
         applyOverride(root, origin, elements, attribute, o.value, "--set " + o.path + "=" + o.value);
     }
 }

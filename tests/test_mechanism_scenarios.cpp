@@ -750,3 +750,27 @@ TEST(MechanismScenarioErrors, AnOverrideOfAMissingActuatorNamesIt) {
     const BadRun b = runBad("override", text(badBase()), "--set 'actuator[nosuch].controller.law.kp=1'");
     EXPECT_EQ(messageOf(b), "--set actuator[nosuch].controller.law.kp=1: no <actuator name=\"nosuch\"> in <scenario>");
 }
+
+// actuator[<name>].plant.* reaches into an actuator's plant file as plant.* does into the bench's,
+// and an inline plant as before; the file itself is not changed.
+TEST(MechanismScenarios, PlantOverridesReachIntoAnActuatorsPlantFile) {
+    const std::string file = HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/excavator_pi.xml";
+    const MechanismSpec plain = loadMechanismScenario(file);
+    const MechanismSpec m = loadMechanismScenario(
+        file, {{"actuator[boom].plant.friction.fs", "390 N"}, {"actuator[stick].plant.fluid.bulk_modulus", "1.4e8 Pa"}});
+    EXPECT_EQ(plain.actuators[0].plant.actuator.lugre.fs_N, 300.0);   // c50_30.xml's
+    EXPECT_EQ(m.actuators[0].plant.actuator.lugre.fs_N, 390.0);       // from the file, overridden
+    EXPECT_EQ(m.actuators[0].plant.actuator.lugre.fc_N, 100.0);       // the rest of the file kept
+    EXPECT_EQ(m.actuators[1].plant.actuator.bulkModulus_Pa, 1.4e8);   // an inline plant
+    EXPECT_EQ(m.actuators[2].plant.actuator.bulkModulus_Pa, plain.actuators[2].plant.actuator.bulkModulus_Pa);
+    EXPECT_EQ(m.actuators[2].plant.actuator.lugre.fs_N, 300.0);
+    // A value the plant file's own fields contradict is blamed on the override, citing the file.
+    try {
+        loadMechanismScenario(file, {{"actuator[boom].plant.friction.fs", "-3 N"}});
+        ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "--set actuator[boom].plant.friction.fs=-3 N: expected a force >= fc = 100 N (<friction> attribute 'fc' at " +
+                      std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/models/c50_30.xml:28 is '100 N'), got '-3 N'");
+    }
+}
