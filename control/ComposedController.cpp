@@ -131,8 +131,11 @@ double ComposedController::update(const ControllerInput& in) {
 
 std::vector<std::string> ComposedController::signalNames() const {
     if (std::holds_alternative<ESOCLaw>(law_)) return estimator_->signalNames();
-    return {"theta1_hat_per_s2", "theta2_hat_per_s", "theta3_hat_per_s", "x2_hat_m_per_s", "x3_hat_m_per_s2",
-            "z1_hat_m",          "z2_hat_m",         "alpha2_m_per_s2",  "alpha2_rate_m_per_s3"};
+    std::vector<std::string> names{"theta1_hat_per_s2", "theta2_hat_per_s", "theta3_hat_per_s", "x2_hat_m_per_s",
+                                   "x3_hat_m_per_s2",   "z1_hat_m",         "z2_hat_m",         "alpha2_m_per_s2",
+                                   "alpha2_rate_m_per_s3"};
+    if (adaptation_ && adaptation_->carriesPayload()) names.push_back("payload_hat_kg");
+    return names;
 }
 
 void ComposedController::signalValues(double* out) const {
@@ -140,7 +143,8 @@ void ComposedController::signalValues(double* out) const {
     const Theta& th = theta();
     const std::array<double, 2> z = friction_->states();
     const double v[] = {th[0], th[1], th[2], x2_, estimator_->pressureAcceleration(), z[0], z[1], a2_, a2dot_};
-    std::copy(std::begin(v), std::end(v), out);
+    out = std::copy(std::begin(v), std::end(v), out);
+    if (adaptation_ && adaptation_->carriesPayload()) *out = th[kPayload] * model_.mass_kg;
 }
 
 } // namespace hydrosim

@@ -210,9 +210,12 @@ nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
         x["design_mass_kg"] = a.designMass_kg;
         x["static_force_N"] = a.staticForce_N;
         x["mid_length_m"] = a.midLength_m;
+        if (a.payloadEstimate_kg) x["payload_estimate_kg"] = *a.payloadEstimate_kg;
         actuators[a.name] = x;
     }
     j["actuators"] = actuators;
+    // The payload the plant carries (which the controllers do not know), beside their estimates.
+    if (s.payload) j["payload"] = {{"link", s.payload->point.link}, {"mass_kg", s.payload->mass_kg}};
     j["worst"] = indexesJson(r.worst);
     j["integrator"] = toString(s.simulation.integrator);
     j["accuracy"] = s.simulation.accuracy;
@@ -239,6 +242,20 @@ std::string mechanismSummaryTable(const MechanismRunResult& r) {
     std::snprintf(buf, sizeof buf, "  %-13s %-10s %9.4f %9.4f %11.4f %11.3f %9.2f\n", "worst", "", r.worst.Me_m * 1e3,
                   r.worst.mu_m * 1e3, r.worst.sigma_m * 1e3, r.worst.uMax_V, 100 * r.worst.saturatedFraction);
     out += buf;
+    std::string estimates;
+    for (const ActuatorRunResult& a : r.actuators)
+        if (a.payloadEstimate_kg) {
+            std::snprintf(buf, sizeof buf, "%s %s %.3f kg", estimates.empty() ? "" : ",", a.name.c_str(), *a.payloadEstimate_kg);
+            estimates += buf;
+        }
+    if (r.spec.payload || !estimates.empty()) {
+        if (r.spec.payload)
+            std::snprintf(buf, sizeof buf, "  payload       %.3f kg on %s", r.spec.payload->mass_kg, r.spec.payload->point.link.c_str());
+        else
+            std::snprintf(buf, sizeof buf, "  payload       none");
+        out += buf;
+        out += estimates.empty() ? "\n" : "; estimated at the end by" + estimates + "\n";
+    }
     std::snprintf(buf, sizeof buf,
                   "  integrator    %s, accuracy %g: %lld steps, %lld realizations\n"
                   "  time          %.2f s simulated in %.2f s wall (%.1fx real time)\n",

@@ -141,6 +141,8 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
         a.designMass_kg = mechanism.designMass_kg(i);
         a.staticForce_N = mechanism.staticForce_N(i);
         a.midLength_m = spec.actuators[i].midLength_m;
+        for (const auto& [name, value] : mechanism.controller(i).signals())
+            if (name == "payload_hat_kg") a.payloadEstimate_kg = value;
         r.actuators.push_back(a);
     }
     r.worst = worstOf(r.actuators);

@@ -8,6 +8,7 @@
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/run/Simulation.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct ActuatorRunResult {
     TrackingIndexes indexes;          // last reference period
     double uMaxRun_V = 0;             // peak |u| over the whole run
     double effectiveMass_kg = 0, designMass_kg = 0, staticForce_N = 0, midLength_m = 0;
+    // The controller's payload estimate m^_p at the end [kg], for one that adapts a payload.
+    std::optional<double> payloadEstimate_kg;
 };
 
 struct MechanismRunResult {

@@ -12,6 +12,7 @@
 #include "HexapodGeometry.h"
 
 #include <hydrosim/mechanism/MechanismLoader.h>
+#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/mechanism/MechanismSystem.h>
 
@@ -773,4 +774,24 @@ TEST(MechanismScenarios, PlantOverridesReachIntoAnActuatorsPlantFile) {
                   "--set actuator[boom].plant.friction.fs=-3 N: expected a force >= fc = 100 N (<friction> attribute 'fc' at " +
                       std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/models/c50_30.xml:28 is '100 N'), got '-3 N'");
     }
+}
+
+// A payload the plant carries is in summary.json beside each controller's final estimate: here
+// the adaptation's gain is 0, so the estimate stays at its initial value, and a controller
+// without a declared payload reports none.
+TEST(MechanismScenarios, SummaryReportsThePayloadBesideTheControllersEstimate) {
+    const std::string file = HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/boom_ofalugre.xml";
+    const std::string a = "actuator[boom].controller.adaptation.payload.";
+    const MechanismSpec m = loadMechanismScenario(
+        file, {{"mechanism.payload.link", "boom"}, {"mechanism.payload.mass", "3 kg"}, {"mechanism.payload.x", "0.8 m"},
+               {"mechanism.payload.y", "0 m"}, {"mechanism.payload.z", "0 m"}, {a + "min", "0 kg"}, {a + "max", "10 kg"},
+               {a + "initial", "2.5 kg"}, {a + "gamma", "0"}});
+    const nlohmann::ordered_json s = mechanismSummaryJson(runMechanism(m));
+    EXPECT_EQ(s["payload"]["link"], "boom");
+    EXPECT_EQ(s["payload"]["mass_kg"], 3.0);
+    EXPECT_NEAR(s["actuators"]["boom"]["payload_estimate_kg"].get<double>(), 2.5, 1e-12);
+
+    const nlohmann::ordered_json plain = mechanismSummaryJson(runMechanism(loadMechanismScenario(file)));
+    EXPECT_FALSE(plain.contains("payload"));
+    EXPECT_FALSE(plain["actuators"]["boom"].contains("payload_estimate_kg"));
 }

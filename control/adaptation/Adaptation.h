@@ -22,6 +22,8 @@ public:
     virtual Theta rates(const Regressor& phi, double e2_m_per_s) const = 0;
     // Across the sample period dt with the rates of the last sample held.
     virtual void advance(const Theta& rates, double dt_s) = 0;
+    // Whether theta4, a payload's mass, is part of the model (bounds or an initial value declared).
+    virtual bool carriesPayload() const = 0;
 };
 
 } // namespace hydrosim

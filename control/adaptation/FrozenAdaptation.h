@@ -28,6 +28,7 @@ public:
     const Theta& theta() const override { return theta_; }
     Theta rates(const Regressor&, double) const override { return {}; }
     void advance(const Theta&, double) override {}
+    bool carriesPayload() const override { return theta_[kPayload] != 0; }
 
 private:
     Theta theta_;

@@ -28,6 +28,9 @@ public:
     const Theta& theta() const override { return theta_; }
     Theta rates(const Regressor& phi, double e2) const override;
     void advance(const Theta& rates, double dt) override;
+    bool carriesPayload() const override {
+        return p_.thetaMax[kPayload] > p_.thetaMin[kPayload] || p_.theta0[kPayload] != 0;
+    }
 
 private:
     ProjectionAdaptationParameters p_;
