@@ -101,12 +101,13 @@ if(TARGET hydrosim_model AND TARGET hydrosim_spec)
     if(TARGET urdfdom::urdfdom_model)
       add_subdirectory(mechanism)
       add_subdirectory(suite)
-      set(HYDROSIM_MECHANISM_TARGET hydrosim::suite hydrosim::mechanism)
+      add_subdirectory(sweep)
+      set(HYDROSIM_MECHANISM_TARGET hydrosim::sweep hydrosim::suite hydrosim::mechanism)
     endif()
-    add_subdirectory(sweep)
     # Everything a consumer needs: the force element, controllers, the Simbody adapter, scenario
-    # loading, running and outputs, URDF mechanisms (in a subproject only if urdfdom is there).
-    hydrosim_layer(hydrosim PUBLIC hydrosim::sweep ${HYDROSIM_MECHANISM_TARGET} hydrosim::report hydrosim::run hydrosim::spec
+    # loading, running and outputs, URDF mechanisms and what runs them, sweeps and test suites (in
+    # a subproject only if urdfdom is there).
+    hydrosim_layer(hydrosim PUBLIC ${HYDROSIM_MECHANISM_TARGET} hydrosim::report hydrosim::run hydrosim::spec
                    hydrosim::model hydrosim::forces hydrosim::control hydrosim::physics)
   endif()
 endif()

@@ -42,7 +42,7 @@
 #include <hydrosim/suite/Expectations.h>
 #include <hydrosim/suite/JUnitReport.h>
 #include <hydrosim/suite/ScenarioSuite.h>
-#endif
 
 #include <hydrosim/sweep/Sweep.h>
 #include <hydrosim/sweep/SweepSpec.h>
+#endif

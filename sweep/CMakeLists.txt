@@ -1,7 +1,8 @@
 # Parameter sweeps (`hydrosim sweep`): sweep files, the samples from a seed, the parallel and
-# resumable runner, shards and their merge, sweep.csv/json and the plots. Above report and run.
+# resumable runner, shards and their merge, sweep.csv/json and the plots; bench and mechanism
+# scenarios alike. Above mechanism, report and run.
 hydrosim_layer(sweep
   SOURCES
     SweepSpec.cpp
     Sweep.cpp
-  PUBLIC hydrosim::report hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+  PUBLIC hydrosim::mechanism hydrosim::report hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

@@ -1,5 +1,8 @@
 #include <hydrosim/sweep/Sweep.h>
 
+#include <hydrosim/mechanism/MechanismComparison.h>
+#include <hydrosim/mechanism/MechanismLoader.h>
+#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/report/Comparison.h>
 #include <hydrosim/report/Gnuplot.h>
 #include <hydrosim/report/OutputFiles.h>
@@ -129,13 +132,37 @@ std::vector<std::string> estimateNames(const Loaded& l) {
     return names;
 }
 
+// A mechanism's actuators (in the order of its runs' "actuators"), and whether any run reports a
+// payload estimate; none for the bench.
+std::vector<std::string> actuatorNames(const Loaded& l, bool& payloadEstimates, bool& payload) {
+    std::vector<std::string> names;
+    payloadEstimates = payload = false;
+    for (const auto& [i, j] : l.results)
+        for (const Json& r : j.at("runs")) {
+            payload = payload || r.contains("payload_kg");
+            if (!r.contains("actuators")) continue;
+            for (const auto& [name, a] : r.at("actuators").items()) {
+                if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+                payloadEstimates = payloadEstimates || a.contains("payload_estimate_kg");
+            }
+        }
+    return names;
+}
+
 std::string csvText(const Loaded& l) {
     const std::vector<std::string> estimates = estimateNames(l);
+    bool payloadEstimates = false, payload = false;
+    const std::vector<std::string> actuators = actuatorNames(l, payloadEstimates, payload);
     std::string s = "sample,controller";
     for (const std::string& p : l.paths) s += "," + p;
     for (const char* k : kIndexes) s += std::string(",") + k;
     for (const std::string& e : estimates) s += "," + e + "_end";
     if (!estimates.empty()) s += ",theta1_true_per_s2,theta2_true_per_s,theta3_true_per_s";
+    for (const std::string& a : actuators) {
+        s += "," + a + ".Me_mm," + a + ".mu_mm";
+        if (payloadEstimates) s += "," + a + ".payload_estimate_kg";
+    }
+    if (payload) s += ",payload_kg";
     s += ",status\n";
     for (const auto& [i, j] : l.results)
         for (const Json& r : j.at("runs")) {
@@ -150,6 +177,15 @@ std::string csvText(const Loaded& l) {
             if (!estimates.empty())
                 for (std::size_t k = 0; k < 3; ++k)
                     s += "," + (ok && r.contains("theta_true") ? number(r.at("theta_true")[k].get<double>()) : std::string());
+            for (const std::string& a : actuators) {
+                const bool has = ok && r.contains("actuators") && r.at("actuators").contains(a);
+                for (const char* k : {"Me_mm", "mu_mm"}) s += "," + (has ? number(r.at("actuators").at(a).at(k).get<double>()) : "");
+                if (payloadEstimates) {
+                    const bool est = has && r.at("actuators").at(a).contains("payload_estimate_kg");
+                    s += "," + (est ? number(r.at("actuators").at(a).at("payload_estimate_kg").get<double>()) : "");
+                }
+            }
+            if (payload) s += "," + (ok && r.contains("payload_kg") ? number(r.at("payload_kg").get<double>()) : "");
             s += ok ? ",ok\n" : ",diverged at " + number(r.at("time_s").get<double>()) + " s\n";
         }
     return s;
@@ -395,14 +431,41 @@ Sweep::Sweep(const std::string& file) : spec_(loadSweep(file)), samples_(generat
             overrides.push_back({spec_.parameters[k].path, samples_[i].texts[k]});
             fp.add(samples_[i].texts[k]);
         }
-        std::vector<std::pair<std::string, ScenarioSpec>> loaded;
+        std::vector<std::pair<std::string, SweepRunSpec>> loaded;
+        auto bench = [](ScenarioSpec s) {
+            SweepRunSpec r;
+            r.spec = std::move(s);
+            return r;
+        };
+        auto mechanism = [](MechanismSpec m) {
+            SweepRunSpec r;
+            r.mechanism = std::make_shared<const MechanismSpec>(std::move(m));
+            return r;
+        };
         try {
-            if (spec_.compare) {
+            if (spec_.compare && !spec_.mechanism.empty()) {
+                const MechanismComparison c(spec_.mechanism, spec_.scenariosDir, overrides);
+                for (const ComparedMechanismRun& r : c.runs()) loaded.push_back({r.controller, mechanism(r.spec)});
+            } else if (spec_.compare) {
                 const Comparison c(spec_.trajectory, spec_.scenariosDir, overrides);
-                for (const ComparedRun& r : c.runs()) loaded.push_back({r.controller, r.spec});
+                for (const ComparedRun& r : c.runs()) loaded.push_back({r.controller, bench(r.spec)});
             } else {
-                ScenarioSpec s = loadScenario(spec_.scenarioFile, overrides);
-                loaded.push_back({s.controller.name(), std::move(s)});
+                std::string text, why;
+                if (!readInputFile(spec_.scenarioFile, text, why))
+                    throw InputError(spec_.scenarioFile + ": cannot read the scenario file: " + why);
+                if (isMechanismScenario(text)) {
+                    MechanismSpec m = parseMechanismScenario(text, spec_.scenarioFile, overrides);
+                    // A mechanism's controllers by their names, one name when all are alike.
+                    std::string name;
+                    for (const MechanismActuatorSpec& a : m.actuators)
+                        if (name.find(a.controller.name()) == std::string::npos)
+                            name += (name.empty() ? "" : "+") + a.controller.name();
+                    loaded.push_back({name, mechanism(std::move(m))});
+                } else {
+                    ScenarioSpec s = parseScenario(text, spec_.scenarioFile, overrides);
+                    const std::string name = s.controller.name();
+                    loaded.push_back({name, bench(std::move(s))});
+                }
             }
         } catch (const InputError& e) {
             const std::string what = e.what();
@@ -416,13 +479,16 @@ Sweep::Sweep(const std::string& file) : spec_(loadSweep(file)), samples_(generat
         if (i == 0)
             for (const auto& [name, s] : loaded) controllers_.push_back(name);
         for (std::size_t c = 0; c < loaded.size(); ++c) {
-            if (hashedFiles.insert(loaded[c].second.sourceFile).second) {
+            SweepRunSpec& r = loaded[c].second;
+            if (hashedFiles.insert(r.sourceFile()).second) {
                 std::string text, why;
-                readInputFile(loaded[c].second.sourceFile, text, why);
-                fp.add(loaded[c].second.sourceFile);
+                readInputFile(r.sourceFile(), text, why);
+                fp.add(r.sourceFile());
                 fp.add(text);
             }
-            runs_.push_back({i, c, std::move(loaded[c].second)});
+            r.sample = i;
+            r.controller = c;
+            runs_.push_back(std::move(r));
         }
     }
     for (const std::string& c : controllers_) fp.add(c);
@@ -482,6 +548,20 @@ Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, in
         j["controller"] = controllers_[r.controller];
         try {
             RunOptions options;
+            if (r.mechanism) {
+                // The worst actuator's indexes stand for the run (as in `compare excavator`), each
+                // actuator's beside them, and the payload against the controllers' estimates.
+                const Json summary = mechanismSummaryJson(runMechanism(*r.mechanism, options));
+                j["status"] = "ok";
+                for (const char* k : kIndexes) j[k] = summary.at("worst").at(k);
+                for (const auto& [name, a] : summary.at("actuators").items()) {
+                    for (const char* k : kIndexes) j["actuators"][name][k] = a.at(k);
+                    if (a.contains("payload_estimate_kg")) j["actuators"][name]["payload_estimate_kg"] = a.at("payload_estimate_kg");
+                }
+                if (summary.contains("payload")) j["payload_kg"] = summary.at("payload").at("mass_kg");
+                results[t] = std::move(j);
+                return;
+            }
             options.rowSinks = {&sink};
             const Json summary = summaryJson(runScenario(r.spec, options));
             j["status"] = "ok";

@@ -10,6 +10,7 @@
 //   boxplot_Me.png, boxplot_mu.png, scatter_<k>.png with their .gp scripts
 // Unlike `run` and `compare`, DIR is not replaced as a whole (report/OutputSet.h): it keeps the
 // finished samples, which is what makes a sweep resumable; each file in it is replaced whole.
+#include <hydrosim/mechanism/MechanismSpec.h>
 #include <hydrosim/spec/ScenarioSpec.h>
 #include <hydrosim/sweep/SweepSpec.h>
 
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,7 +28,9 @@ namespace hydrosim {
 struct SweepRunSpec {
     std::size_t sample = 0;
     std::size_t controller = 0;   // index into Sweep::controllers()
-    ScenarioSpec spec;
+    ScenarioSpec spec;            // the bench's
+    std::shared_ptr<const MechanismSpec> mechanism;   // a mechanism's instead (spec unused)
+    const std::string& sourceFile() const { return mechanism ? mechanism->sourceFile : spec.sourceFile; }
 };
 
 class Sweep {

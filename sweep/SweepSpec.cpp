@@ -227,9 +227,17 @@ SweepSpec parseSweep(const std::string& xmlText, const std::string& file) {
     const bool hasCompare = r.child("compare", [&](ElementReader& c) {
         s.compare = true;
         s.sourceWhere = c.where();
-        int t = -1;
-        c.choiceIndex("trajectory", {"normal", "slow"}, t, true);
-        s.trajectory = t == 0 ? "normal" : "slow";
+        // mechanism="excavator": scenarios/<excavator>_{ofalugre,ofac,esoc,pi}.xml (`compare excavator`).
+        const Field mechanism = c.text("mechanism", s.mechanism);
+        if (mechanism.present) {
+            if (trim(s.mechanism).empty()) fail(mechanism, "the name of a mechanism whose four files are in scenarios=");
+            if (c.element().Attribute("trajectory"))
+                c.failHere("<compare> with both trajectory= and mechanism=: expected one of them");
+        } else {
+            int t = -1;
+            c.choiceIndex("trajectory", {"normal", "slow"}, t, true);
+            s.trajectory = t == 0 ? "normal" : "slow";
+        }
         std::string dir = ".";
         c.text("scenarios", dir);
         s.scenariosDir = (base / dir).lexically_normal().string();

@@ -39,6 +39,7 @@ struct SweepSpec {
     int samples = 0;
     bool compare = false;
     std::string trajectory, scenariosDir;   // <compare>, scenariosDir resolved against the file's folder
+    std::string mechanism;                  // <compare mechanism=>: a mechanism's four files instead
     std::string scenarioFile;               // <scenario>, resolved likewise
     std::string sourceWhere;                // "FILE:LINE" of <compare> or <scenario>
     std::vector<SweepParameter> parameters;

@@ -19,7 +19,7 @@ foreach(layer model spec mechanism run report)
     message(FATAL_ERROR "hydrosim::${layer} was built though the parent does not link it: ${built}")
   endif()
 endforeach()
-# Without urdfdom alone, only hydrosim::mechanism goes (a configure suffices).
+# Without urdfdom alone, only hydrosim::mechanism, suite and sweep go (a configure suffices).
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/subproject" -B "${WORK_DIR}/no_urdfdom" -DHYDROSIM_SOURCE_DIR=${SOURCE_DIR}
     -DPARENT_NDEBUG=${PARENT_NDEBUG} -DHYDROSIM_SIMBODY_ROOT=${SIMBODY_ROOT} -DONLY_URDFDOM_MISSING=ON
     -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON)

@@ -23,7 +23,7 @@ TEST(Architecture, EveryLayerIncludesOnlyTheLayersBelowIt) {
         {"run", {"run", "model", "spec", "forces", "control", "physics"}},
         {"report", {"report", "run", "model", "spec", "forces", "control", "physics"}},
         {"suite", {"suite", "mechanism", "report", "run", "model", "spec", "forces", "control", "physics"}},
-        {"sweep", {"sweep", "report", "run", "model", "spec", "forces", "control", "physics"}},
+        {"sweep", {"sweep", "mechanism", "report", "run", "model", "spec", "forces", "control", "physics"}},
         {"apps", {"hydrosim.h", "suite", "sweep", "report", "run", "mechanism", "model", "spec", "forces", "control", "physics"}},
     };
     const std::set<std::string> simbodyFree = {"physics", "control", "spec"};

@@ -302,3 +302,45 @@ TEST(Sweep, DivergedRunsAreCountedAndReportedNotDroppedAndTheExitIs0) {
     EXPECT_EQ(sample["runs"][0]["status"], "diverged");
     EXPECT_GT(sample["runs"][0]["time_s"].get<double>(), 0);
 }
+
+// A sweep of a mechanism: the four boom files under two friction levels of the boom's plant file
+// (actuator[boom].plant.*); each run's worst and per-actuator indexes are those `hydrosim run`
+// gives the same file with the same --set.
+TEST(Sweep, AMechanismsFourFilesRunWithTheirIndexesPerActuator) {
+    const fs::path d = scratch("sweep", "mechanism");
+    writeFile(d / "boom.xml", "<sweep name=\"boom_friction\" samples=\"2\" design=\"grid\">\n"
+                              "  <compare mechanism=\"boom\" scenarios=\"" HYDROSIM_SOURCE_DIR "/scenarios/mechanisms\"/>\n"
+                              "  <parameter path=\"actuator[boom].plant.friction.fs\" values=\"250 N, 350 N\"/>\n</sweep>\n");
+    const auto r = runHydrosim("sweep " + (d / "boom.xml").string() + " --out " + (d / "out").string(), d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string csv = slurp(d / "out" / "sweep.csv");
+    std::istringstream in(csv);
+    std::string header, line;
+    std::getline(in, header);
+    EXPECT_EQ(header, "sample,controller,actuator[boom].plant.friction.fs,Me_mm,mu_mm,sigma_mm,u_max_V,saturated_fraction,"
+                      "boom.Me_mm,boom.mu_mm,status");
+    std::getline(in, line);   // sample 0, OFALuGre, 250 N
+    const auto run = runHydrosim("run " HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/boom_ofalugre.xml --out " +
+                                     (d / "run").string() + " --set 'actuator[boom].plant.friction.fs=250 N'",
+                                 d);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const nlohmann::ordered_json s = nlohmann::ordered_json::parse(slurp(d / "run" / "summary.json"));
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 11u) << line;
+    EXPECT_EQ(cells[1], "OFALuGre");
+    EXPECT_NEAR(std::stod(cells[3]), s["worst"]["Me_mm"].get<double>(), 1e-9 * s["worst"]["Me_mm"].get<double>());
+    EXPECT_NEAR(std::stod(cells[8]), s["actuators"]["boom"]["Me_mm"].get<double>(), 1e-9 * s["worst"]["Me_mm"].get<double>());
+    EXPECT_EQ(cells[10], "ok");
+    // Every sample ranks the four (the ranking is the worst actuator's, as in compare).
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(slurp(d / "out" / "sweep.json"));
+    EXPECT_EQ(j["samples_ranked"], 2);
+    fs::remove_all(d);
+}
+
+TEST(Sweep, ACompareWithATrajectoryAndAMechanismIsRefused) {
+    EXPECT_EQ(errorOf("<sweep name=\"t\" samples=\"4\">\n  <compare trajectory=\"normal\" mechanism=\"boom\"/>\n"
+                      "  <parameter path=\"plant.friction.fs\" values=\"300 N\"/>\n</sweep>\n"),
+              "s.xml:2: <compare> with both trajectory= and mechanism=: expected one of them");
+}

@@ -3,7 +3,7 @@
 # Simbody's, finds no tinyxml2, nlohmann_json, CLI11 or GTest, and links hydrosim::control and
 # hydrosim::forces only. Configuring fails if hydrosim changes any of the parent's cache variables
 # or flags, or defines executables or tests. With -DONLY_URDFDOM_MISSING=ON (and urdfdom disabled)
-# it only checks that every layer but hydrosim::mechanism and hydrosim::suite is there.
+# it only checks that every layer but hydrosim::mechanism, hydrosim::suite and hydrosim::sweep is there.
 cmake_minimum_required(VERSION 3.25)
 project(hydrosim_as_subproject LANGUAGES CXX)
 
@@ -30,10 +30,10 @@ if(NOT "${CMAKE_CXX_FLAGS}|${CMAKE_CXX_FLAGS_RELEASE}|${CMAKE_CXX_FLAGS_DEBUG}|$
   message(FATAL_ERROR "hydrosim changed the parent's flags")
 endif()
 if(ONLY_URDFDOM_MISSING)
-  # A parent with every dependency but urdfdom: only hydrosim::mechanism and hydrosim::suite (which
-  # runs mechanism scenarios too) are missing (configured, not built).
+  # A parent with every dependency but urdfdom: only hydrosim::mechanism, hydrosim::suite and
+  # hydrosim::sweep (which run mechanism scenarios too) are missing (configured, not built).
   foreach(t hydrosim::physics hydrosim::control hydrosim::forces hydrosim::model hydrosim::spec hydrosim::run
-            hydrosim::report hydrosim::sweep hydrosim::hydrosim)
+            hydrosim::report hydrosim::hydrosim)
     if(NOT TARGET ${t})
       message(FATAL_ERROR "hydrosim as a subproject without urdfdom lacks ${t}, which does not need it")
     endif()
