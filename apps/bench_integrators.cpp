@@ -4,8 +4,10 @@
 //   hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference] [--default-only]
 //   hydrosim-bench --mechanisms [--runs N]
 //
-// --mechanisms: one row per reference mechanism (scenarios/mechanisms/*_pi.xml) with its default
-// numerics: the median wall time of N runs (default 3) of the simulation alone (no output files),
+// --mechanisms: two rows per reference mechanism, its PI and its OFALuGre file
+// (scenarios/mechanisms/<mechanism>_{pi,ofalugre}.xml, run in alternation so that both see the
+// same machine), with their default numerics: the median wall time of N runs (default 3) of the
+// simulation alone (no output files), OFALuGre's over PI's,
 // real-time factor, realizations per controller sample, microseconds per realization and per
 // realization and actuator (the cost per actuator), the worst Me, and its difference from a
 // reference run (Runge-Kutta-Merson at accuracy 1e-8), the integration error next to the
@@ -63,31 +65,42 @@ void printRow(const Config& c, const RunResult& r, const RunResult* ref, bool is
 
 int benchMechanisms(int runs) {
     std::printf("reference mechanisms with their default numerics; wall: median of %d runs of the simulation "
-                "alone; dMe: worst Me less that of Runge-Kutta-Merson at 1e-8\n\n", runs);
-    std::printf("| mechanism | actuators | simulated s | wall s | x real | real./sample | us/real. | us/real./actuator "
-                "| worst Me um | dMe um |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const char* name : {"boom_pi", "excavator_pi", "hexapod_pi"}) {
-        const std::string file = std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/mechanisms/" + name + ".xml";
-        const MechanismSpec spec = loadMechanismScenario(file);
-        std::vector<double> walls;
-        MechanismRunResult r;
-        for (int k = 0; k < runs; ++k) {
-            r = runMechanism(spec);
-            walls.push_back(r.stats.wallTime_s);
+                "alone, the PI and OFALuGre files in alternation; dMe: worst Me less that of Runge-Kutta-Merson at 1e-8\n\n",
+                runs);
+    std::printf("| scenario | actuators | simulated s | wall s | x real | wall / PI's | real./sample | us/real. "
+                "| us/real./actuator | worst Me um | dMe um |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const char* mechanism : {"boom", "excavator", "hexapod"}) {
+        const std::string dir = std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/mechanisms/";
+        const std::string names[] = {std::string(mechanism) + "_pi", std::string(mechanism) + "_ofalugre"};
+        std::vector<MechanismSpec> specs;
+        for (const std::string& name : names) specs.push_back(loadMechanismScenario(dir + name + ".xml"));
+        std::vector<std::vector<double>> walls(2);
+        std::vector<MechanismRunResult> results(2);
+        for (int k = 0; k < runs; ++k)
+            for (std::size_t f = 0; f < 2; ++f) {
+                results[f] = runMechanism(specs[f]);
+                walls[f].push_back(results[f].stats.wallTime_s);
+            }
+        double piWall = 0;
+        for (std::size_t f = 0; f < 2; ++f) {
+            const MechanismSpec& spec = specs[f];
+            const MechanismRunResult& r = results[f];
+            std::sort(walls[f].begin(), walls[f].end());
+            const double wall = walls[f][walls[f].size() / 2];
+            if (f == 0) piWall = wall;
+            MechanismSpec precise = spec;
+            precise.simulation.integrator = IntegratorType::RungeKuttaMerson;
+            precise.simulation.accuracy = 1e-8;
+            const MechanismRunResult ref = runMechanism(precise);
+            const double samples = r.simTime_s / spec.actuators.front().controller.samplePeriod_s;
+            const double n = double(spec.actuators.size()), perRealization = wall / double(r.stats.realizations) * 1e6;
+            std::printf("| %s | %zu | %.1f | %.3f | %.1fx | %.2f | %.2f | %.2f | %.2f | %.2f | %+.4f |\n", names[f].c_str(),
+                        spec.actuators.size(), r.simTime_s, wall, r.simTime_s / wall, wall / piWall,
+                        double(r.stats.realizations) / samples, perRealization, perRealization / n, r.worst.Me_m * 1e6,
+                        (r.worst.Me_m - ref.worst.Me_m) * 1e6);
+            std::fflush(stdout);
         }
-        std::sort(walls.begin(), walls.end());
-        const double wall = walls[walls.size() / 2];
-        MechanismSpec precise = spec;
-        precise.simulation.integrator = IntegratorType::RungeKuttaMerson;
-        precise.simulation.accuracy = 1e-8;
-        const MechanismRunResult ref = runMechanism(precise);
-        const double samples = r.simTime_s / spec.actuators.front().controller.samplePeriod_s;
-        const double n = double(spec.actuators.size()), perRealization = wall / double(r.stats.realizations) * 1e6;
-        std::printf("| %s | %zu | %.1f | %.3f | %.1fx | %.2f | %.2f | %.2f | %.2f | %+.4f |\n", name, spec.actuators.size(),
-                    r.simTime_s, wall, r.simTime_s / wall, double(r.stats.realizations) / samples, perRealization,
-                    perRealization / n, r.worst.Me_m * 1e6, (r.worst.Me_m - ref.worst.Me_m) * 1e6);
-        std::fflush(stdout);
     }
     return 0;
 }

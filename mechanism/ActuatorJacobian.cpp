@@ -11,17 +11,19 @@ Eigen::MatrixXd actuatorLengthJacobian(const SimbodyMatterSubsystem& matter, con
                                        const std::vector<ActuatorMount>& mounts) {
     const int nu = s.getNU(), m = int(mounts.size());
     Eigen::MatrixXd J(m, nu);
+    // Row i is n^T (J_rod - J_barrel) = the generalized force of a unit pull along n on the rod eye
+    // and its reaction on the barrel pin: two O(n) transpose products, not two 3 x nu Jacobians.
+    Vector rod(nu), barrel(nu);
     for (int i = 0; i < m; ++i) {
         const ActuatorMount& a = mounts[std::size_t(i)];
         const Vec3 pa = matter.getMobilizedBody(a.barrel.body).findStationLocationInGround(s, a.barrel.point);
         const Vec3 pb = matter.getMobilizedBody(a.rod.body).findStationLocationInGround(s, a.rod.point);
         const Vec3 d = pb - pa;
         if (!(d.norm() > 0)) throw std::invalid_argument("actuatorLengthJacobian: an actuator of zero length");
-        const UnitVec3 n(d);
-        RowVector_<Vec3> Ja, Jb;
-        matter.calcStationJacobian(s, a.barrel.body, a.barrel.point, Ja);
-        matter.calcStationJacobian(s, a.rod.body, a.rod.point, Jb);
-        for (int k = 0; k < nu; ++k) J(i, k) = dot(n, Jb[k] - Ja[k]);
+        const Vec3 n = d / d.norm();
+        matter.multiplyByStationJacobianTranspose(s, a.rod.body, a.rod.point, n, rod);
+        matter.multiplyByStationJacobianTranspose(s, a.barrel.body, a.barrel.point, n, barrel);
+        for (int k = 0; k < nu; ++k) J(i, k) = rod[k] - barrel[k];
     }
     return J;
 }

@@ -16,6 +16,9 @@ namespace {
 // sensor's resolution (5 nm), so the load is that of the pose the sensors give.
 constexpr double kPoseTolerance_m = 1e-10;
 constexpr int kMaxNewtonSteps = 20;
+// Chord steps with the last sample's J before the Newton steps refresh it: its error over one
+// sample's motion is ~1e-4, so two steps take the residual from micrometres below the tolerance.
+constexpr int kChordSteps = 3;
 
 } // namespace
 
@@ -39,8 +42,15 @@ MechanismLoadModel::MechanismLoadModel(const UrdfMechanism& urdf, const Vec3& gr
 
 void MechanismLoadModel::reset(const Vector& q) {
     state_.updQ() = q;
+    qPrevious_.resize(0);
     started_ = false;
+    factored_ = false;
     tPrevious_s_ = 0;
+}
+
+void MechanismLoadModel::factorJacobian() {
+    jacobian_.compute(actuatorLengthJacobian(matter_, state_, mounts_));
+    factored_ = true;
 }
 
 std::vector<double> MechanismLoadModel::lengths() const {
@@ -55,7 +65,6 @@ std::vector<double> MechanismLoadModel::lengths() const {
 
 void MechanismLoadModel::evaluate(std::vector<LoadSample>& out) {
     const int nu = state_.getNU(), n = int(mounts_.size());
-    const Eigen::MatrixXd J = actuatorLengthJacobian(matter_, state_, mounts_);
     // The generalized forces of gravity on the links, and of one kilogram at the payload point.
     Vector f, fp(nu, 0.0);
     matter_.multiplyBySystemJacobianTranspose(state_, gravity_.getBodyForces(state_), f);
@@ -65,7 +74,7 @@ void MechanismLoadModel::evaluate(std::vector<LoadSample>& out) {
         rhs(k, 0) = -f[k];
         rhs(k, 1) = -fp[k];
     }
-    const Eigen::MatrixXd F = J.transpose().completeOrthogonalDecomposition().solve(rhs);
+    const Eigen::MatrixXd F = jacobian_.transpose().solve(rhs);
     for (int i = 0; i < n; ++i) {
         out[std::size_t(i)].force_N = F(i, 0);
         out[std::size_t(i)].payloadRegressor_N_per_kg = F(i, 1);
@@ -77,6 +86,18 @@ const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<doub
     if (strokes.size() != mounts_.size()) throw std::invalid_argument("MechanismLoadModel: one stroke per actuator");
     const int n = int(mounts_.size());
     Vector du(state_.getNU()), dq;
+    // The guess: the last pose moved on as over the last sample (the samples are evenly spaced),
+    // which leaves a residual of nanometres where the last pose alone leaves micrometres.
+    const Vector last = state_.getQ();
+    if (started_ && qPrevious_.size() == last.size()) {
+        state_.updQ() += last - qPrevious_;
+        matter_.normalizeQuaternions(state_);
+    }
+    qPrevious_ = last;
+    if (!factored_) {
+        system_.realize(state_, Stage::Position);
+        factorJacobian();
+    }
     for (int step = 0;; ++step) {
         system_.realize(state_, Stage::Position);
         const std::vector<double> l = lengths();
@@ -95,12 +116,14 @@ const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<doub
                           t, worst, step);
             throw std::runtime_error(buf);
         }
-        const Eigen::VectorXd step_u = actuatorLengthJacobian(matter_, state_, mounts_).completeOrthogonalDecomposition().solve(r);
+        if (step >= kChordSteps) factorJacobian();
+        const Eigen::VectorXd step_u = jacobian_.solve(r);
         for (int k = 0; k < du.size(); ++k) du[k] = step_u(k);
         matter_.multiplyByN(state_, false, du, dq);
         state_.updQ() += dq;
         matter_.normalizeQuaternions(state_);
     }
+    factorJacobian();
     evaluate(loads_);
     if (started_ && t > tPrevious_s_) {
         const double dt = t - tPrevious_s_;
@@ -123,6 +146,7 @@ void MechanismLoadModel::setPose(const Vector& q) {
 
 std::vector<LoadSample> MechanismLoadModel::at(const Vector& q) {
     setPose(q);
+    factorJacobian();
     std::vector<LoadSample> out(mounts_.size());
     evaluate(out);
     return out;

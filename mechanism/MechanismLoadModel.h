@@ -18,6 +18,8 @@
 
 #include <hydrosim/forces/SimbodyAbi.h>
 
+#include <Eigen/Dense>
+
 #include <optional>
 #include <vector>
 
@@ -50,7 +52,9 @@ public:
 
 private:
     void setPose(const SimTK::Vector& q);          // state_ at Q, realized to Stage::Position
-    void evaluate(std::vector<LoadSample>& out);   // at state_ realized to Stage::Position
+    // J at state_ (Stage::Position) and its factorization, for evaluate() and the next Newton steps.
+    void factorJacobian();
+    void evaluate(std::vector<LoadSample>& out);   // at state_ realized to Stage::Position, after factorJacobian()
     std::vector<double> lengths() const;           // at state_ (Stage::Position)
 
     UrdfMechanism urdf_;
@@ -63,7 +67,13 @@ private:
     std::vector<double> mid_;
     std::optional<BodyStation> payload_;
     SimTK::State state_;
+    // J = dl/du at the last pose, factored: its least-norm solves J x = r (Newton) and J^T F = -f
+    // (the loads). Between samples the pose moves by a few micrometres, so the last sample's J
+    // serves the next one's Newton steps (a chord method), refreshed when they converge slowly.
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> jacobian_;
+    bool factored_ = false;
     std::vector<LoadSample> loads_, previous_;
+    SimTK::Vector qPrevious_;   // the pose of the sample before the last (the start of the guess)
     double tPrevious_s_ = 0;
     bool started_ = false;
 };
