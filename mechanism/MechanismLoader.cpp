@@ -104,6 +104,7 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
     if (const auto it = plantOverrides.find(a.name); plantDoc && it != plantOverrides.end())
         applyOverrides(plantDoc->root(), plantDoc->origin, it->second, 2);
     e.requiredChild("plant", [&](ElementReader& p) { a.plant = readPlantElement(p, plantDoc.get(), pf); });
+    a.designPlant = a.plant;
     if (a.plant.externalLoad.type != ExternalLoadType::None)
         fail(pf.externalLoadType, "'none' in a mechanism, whose loads are its bodies and gravity");
     if (a.plant.initialStroke_m != 0)
@@ -270,7 +271,16 @@ MechanismSpec parseMechanismScenario(const std::string& xmlText, const std::stri
     }
     applyOverrides(doc->root(), doc->origin, inline_);
     ElementReader reader(doc->root(), doc->origin);
-    return readMechanismScenario(reader, intoFiles);
+    MechanismSpec m = readMechanismScenario(reader, intoFiles);
+    if (!plantPaths.empty()) {
+        // The design models' plants: the file's, read again without the plant overrides.
+        const auto fresh = parseXmlDocument(xmlText, fileNameForMessages, "scenario");
+        applyOverrides(fresh->root(), fresh->origin, direct);
+        ElementReader nominal(fresh->root(), fresh->origin);
+        const MechanismSpec n = readMechanismScenario(nominal, {});
+        for (std::size_t i = 0; i < m.actuators.size(); ++i) m.actuators[i].designPlant = n.actuators[i].plant;
+    }
+    return m;
 }
 
 MechanismSpec loadMechanismScenario(const std::string& file, const std::vector<Override>& overrides) {

@@ -21,6 +21,9 @@ struct MechanismActuatorSpec {
     // The cylinder, valve, fluid, supply, leakage, friction and end stops. A plant's <mechanics>
     // (the bench's load) is not used: the mechanism is the load.
     PlantSpec plant;
+    // The plant as the file gives it, without --set actuator[<name>].plant.* values: what the
+    // model-based controller's design model takes (ScenarioSpec::designPlant).
+    PlantSpec designPlant;
     Station barrel, rod;                // the force extends the distance rod - barrel
     bool midLengthAtInitialPose = true; // l_mid = the length at the initial pose (mid-stroke there)
     double midLength_m = 0;             // l_mid [m] (computed by the loader for the initial pose)

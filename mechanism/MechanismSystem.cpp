@@ -171,7 +171,7 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
                              "effective mass for a design model: give design_mass=");
         const HydraulicDesignModel model = a.controller.composition.isPI()
                                                ? HydraulicDesignModel()
-                                               : HydraulicDesignModel(a.plant.actuator, designMass_kg(i));
+                                               : HydraulicDesignModel(a.designPlant.actuator, designMass_kg(i));
         controllers_.push_back(std::shared_ptr<Controller>(makeController(a.controller, model)));
         sensors_.push_back(std::make_shared<Sensor>(a.sensor, spec_.simulation.seed + i));
         auto reference = std::make_shared<const StrokeReference>(map_, motion_, a.barrel, a.rod, a.midLength_m);

@@ -14,7 +14,7 @@ namespace hydrosim {
 HydraulicDesignModel designModelOf(const PlantSpec& plant) { return HydraulicDesignModel(plant.actuator, plant.mass_kg); }
 
 std::unique_ptr<Controller> makeController(const ScenarioSpec& s) {
-    return makeController(s.controller, s.controller.composition.isPI() ? HydraulicDesignModel() : designModelOf(s.plant));
+    return makeController(s.controller, s.controller.composition.isPI() ? HydraulicDesignModel() : designModelOf(s.designPlant));
 }
 
 std::unique_ptr<Controller> makeController(const ControllerSpec& c, const HydraulicDesignModel& model) {

@@ -1030,7 +1030,24 @@ ScenarioSpec parseScenario(const std::string& xmlText, const std::string& fileNa
     }
 
     ElementReader reader(root, scenario->origin);
-    return readScenario(reader, plantDoc.get());
+    ScenarioSpec s = readScenario(reader, plantDoc.get());
+    s.designPlant = s.plant;
+    if (!plantTargets.empty()) {
+        // The design model's plant: the file's, read again from a document that has only the
+        // overrides outside the plant (so plant.file= too). A plant only overrides make is the
+        // design's as well.
+        const auto fresh = parseXmlDocument(xmlText, fileNameForMessages, "scenario");
+        for (const Target& t : scenarioTargets)
+            applyOverride(fresh->root(), fresh->origin, t.elements, t.attribute, t.value, t.setText);
+        if (const XMLElement* p = fresh->root().FirstChildElement("plant")) {
+            const auto doc = loadReferencedPlant(*p, fresh->origin);
+            ElementReader plant(*p, fresh->origin);
+            PlantFields pf;
+            s.designPlant = readPlantElement(plant, doc.get(), pf);
+            if (!doc) plant.finish();
+        }
+    }
+    return s;
 }
 
 ScenarioSpec loadScenario(const std::string& file, const std::vector<Override>& overrides) {

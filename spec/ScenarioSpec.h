@@ -103,6 +103,10 @@ struct ScenarioSpec {
     std::string name;                 // from the file name unless the file gives one
     std::string sourceFile;
     PlantSpec plant;
+    // The plant as the file gives it, without --set plant.* values (plant.file= excepted): what
+    // the controller's design model takes. Overrides and sweeps vary the plant, not what the
+    // controller was designed for.
+    PlantSpec designPlant;
     TrajectorySpec trajectory;
     ControllerSpec controller;
     SensorParameters sensor;

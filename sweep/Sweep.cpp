@@ -571,9 +571,10 @@ Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, in
                 for (const auto& [name, value] : summary.at("estimates_end").items())
                     if (name.rfind("theta", 0) == 0) j["estimates_end"][name] = value;
             if (j.contains("estimates_end")) {
-                // The plant's true theta in the grouping of CONTROLLERS.md: [sigma0, sigma1, sigma2]/M.
+                // The plant's true theta in the grouping of CONTROLLERS.md: [sigma0, sigma1, sigma2]/M,
+                // M the controller's design mass (theta is friction per unit of it).
                 const LuGreParameters& f = r.spec.plant.actuator.lugre;
-                const double M = r.spec.plant.mass_kg;
+                const double M = r.spec.designPlant.mass_kg;
                 j["theta_true"] = {f.sigma0_N_per_m / M, f.sigma1_Ns_per_m / M, f.sigma2_Ns_per_m / M};
             }
         } catch (const SimulationFailure& e) {

@@ -795,3 +795,15 @@ TEST(MechanismScenarios, SummaryReportsThePayloadBesideTheControllersEstimate) {
     EXPECT_FALSE(plain.contains("payload"));
     EXPECT_FALSE(plain["actuators"]["boom"].contains("payload_estimate_kg"));
 }
+
+// actuator[<name>].plant.* varies that cylinder, not its controller's design model.
+TEST(MechanismScenarios, PlantOverridesLeaveTheDesignPlantAsTheFileGivesIt) {
+    const MechanismSpec m = loadMechanismScenario(HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/excavator_ofalugre.xml",
+                                                  {{"actuator[stick].plant.fluid.bulk_modulus", "1.4e8 Pa"},
+                                                   {"actuator[boom].plant.friction.fs", "390 N"}});
+    EXPECT_EQ(m.actuators[1].plant.actuator.bulkModulus_Pa, 1.4e8);
+    EXPECT_EQ(m.actuators[1].designPlant.actuator.bulkModulus_Pa, 2e8);
+    EXPECT_EQ(m.actuators[0].plant.actuator.lugre.fs_N, 390.0);
+    EXPECT_EQ(m.actuators[0].designPlant.actuator.lugre.fs_N, 300.0);
+    EXPECT_EQ(m.actuators[2].designPlant.actuator.bulkModulus_Pa, m.actuators[2].plant.actuator.bulkModulus_Pa);
+}

@@ -929,3 +929,22 @@ TEST(ControllerCompositions, OverridesReachTheBlocks) {
     expectContains(loadErrorOf(kSourceDir + "/scenarios/normal_esoc.xml", {parseOverride("controller.friction.type=lugre")}),
                    {"--set controller.friction.type=lugre", "'nominal', the kind of the paper's 'ESOC'"});
 }
+
+// --set plant.* varies the plant, not the controller's design model, which keeps the file's plant
+// (a sweep's uncertainty is one the controller does not know); plant.file= chooses the file both use.
+TEST(ScenarioLoader, PlantOverridesLeaveTheDesignPlantAsTheFileGivesIt) {
+    const std::string file = HYDROSIM_SOURCE_DIR "/scenarios/normal_ofalugre.xml";
+    const ScenarioSpec plain = loadScenario(file);
+    EXPECT_EQ(plain.designPlant.mass_kg, plain.plant.mass_kg);
+    const ScenarioSpec s = loadScenario(file, {{"plant.mechanics.mass", "45 kg"}, {"plant.fluid.bulk_modulus", "1.4e8 Pa"}});
+    EXPECT_EQ(s.plant.mass_kg, 45.0);
+    EXPECT_EQ(s.plant.actuator.bulkModulus_Pa, 1.4e8);
+    EXPECT_EQ(s.designPlant.mass_kg, 30.0);
+    EXPECT_EQ(s.designPlant.actuator.bulkModulus_Pa, 2e8);
+    EXPECT_EQ(s.designPlant.sourceFile, s.plant.sourceFile);
+    const ScenarioSpec other = loadScenario(file, {{"plant.file", HYDROSIM_SOURCE_DIR "/scenarios/models/c50_30.xml"},
+                                                   {"plant.friction.fs", "350 N"}});
+    EXPECT_FALSE(other.designPlant.actuator.doubleRod());
+    EXPECT_EQ(other.designPlant.actuator.lugre.fs_N, 300.0);
+    EXPECT_EQ(other.plant.actuator.lugre.fs_N, 350.0);
+}

@@ -197,8 +197,9 @@ TEST(Sweep, JobCountsGiveByteIdenticalResultsAndRankings) {
               "Me_mm,mu_mm,sigma_mm,u_max_V,saturated_fraction,theta1_hat_per_s2_end,theta2_hat_per_s_end,"
               "theta3_hat_per_s_end,theta1_true_per_s2,theta2_true_per_s,theta3_true_per_s,status");
     // theta_hat at the end: for the two adaptive controllers only, inside their projection bounds
-    // (theta3 in [100, 200] 1/s in the tuned files); the true theta is [sigma0, sigma1, sigma2]/M of
-    // the sample's plant (bench_default's sigmas over the sampled mass).
+    // (theta3 in [100, 200] 1/s in the tuned files); the true theta is [sigma0, sigma1, sigma2]/M,
+    // the plant's sigmas (bench_default's) over the controller's design mass: the file's 30 kg, not
+    // the sampled mass, which the controller does not know.
     std::istringstream rows(csv.substr(csv.find('\n') + 1));
     for (std::string row; std::getline(rows, row);) {
         std::vector<std::string> f;
@@ -211,7 +212,8 @@ TEST(Sweep, JobCountsGiveByteIdenticalResultsAndRankings) {
         if (adaptive) {
             EXPECT_GE(std::stod(f[13]), 100.0) << row;
             EXPECT_LE(std::stod(f[13]), 200.0) << row;
-            const double M = std::stod(f[3]);
+            EXPECT_NE(std::stod(f[3]), 30.0) << row;   // the sampled mass
+            const double M = 30.0;
             EXPECT_NEAR(std::stod(f[14]), 2.4e8 / M, 1e-9 * 2.4e8 / M) << row;
             EXPECT_NEAR(std::stod(f[15]), 3.6e4 / M, 1e-9 * 3.6e4 / M) << row;
             EXPECT_NEAR(std::stod(f[16]), 4000 / M, 1e-9 * 4000 / M) << row;
@@ -230,8 +232,9 @@ TEST(Sweep, JobCountsGiveByteIdenticalResultsAndRankings) {
     EXPECT_TRUE(fs::exists(d / "a" / "theta_against_true.png"));
     EXPECT_TRUE(j["controllers"]["OFALuGre"].contains("theta_end_against_true"));
     EXPECT_FALSE(j["controllers"]["PI"].contains("theta_end_against_true"));
-    // The mass varies over the samples, so the true theta3 does, and so its correlation is a number.
-    EXPECT_TRUE(j["controllers"]["OFALuGre"]["theta_end_against_true"]["theta3"]["correlation"].is_number());
+    // sigma2 is not swept and the design mass is the file's, so the true theta3 is the same in every
+    // sample and its correlation undefined (null), however the mass varies.
+    EXPECT_TRUE(j["controllers"]["OFALuGre"]["theta_end_against_true"]["theta3"]["correlation"].is_null());
 }
 
 TEST(Sweep, AnInterruptedSweepResumesRunningOnlyTheRestToTheSameFiles) {
