@@ -130,69 +130,15 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
     return 0;
 }
 
-// `compare boom`: the four files <dir>/<mechanism>_*.xml, dir the scenarios folder's mechanisms/
-// (or the folder itself when it holds them).
-int compareMechanismCommand(const std::string& mechanism, std::string outDir, const std::vector<std::string>& sets,
-                            const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
+// The part of `compare` the bench's and a mechanism's share: the runs (progress on a terminal), the
+// data, the table, the plots and the exit code. Compared: report/Comparison or
+// mechanism/MechanismComparison.
+template <class Compared>
+int runComparison(Compared& comparison, hydrosim::OutputSet& out, const std::string& outDir, unsigned jobs,
+                  double maxWall_s) {
     using namespace hydrosim;
-    const std::filesystem::path dir = MechanismComparison::available(mechanism, scenariosDir)
-                                          ? std::filesystem::path(scenariosDir)
-                                          : std::filesystem::path(scenariosDir) / "mechanisms";
-    if (!MechanismComparison::available(mechanism, dir))
-        throw InputError("compare: expected normal, slow or a mechanism with its four files " + mechanism +
-                         "_{ofalugre,ofac,esoc,pi}.xml in " + scenariosDir + " or " + (dir).string() + ", got '" +
-                         mechanism + "' (no " + (dir / (mechanism + "_ofalugre.xml")).string() + ")");
-    MechanismComparison comparison(mechanism, dir, parseOverrides(sets));
-    if (outDir.empty()) outDir = "out/compare_" + mechanism;
-    OutputSet out(outDir, comparison.outputNames());
-    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-    std::printf("hydrosim: comparing %s (%s/%s_*.xml, %zu actuator%s, %.1f s) with %u parallel run%s\n", mechanism.c_str(),
-                dir.string().c_str(), mechanism.c_str(), comparison.actuators().size(),
-                comparison.actuators().size() == 1 ? "" : "s",
-                comparison.runs().front().spec.simulation.duration_s, jobs, jobs == 1 ? "" : "s");
-    std::fflush(stdout);
     const bool progress = ::isatty(STDERR_FILENO);
-    comparison.run(jobs, out.staging(), [progress](const ComparedMechanismRun& r) {
-        if (!progress) return;
-        if (r.result) std::fprintf(stderr, "  %s done (%.2f s wall)\n", r.controller.c_str(), r.result->stats.wallTime_s);
-        else std::fprintf(stderr, "  %s diverged\n", r.controller.c_str());
-    }, maxWall_s);
-    comparison.writeData(out.staging());
-    std::printf("%s", comparison.table().c_str());
-    std::printf("outputs: %s/compare.json, %s/<controller>/{timeseries.csv,summary.json}\n", outDir.c_str(), outDir.c_str());
-    std::fflush(stdout);
-    const std::size_t diverged = comparison.divergedControllers().size();
-    if (diverged) std::fprintf(stderr, "hydrosim: %zu of %zu runs diverged (see the table)\n", diverged, comparison.runs().size());
-    Comparison::PlotsWritten plots;
-    try {
-        drawOrCommitData(out, [&] { plots = comparison.writePlots(out.staging()); });
-    } catch (const PlotError& e) {
-        if (!diverged) throw;
-        std::fprintf(stderr, "hydrosim: error: %s (the data files are written, without it)\n", e.what());
-        return kExitSimulationFailure;
-    }
-    for (const auto& f : plots.files) std::printf("plot: %s/%s\n", outDir.c_str(), f.c_str());
-    for (const auto& note : plots.notes) std::printf("note: %s\n", note.c_str());
-    return diverged ? kExitSimulationFailure : 0;
-}
-
-int compareCommand(const std::string& trajectory, std::string outDir, const std::vector<std::string>& sets,
-                   const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
-    using namespace hydrosim;
-    if (trajectory != "normal" && trajectory != "slow")
-        return compareMechanismCommand(trajectory, outDir, sets, scenariosDir, jobs, maxWall_s);
-    // Every file is loaded and checked before anything runs, so bad input writes nothing.
-    Comparison comparison(trajectory, scenariosDir, parseOverrides(sets));
-    if (outDir.empty()) outDir = "out/compare_" + trajectory;
-    OutputSet out(outDir, comparison.outputNames());
-    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-
-    std::printf("hydrosim: comparing %s (%s/%s_*.xml, %.1f s) with %u parallel run%s\n", trajectory.c_str(),
-                scenariosDir.c_str(), trajectory.c_str(), comparison.runs().front().spec.simulation.duration_s, jobs,
-                jobs == 1 ? "" : "s");
-    std::fflush(stdout);
-    const bool progress = ::isatty(STDERR_FILENO);
-    comparison.run(jobs, out.staging(), [progress](const ComparedRun& r) {
+    comparison.run(jobs, out.staging(), [progress](const auto& r) {
         if (!progress) return;
         if (r.result) std::fprintf(stderr, "  %s done (%.2f s wall)\n", r.controller.c_str(), r.result->stats.wallTime_s);
         else std::fprintf(stderr, "  %s diverged\n", r.controller.c_str());
@@ -204,7 +150,7 @@ int compareCommand(const std::string& trajectory, std::string outDir, const std:
 
     const std::size_t diverged = comparison.divergedControllers().size();
     if (diverged) std::fprintf(stderr, "hydrosim: %zu of %zu runs diverged (see the table)\n", diverged, comparison.runs().size());
-    Comparison::PlotsWritten plots;
+    hydrosim::Comparison::PlotsWritten plots;
     try {
         drawOrCommitData(out, [&] { plots = comparison.writePlots(out.staging()); });
     } catch (const PlotError& e) {
@@ -216,6 +162,49 @@ int compareCommand(const std::string& trajectory, std::string outDir, const std:
     for (const auto& f : plots.files) std::printf("plot: %s/%s\n", outDir.c_str(), f.c_str());
     for (const auto& note : plots.notes) std::printf("note: %s\n", note.c_str());
     return diverged ? kExitSimulationFailure : 0;
+}
+
+unsigned defaultJobs(unsigned jobs) { return jobs ? jobs : std::max(1u, std::min(4u, std::thread::hardware_concurrency())); }
+
+// `compare boom`: the four files <dir>/<mechanism>_*.xml, dir the scenarios folder's mechanisms/
+// (or the folder itself when it holds them).
+int compareMechanismCommand(const std::string& mechanism, std::string outDir, const std::vector<std::string>& sets,
+                            const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
+    using namespace hydrosim;
+    const std::filesystem::path dir = MechanismComparison::available(mechanism, scenariosDir)
+                                          ? std::filesystem::path(scenariosDir)
+                                          : std::filesystem::path(scenariosDir) / "mechanisms";
+    if (!MechanismComparison::available(mechanism, dir))
+        throw InputError("compare: expected normal, slow or a mechanism with its four files " + mechanism +
+                         "_{ofalugre,ofac,esoc,pi}.xml in " + scenariosDir + " or " + dir.string() + ", got '" +
+                         mechanism + "' (no " + (dir / (mechanism + "_ofalugre.xml")).string() + ")");
+    MechanismComparison comparison(mechanism, dir, parseOverrides(sets));
+    if (outDir.empty()) outDir = "out/compare_" + mechanism;
+    OutputSet out(outDir, comparison.outputNames());
+    jobs = defaultJobs(jobs);
+    std::printf("hydrosim: comparing %s (%s/%s_*.xml, %zu actuator%s, %.1f s) with %u parallel run%s\n", mechanism.c_str(),
+                dir.string().c_str(), mechanism.c_str(), comparison.actuators().size(),
+                comparison.actuators().size() == 1 ? "" : "s", comparison.runs().front().spec.simulation.duration_s, jobs,
+                jobs == 1 ? "" : "s");
+    std::fflush(stdout);
+    return runComparison(comparison, out, outDir, jobs, maxWall_s);
+}
+
+int compareCommand(const std::string& trajectory, std::string outDir, const std::vector<std::string>& sets,
+                   const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
+    using namespace hydrosim;
+    if (trajectory != "normal" && trajectory != "slow")
+        return compareMechanismCommand(trajectory, outDir, sets, scenariosDir, jobs, maxWall_s);
+    // Every file is loaded and checked before anything runs, so bad input writes nothing.
+    Comparison comparison(trajectory, scenariosDir, parseOverrides(sets));
+    if (outDir.empty()) outDir = "out/compare_" + trajectory;
+    OutputSet out(outDir, comparison.outputNames());
+    jobs = defaultJobs(jobs);
+    std::printf("hydrosim: comparing %s (%s/%s_*.xml, %.1f s) with %u parallel run%s\n", trajectory.c_str(),
+                scenariosDir.c_str(), trajectory.c_str(), comparison.runs().front().spec.simulation.duration_s, jobs,
+                jobs == 1 ? "" : "s");
+    std::fflush(stdout);
+    return runComparison(comparison, out, outDir, jobs, maxWall_s);
 }
 
 int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std::string& junit, bool updateBaselines) {

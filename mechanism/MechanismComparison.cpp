@@ -4,15 +4,12 @@
 #include <hydrosim/report/Gnuplot.h>
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/Plots.h>
+#include <hydrosim/run/ParallelRuns.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 namespace hydrosim {
 
@@ -96,47 +93,30 @@ MechanismComparison::MechanismComparison(const std::string& mechanism, const fs:
 
 void MechanismComparison::run(unsigned jobs, const fs::path& dir,
                               const std::function<void(const ComparedMechanismRun&)>& onFinished, double maxWall_s) {
-    jobs = std::clamp<unsigned>(jobs, 1, unsigned(runs_.size()));
-    std::atomic<std::size_t> next{0};
-    std::mutex mutex;
-    std::exception_ptr error;
     const auto start = std::chrono::steady_clock::now();
-    auto worker = [&] {
-        for (std::size_t i; (i = next++) < runs_.size();) {
-            ComparedMechanismRun& r = runs_[i];
-            try {
-                const fs::path csv = dir / r.controller / "timeseries.csv";
-                MechanismTimeseriesWriter writer(csv);
-                PeakErrors peaks(kPlotWidth_px, r.spec.simulation.duration_s);
-                RunOptions options;
-                options.maxWall_s = maxWall_s;
-                options.wallStart = start;
-                try {
-                    r.result = runMechanism(r.spec, options, {&writer, &peaks});
-                    writer.close();
-                    r.peakError_m = std::move(peaks.peaks);
-                } catch (const SimulationFailure& e) {
-                    if (!writer.error().empty()) throw OutputError(writer.error());
-                    r.failure = e.reason();
-                    r.failureTime_s = e.time_s();
-                    std::error_code ec;
-                    fs::remove(csv, ec);
-                }
-                if (onFinished) {
-                    std::lock_guard<std::mutex> lock(mutex);
-                    onFinished(r);
-                }
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!error) error = std::current_exception();
-            }
+    // Each run builds its own Simbody system from its own spec and writes only its own slot.
+    runInOrder(runs_.size(), jobs, [&](std::size_t i) {
+        ComparedMechanismRun& r = runs_[i];
+        const fs::path csv = dir / r.controller / "timeseries.csv";
+        MechanismTimeseriesWriter writer(csv);
+        PeakErrors peaks(kPlotWidth_px, r.spec.simulation.duration_s);
+        RunOptions options;
+        options.maxWall_s = maxWall_s;
+        options.wallStart = start;
+        try {
+            r.result = runMechanism(r.spec, options, {&writer, &peaks});
+            writer.close();
+            r.peakError_m = std::move(peaks.peaks);
+        } catch (const SimulationFailure& e) {
+            if (!writer.error().empty()) throw OutputError(writer.error());
+            r.failure = e.reason();
+            r.failureTime_s = e.time_s();
+            std::error_code ec;
+            fs::remove(csv, ec);   // nothing in a diverged run's folder may look like its result
         }
-    };
-    std::vector<std::thread> threads;
-    for (unsigned k = 1; k < jobs; ++k) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
-    if (error) std::rethrow_exception(error);
+    }, [&](std::size_t i) {
+        if (onFinished) onFinished(runs_[i]);
+    });
 }
 
 std::vector<std::string> MechanismComparison::divergedControllers() const {

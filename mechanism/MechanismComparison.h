@@ -49,6 +49,7 @@ public:
 
     // As Comparison::run: each run streams dir/<Controller>/timeseries.csv (a folder that must
     // exist; removed for a diverged run); maxWall_s bounds the whole comparison's wall time.
+    // onFinished is called in the files' order (run/ParallelRuns.h), whatever the job count.
     void run(unsigned jobs, const std::filesystem::path& dir,
              const std::function<void(const ComparedMechanismRun&)>& onFinished = {}, double maxWall_s = INFINITY);
 
