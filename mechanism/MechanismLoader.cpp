@@ -280,6 +280,8 @@ MechanismSpec parseMechanismScenario(const std::string& xmlText, const std::stri
         const MechanismSpec n = readMechanismScenario(nominal, {});
         for (std::size_t i = 0; i < m.actuators.size(); ++i) m.actuators[i].designPlant = n.actuators[i].plant;
     }
+    for (MechanismActuatorSpec& a : m.actuators)
+        if (a.controller.designBulkModulus_Pa > 0) a.designPlant.actuator.bulkModulus_Pa = a.controller.designBulkModulus_Pa;
     return m;
 }
 

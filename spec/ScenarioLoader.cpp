@@ -538,6 +538,11 @@ Field readController(ElementReader& r, ControllerSpec& c) {
     const auto readLawChild = [&](ElementReader& e) { readLaw(e, k.law, type); };
     if (type.present) r.child("law", readLawChild);
     else r.requiredChild("law", readLawChild);
+    r.child("design_model", [&](ElementReader& e) {
+        if (k.isPI()) e.failHere("<design_model> in a PI controller, which has no design model");
+        const Field b = e.quantity("bulk_modulus", D::Pressure, c.designBulkModulus_Pa, Range::between(0.0, false, 1e10, true));
+        if (!b.present) e.failHere("<design_model>: expected bulk_modulus= (the design model's beta_e)");
+    });
     if (const std::string why = compositionError(k); !why.empty()) r.failHere("<controller> '" + k.name + "': " + why);
     return ts;
 }
@@ -1047,6 +1052,7 @@ ScenarioSpec parseScenario(const std::string& xmlText, const std::string& fileNa
             if (!doc) plant.finish();
         }
     }
+    if (s.controller.designBulkModulus_Pa > 0) s.designPlant.actuator.bulkModulus_Pa = s.controller.designBulkModulus_Pa;
     return s;
 }
 

@@ -53,6 +53,10 @@ struct TrajectorySpec {
 struct ControllerSpec {
     double samplePeriod_s = 0.5e-3;   // Ts
     ControllerComposition composition;  // its name is the controller's label in outputs
+    // <design_model bulk_modulus=>: the beta_e the design model takes instead of the plant's [Pa]
+    // (0: the plant's). The stiff end of beta_e's range is the safe choice: a pressure gain the
+    // model underestimates only slows the loop, one it overestimates can make it ring.
+    double designBulkModulus_Pa = 0;
     const std::string& name() const { return composition.name; }
 };
 

@@ -807,3 +807,43 @@ TEST(MechanismScenarios, PlantOverridesLeaveTheDesignPlantAsTheFileGivesIt) {
     EXPECT_EQ(m.actuators[0].designPlant.actuator.lugre.fs_N, 300.0);
     EXPECT_EQ(m.actuators[2].designPlant.actuator.bulkModulus_Pa, m.actuators[2].plant.actuator.bulkModulus_Pa);
 }
+
+// <design_model bulk_modulus=> sets the beta_e the controller's design model takes, not the plant's;
+// PI, which has no design model, refuses it.
+TEST(MechanismScenarios, ADesignModelBulkModulusChangesTheDesignPlantOnly) {
+    const std::string file = HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/boom_ofalugre.xml";
+    const MechanismSpec m = loadMechanismScenario(file, {{"actuator[boom].controller.design_model.bulk_modulus", "2.6e8 Pa"}});
+    EXPECT_EQ(m.actuators[0].designPlant.actuator.bulkModulus_Pa, 2.6e8);
+    EXPECT_EQ(m.actuators[0].plant.actuator.bulkModulus_Pa, 2e8);
+    try {
+        loadMechanismScenario(HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/boom_pi.xml",
+                              {{"actuator[boom].controller.design_model.bulk_modulus", "2.6e8 Pa"}});
+        ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "--set actuator[boom].controller.design_model.bulk_modulus=2.6e8 Pa: <design_model> in a PI "
+                                         "controller, which has no design model");
+    }
+}
+
+// Why the design model's beta_e is worth setting: the boom's OFALuGre (its gains pinned here) rings
+// on a cylinder 30 % stiffer than the one it was designed for, and holds its nominal accuracy on
+// 1.4 to 2.6e8 Pa once designed for the stiff end (README "Sweeps": an underestimated pressure
+// gain is safe, an overestimated one is not).
+TEST(MechanismScenarios, ADesignModelAtTheStiffEndOfBulkModulusKeepsTheBoomFromRinging) {
+    const std::string file = HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/boom_ofalugre.xml";
+    const std::vector<Override> gains{{"actuator[boom].controller.estimator.omega0", "350 rad/s"},
+                                      {"actuator[boom].controller.law.k2s", "150 1/s"},
+                                      {"actuator[boom].controller.law.k3s", "3e-4 V/N"}};
+    auto me = [&](const std::string& plant, const std::string& design) {
+        std::vector<Override> o = gains;
+        o.push_back({"actuator[boom].plant.fluid.bulk_modulus", plant});
+        if (!design.empty()) o.push_back({"actuator[boom].controller.design_model.bulk_modulus", design});
+        return runMechanism(loadMechanismScenario(file, o)).worst.Me_m;
+    };
+    const double nominalOnStiff = me("2.6e8 Pa", ""), nominalOnNominal = me("2e8 Pa", "");
+    EXPECT_GT(nominalOnStiff, 1e-3) << "designed for 2e8 Pa on a 2.6e8 Pa cylinder";
+    for (const char* plant : {"1.4e8 Pa", "2e8 Pa", "2.6e8 Pa"}) {
+        const double stiff = me(plant, "2.6e8 Pa");
+        EXPECT_LT(stiff, 1.25 * nominalOnNominal) << plant;
+    }
+}

@@ -948,3 +948,17 @@ TEST(ScenarioLoader, PlantOverridesLeaveTheDesignPlantAsTheFileGivesIt) {
     EXPECT_EQ(other.designPlant.actuator.lugre.fs_N, 300.0);
     EXPECT_EQ(other.plant.actuator.lugre.fs_N, 350.0);
 }
+
+TEST(ScenarioLoader, ADesignModelBulkModulusChangesTheBenchsDesignPlantOnly) {
+    const ScenarioSpec s = loadScenario(HYDROSIM_SOURCE_DIR "/scenarios/normal_ofalugre.xml",
+                                        {{"controller.design_model.bulk_modulus", "2.6e8 Pa"}});
+    EXPECT_EQ(s.designPlant.actuator.bulkModulus_Pa, 2.6e8);
+    EXPECT_EQ(s.plant.actuator.bulkModulus_Pa, 2e8);
+    try {
+        loadScenario(HYDROSIM_SOURCE_DIR "/scenarios/normal_ofalugre.xml", {{"controller.design_model.bulk_modulus", "0 Pa"}});
+        ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--set controller.design_model.bulk_modulus=0 Pa: expected"), std::string::npos)
+            << e.what();
+    }
+}
