@@ -825,10 +825,11 @@ TEST(MechanismScenarios, ADesignModelBulkModulusChangesTheDesignPlantOnly) {
     }
 }
 
-// Why the design model's beta_e is worth setting: the boom's OFALuGre (its gains pinned here) rings
-// on a cylinder 30 % stiffer than the one it was designed for, and holds its nominal accuracy on
-// 1.4 to 2.6e8 Pa once designed for the stiff end (README "Sweeps": an underestimated pressure
-// gain is safe, an overestimated one is not).
+// Why the design model's beta_e is worth setting: the boom's OFALuGre with the gains it had before
+// boom_ofalugre.xml took its design model at the stiff end (pinned here) rings on a cylinder 30 %
+// stiffer than the one it was designed for, and holds its nominal accuracy on 1.4 to 2.6e8 Pa once
+// designed for the stiff end (README "Sweeps": an underestimated pressure gain is safe, an
+// overestimated one is not).
 TEST(MechanismScenarios, ADesignModelAtTheStiffEndOfBulkModulusKeepsTheBoomFromRinging) {
     const std::string file = HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/boom_ofalugre.xml";
     const std::vector<Override> gains{{"actuator[boom].controller.estimator.omega0", "350 rad/s"},
@@ -837,10 +838,10 @@ TEST(MechanismScenarios, ADesignModelAtTheStiffEndOfBulkModulusKeepsTheBoomFromR
     auto me = [&](const std::string& plant, const std::string& design) {
         std::vector<Override> o = gains;
         o.push_back({"actuator[boom].plant.fluid.bulk_modulus", plant});
-        if (!design.empty()) o.push_back({"actuator[boom].controller.design_model.bulk_modulus", design});
+        o.push_back({"actuator[boom].controller.design_model.bulk_modulus", design});
         return runMechanism(loadMechanismScenario(file, o)).worst.Me_m;
     };
-    const double nominalOnStiff = me("2.6e8 Pa", ""), nominalOnNominal = me("2e8 Pa", "");
+    const double nominalOnStiff = me("2.6e8 Pa", "2e8 Pa"), nominalOnNominal = me("2e8 Pa", "2e8 Pa");
     EXPECT_GT(nominalOnStiff, 1e-3) << "designed for 2e8 Pa on a 2.6e8 Pa cylinder";
     for (const char* plant : {"1.4e8 Pa", "2e8 Pa", "2.6e8 Pa"}) {
         const double stiff = me(plant, "2.6e8 Pa");

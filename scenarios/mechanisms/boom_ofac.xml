@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Reference mechanism 1 of MECHANISMS.md (the boom and reference of boom_pi.xml) under the
      paper's OFAC (Sect. 4): boom_ofalugre.xml's ARC law on the extended state observer, the
-     same per-actuator gains (omega0 = 350 rad/s, k1 = 120 1/s, k2s = 150 1/s, k3s = 3e-4 V/N) and
-     the same gravity load p(q) from the pose the stroke sensor gives, the design mass the
-     cylinder's effective mass at the initial pose (156.6 kg).
+     same per-actuator gains (omega0 = 500 rad/s, k1 = 120 1/s, k2s = 100 1/s, k3s = 6e-4 V/N), its
+     design model's beta_e (2.6e8 Pa) and the same gravity load p(q) from the pose the stroke sensor
+     gives, the design mass the cylinder's effective mass at the initial pose (156.6 kg).
      OFAC is the paper's comparison without the LuGre model: the same ARC law, observer and gains
      as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity). -->
 <scenario name="boom_ofac">
@@ -19,13 +19,14 @@
     <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
     <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="3e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="6e-4 V/N"/>
+      <design_model bulk_modulus="2.6e8 Pa"/>
     </controller>
     <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   </actuator>
@@ -38,8 +39,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/boom_ofac.json" tolerance="5 %">
-    <index name="Me_mm" max="0.13"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.016"/>
+    <index name="Me_mm" max="0.046"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0075"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

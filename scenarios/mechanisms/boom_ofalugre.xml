@@ -7,9 +7,12 @@
      -Gamma phi e2 with the force regressor, k3s in V/N. The controller compensates the boom's
      gravity load p(q) at the pose its stroke sensor gives (README "The paper's controllers on a
      mechanism"); its design mass is the cylinder's effective mass at the initial pose, 156.6 kg.
-     Tuned for this actuator (the rule: the bench's law, the observer and the pressure loop slowed
-     to the boom's hydraulic frequency, 177 rad/s against the bench's 426): omega0 = 350 rad/s
-     (700 on the bench) and k3s = 3e-4 V/N (7.3e-4 on the bench). -->
+     Tuned for this actuator against the bulk modulus it does not know (README "Sweeps"): the design
+     model at the stiff end of beta_e's +-30 %, 2.6e8 Pa (a pressure gain the model underestimates
+     only slows the loop; designed for the plant's 2e8 Pa, the boom rings on a cylinder 10 % stiffer),
+     then omega0, k3s and k2s on a grid for the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa:
+     omega0 = 500 rad/s (700 on the bench), k3s = 6e-4 V/N (7.3e-4), k2s = 100 1/s (150); 0.016 mm
+     on this plant, at most 0.022 over the three. -->
 <scenario name="boom_ofalugre">
   <mechanism urdf="boom.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -23,7 +26,7 @@
     <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
     <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -33,7 +36,8 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="3e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="6e-4 V/N"/>
+      <design_model bulk_modulus="2.6e8 Pa"/>
     </controller>
     <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   </actuator>
@@ -46,8 +50,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/boom_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.042"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.012"/>
+    <index name="Me_mm" max="0.024"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0069"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>
