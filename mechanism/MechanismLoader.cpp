@@ -253,16 +253,16 @@ MechanismSpec parseMechanismScenario(const std::string& xmlText, const std::stri
     // the rest is applied: those go last, into the file's document or, inline, into the scenario's.
     std::vector<Override> direct, plantPaths;
     for (const Override& o : overrides) {
-        const std::size_t close = o.path.find("].plant.");
+        const std::size_t close = o.path.find(']');
         const bool plant = o.path.rfind("actuator[", 0) == 0 && close != std::string::npos &&
-                           o.path.find('.') == close + 1 && o.path.substr(close + 8) != "file";
+                           o.path.compare(close, 8, "].plant.") == 0 && o.path.substr(close + 8) != "file";
         (plant ? plantPaths : direct).push_back(o);
     }
     applyOverrides(doc->root(), doc->origin, direct);
     PlantFileOverrides intoFiles;
     std::vector<Override> inline_;
     for (const Override& o : plantPaths) {
-        const std::string name = o.path.substr(9, o.path.find("].plant.") - 9);
+        const std::string name = o.path.substr(9, o.path.find(']') - 9);
         const XMLElement* a = doc->root().FirstChildElement("actuator");
         while (a && !(a->Attribute("name") && name == a->Attribute("name"))) a = a->NextSiblingElement("actuator");
         const XMLElement* plant = a ? a->FirstChildElement("plant") : nullptr;
