@@ -88,12 +88,15 @@ const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<doub
     Vector du(state_.getNU()), dq;
     // The guess: the last pose moved on as over the last sample (the samples are evenly spaced),
     // which leaves a residual of nanometres where the last pose alone leaves micrometres.
-    const Vector last = state_.getQ();
-    if (started_ && qPrevious_.size() == last.size()) {
-        state_.updQ() += last - qPrevious_;
+    if (started_ && qPrevious_.size() == state_.getNQ()) {
+        qStep_ = state_.getQ();
+        qStep_ -= qPrevious_;
+        qPrevious_ = state_.getQ();
+        state_.updQ() += qStep_;
         matter_.normalizeQuaternions(state_);
+    } else {
+        qPrevious_ = state_.getQ();
     }
-    qPrevious_ = last;
     if (!factored_) {
         system_.realize(state_, Stage::Position);
         factorJacobian();

@@ -74,6 +74,7 @@ private:
     bool factored_ = false;
     std::vector<LoadSample> loads_, previous_;
     SimTK::Vector qPrevious_;   // the pose of the sample before the last (the start of the guess)
+    SimTK::Vector qStep_;       // scratch: the pose's change over the last sample
     double tPrevious_s_ = 0;
     bool started_ = false;
 };
