@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Reference mechanism 3 of MECHANISMS.md (the platform, legs and reference of hexapod_pi.xml) under
      the paper's OFAC (Sect. 4): hexapod_ofalugre.xml's ARC law on the extended state observer with
-     the same gains (omega0 = 350 rad/s, k1 = 120 1/s, k2s = 40 1/s, k3s = 5e-4 V/N) and the same load
+     the same gains (omega0 = 500 rad/s, k1 = 120 1/s, k2s = 40 1/s, k3s = 5e-4 V/N), its design
+     model's beta_e (2.4e8 Pa) and the same load
      p(q) from the pose the stroke sensors give, each design mass the leg's effective mass at home.
      OFAC is the paper's comparison without the LuGre model: the same ARC law, observer and gains
      as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity). -->
@@ -18,13 +19,14 @@
     <barrel link="world" x="0.492403876506104 m" y="-0.0868240888334652 m" z="0 m"/>
     <rod link="platform" x="0.192836282905962 m" y="-0.229813332935693 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -33,13 +35,14 @@
     <barrel link="world" x="0.492403876506104 m" y="0.0868240888334652 m" z="0 m"/>
     <rod link="platform" x="0.192836282905962 m" y="0.229813332935693 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -48,13 +51,14 @@
     <barrel link="world" x="-0.171010071662834 m" y="0.469846310392954 m" z="0 m"/>
     <rod link="platform" x="0.102606042997701 m" y="0.281907786235773 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -63,13 +67,14 @@
     <barrel link="world" x="-0.32139380484327 m" y="0.383022221559489 m" z="0 m"/>
     <rod link="platform" x="-0.295442325903662 m" y="0.0520944533000791 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -78,13 +83,14 @@
     <barrel link="world" x="-0.32139380484327 m" y="-0.383022221559489 m" z="0 m"/>
     <rod link="platform" x="-0.295442325903662 m" y="-0.0520944533000791 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -93,13 +99,14 @@
     <barrel link="world" x="-0.171010071662834 m" y="-0.469846310392954 m" z="0 m"/>
     <rod link="platform" x="0.102606042997701 m" y="-0.281907786235773 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -112,8 +119,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/hexapod_ofac.json" tolerance="5 %">
-    <index name="Me_mm" max="0.2"/>   <!-- the worst actuator's -->
-    <index name="leg1.mu_mm" max="0.016"/>
+    <index name="Me_mm" max="0.16"/>   <!-- the worst actuator's -->
+    <index name="leg1.mu_mm" max="0.011"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

@@ -8,7 +8,11 @@
      Tuned by excavator_ofalugre.xml's rule: the observer and the pressure loop at the leg's
      hydraulic frequency (omega0 = 350 rad/s, k3s = 5e-4 V/N), then k2s lowered from the bench's
      150 1/s until the platform's coupled modes stop ringing: with 150 1/s the legs lock into an
-     87 Hz oscillation of the platform (Me 0.42 mm); k2s = 40 1/s. -->
+     87 Hz oscillation of the platform (Me 0.42 mm); k2s = 40 1/s. Then against the bulk modulus the
+     controllers do not know (README "Sweeps"): designed for the plant's 2e8 Pa the legs ring on
+     cylinders 30 % stiffer (0.135 mm); the design model's beta_e (2.2, 2.4 or 2.6e8 Pa), omega0 and
+     k3s gridded for the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa give 2.4e8 Pa and
+     omega0 = 500 rad/s: 0.015 mm on this plant (0.010 before), at most 0.032 over the three. -->
 <scenario name="hexapod_ofalugre">
   <mechanism urdf="hexapod.urdf">
     <gravity x="0 m/s2" y="0 m/s2" z="-9.81 m/s2"/>
@@ -22,7 +26,7 @@
     <barrel link="world" x="0.492403876506104 m" y="-0.0868240888334652 m" z="0 m"/>
     <rod link="platform" x="0.192836282905962 m" y="-0.229813332935693 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -33,6 +37,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -41,7 +46,7 @@
     <barrel link="world" x="0.492403876506104 m" y="0.0868240888334652 m" z="0 m"/>
     <rod link="platform" x="0.192836282905962 m" y="0.229813332935693 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -52,6 +57,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -60,7 +66,7 @@
     <barrel link="world" x="-0.171010071662834 m" y="0.469846310392954 m" z="0 m"/>
     <rod link="platform" x="0.102606042997701 m" y="0.281907786235773 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -71,6 +77,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -79,7 +86,7 @@
     <barrel link="world" x="-0.32139380484327 m" y="0.383022221559489 m" z="0 m"/>
     <rod link="platform" x="-0.295442325903662 m" y="0.0520944533000791 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -90,6 +97,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -98,7 +106,7 @@
     <barrel link="world" x="-0.32139380484327 m" y="-0.383022221559489 m" z="0 m"/>
     <rod link="platform" x="-0.295442325903662 m" y="-0.0520944533000791 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -109,6 +117,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -117,7 +126,7 @@
     <barrel link="world" x="-0.171010071662834 m" y="-0.469846310392954 m" z="0 m"/>
     <rod link="platform" x="0.102606042997701 m" y="-0.281907786235773 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -128,6 +137,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -140,7 +150,7 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/hexapod_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.016"/>   <!-- the worst actuator's -->
+    <index name="Me_mm" max="0.023"/>   <!-- the worst actuator's -->
     <index name="leg1.mu_mm" max="0.0029"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
