@@ -7,7 +7,6 @@
 #include <hydrosim/run/ParallelRuns.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 
@@ -21,18 +20,11 @@ namespace {
 constexpr const char* kControllers[] = {"OFALuGre", "OFAC", "ESOC", "PI"};
 constexpr const char* kIndexKeys[] = {"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"};
 
-std::string fileOf(const fs::path& dir, const std::string& mechanism, std::string controller) {
-    for (char& c : controller) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return (dir / (mechanism + "_" + controller + ".xml")).string();
+std::string fileOf(const fs::path& dir, const std::string& mechanism, const std::string& controller) {
+    return (dir / (mechanism + "_" + controllerFileStem(controller) + ".xml")).string();
 }
 
-std::string join(const std::vector<std::string>& names, const char* separator) {
-    std::string s;
-    for (const auto& n : names) s += (s.empty() ? "" : separator) + n;
-    return s;
-}
-
-std::string joinOrder(const std::vector<std::string>& names) { return join(names, " < "); }
+std::string joinOrder(const std::vector<std::string>& names) { return joinNames(names, " < "); }
 
 // Each actuator's peak |e| per bin of the run's time, from the rows as the run goes.
 class PeakErrors : public MechanismObserver {
@@ -86,7 +78,7 @@ MechanismComparison::MechanismComparison(const std::string& mechanism, const fs:
         if (runs_.empty()) actuators_ = names;
         else if (names != actuators_)
             throw InputError(file + ": expected the actuators of " + runs_.front().spec.sourceFile + " (" +
-                             join(actuators_, ", ") + ", in that order), got " + join(names, ", "));
+                             joinNames(actuators_, ", ") + ", in that order), got " + joinNames(names, ", "));
         runs_.push_back(std::move(r));
     }
 }
@@ -225,7 +217,7 @@ std::string MechanismComparison::table() const {
         std::snprintf(line, sizeof line, "  %-10s", a.c_str());
         out += line;
         if (!diverged.empty()) {
-            out += "cannot tell, " + join(diverged, ", ") + " diverged\n";
+            out += "cannot tell, " + joinNames(diverged, ", ") + " diverged\n";
             continue;
         }
         for (const char* k : {"Me_mm", "mu_mm"}) {
@@ -251,7 +243,7 @@ Comparison::PlotsWritten MechanismComparison::writePlots(const fs::path& dir) co
         out.notes.push_back("no plots: every run diverged");
         return out;
     }
-    if (!diverged.empty()) out.notes.push_back("errors.png leaves out " + join(diverged, ", ") + " (diverged)");
+    if (!diverged.empty()) out.notes.push_back("errors.png leaves out " + joinNames(diverged, ", ") + " (diverged)");
 
     // Below a nanometre nothing is measured (the sensors quantize at 5 nm): drawn at 1 nm.
     constexpr double kFloor_m = 1e-9;

@@ -19,19 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The scenario file stem of a controller: "OFALuGre" -> "ofalugre".
-std::string lowerCase(std::string s) {
-    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::string join(const std::vector<std::string>& names, const char* separator) {
-    std::string s;
-    for (const auto& n : names) s += (s.empty() ? "" : separator) + n;
-    return s;
-}
-
-std::string joinOrder(const std::vector<std::string>& names) { return join(names, " < "); }
+std::string joinOrder(const std::vector<std::string>& names) { return joinNames(names, " < "); }
 
 // Controllers sorted by an index, ties in table order.
 std::vector<std::string> orderBy(std::vector<std::pair<double, std::string>> values) {
@@ -45,13 +33,24 @@ constexpr const char* kPlotStems[] = {"tracking", "errors", "inputs", "estimates
 
 } // namespace
 
+std::string controllerFileStem(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string joinNames(const std::vector<std::string>& names, const char* separator) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : separator) + n;
+    return s;
+}
+
 Comparison::Comparison(const std::string& trajectory, const fs::path& scenariosDir, const std::vector<Override>& overrides)
     : trajectory_(trajectory) {
     if (trajectory == "normal") paper_ = &kPaperNormal;
     else if (trajectory == "slow") paper_ = &kPaperSlow;
     else throw InputError("compare: expected the trajectory normal or slow, got '" + trajectory + "'");
     for (const PaperIndexes& p : *paper_) {
-        const std::string file = (scenariosDir / (trajectory + "_" + lowerCase(p.controller) + ".xml")).string();
+        const std::string file = (scenariosDir / (trajectory + "_" + controllerFileStem(p.controller) + ".xml")).string();
         ComparedRun r;
         r.controller = p.controller;
         try {
@@ -194,7 +193,7 @@ std::string Comparison::table() const {
         const bool isMe = index[1] == 'e';
         out += std::string("  by ") + index + ": ";
         if (!diverged.empty()) {
-            out += "cannot tell, " + join(diverged, ", ") + " diverged\n";
+            out += "cannot tell, " + joinNames(diverged, ", ") + " diverged\n";
             continue;
         }
         std::vector<std::pair<double, std::string>> sim, paper;
@@ -229,7 +228,7 @@ Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {
         notes.push_back("no plots: every run diverged");
         return out;
     }
-    if (!diverged.empty()) notes.push_back("the plots leave out " + join(diverged, ", ") + " (diverged)");
+    if (!diverged.empty()) notes.push_back("the plots leave out " + joinNames(diverged, ", ") + " (diverged)");
 
     // The paper's figures for the same quantities, for the titles.
     const bool normal = trajectory_ == "normal";

@@ -25,6 +25,11 @@
 
 namespace hydrosim {
 
+// "OFALuGre" -> "ofalugre": the stem of a controller's scenario file, <trajectory>_<stem>.xml.
+std::string controllerFileStem(std::string controller);
+// names joined by separator (" < " for a ranking).
+std::string joinNames(const std::vector<std::string>& names, const char* separator);
+
 struct ComparedRun {
     std::string controller;            // display name: OFALuGre, OFAC, ESOC, PI
     ScenarioSpec spec;
