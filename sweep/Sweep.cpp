@@ -581,6 +581,13 @@ Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, in
             j["status"] = "diverged";
             j["time_s"] = e.time_s();
             j["reason"] = e.reason();
+        } catch (const InputError& e) {
+            // What only a mechanism's system can tell, as `hydrosim test` counts it: its cylinders
+            // cannot hold the initial pose with this sample's plant.
+            if (!r.mechanism) throw;
+            j["status"] = "diverged";
+            j["time_s"] = 0.0;
+            j["reason"] = e.what();
         }
         results[t] = std::move(j);
     }, [&](std::size_t t) {
