@@ -798,7 +798,7 @@ TEST(MechanismScenarios, SummaryReportsThePayloadBesideTheControllersEstimate) {
 
 // actuator[<name>].plant.* varies that cylinder, not its controller's design model.
 TEST(MechanismScenarios, PlantOverridesLeaveTheDesignPlantAsTheFileGivesIt) {
-    const MechanismSpec m = loadMechanismScenario(HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/excavator_ofalugre.xml",
+    const MechanismSpec m = loadMechanismScenario(HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/excavator_pi.xml",
                                                   {{"actuator[stick].plant.fluid.bulk_modulus", "1.4e8 Pa"},
                                                    {"actuator[boom].plant.friction.fs", "390 N"}});
     EXPECT_EQ(m.actuators[1].plant.actuator.bulkModulus_Pa, 1.4e8);

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Reference mechanism 2 of MECHANISMS.md (the arm, cylinders and reference of excavator_pi.xml)
      under the paper's OFAC (Sect. 4): excavator_ofalugre.xml's ARC law on the extended state
-     observer with the same per-actuator gains and the same load p(q) from the pose the stroke
+     observer with the same per-actuator gains and design models' beta_e, the same load p(q) from the pose the stroke
      sensors give, each design mass the cylinder's effective mass at the initial pose.
      OFAC is the paper's comparison without the LuGre model: the same ARC law, observer and gains
      as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity). -->
@@ -21,13 +21,14 @@
     <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
     <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
     <controller name="OFAC" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="viscous" velocity="reference"/>
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="4e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="6e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -48,7 +49,7 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="4e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="4e-4 V/N"/>
     </controller>
   </actuator>
 
@@ -68,6 +69,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -81,8 +83,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/excavator_ofac.json" tolerance="5 %">
-    <index name="Me_mm" max="0.053"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.0034"/>
+    <index name="Me_mm" max="0.057"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0027"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

@@ -6,10 +6,15 @@
      the pose the three stroke sensors give (README "The paper's controllers on a mechanism"); each
      design mass the cylinder's effective mass at the initial pose (431.1, 389.1, 30.2 kg).
      Tuned per actuator by one rule: the observer and the pressure loop scaled to its hydraulic
-     frequency (the boom and the stick, about 107 and 113 rad/s: omega0 = 350 rad/s, k3s = 4e-4 V/N;
-     the light bucket, about 400 rad/s: omega0 = 1000 rad/s, k3s = 1e-3 V/N), then the velocity
-     loop's k2s lowered from the bench's 150 1/s where the arm's coupled modes ring (stick 100, bucket
-     80 1/s). The bucket is held back by its valve: its 120 Hz spool rings with the loop (README). -->
+     frequency (the boom and the stick, about 107 and 113 rad/s; the light bucket, about 400 rad/s),
+     k2s lowered from the bench's 150 1/s where the arm's coupled modes ring; then, against the bulk
+     modulus the controllers do not know (README "Sweeps"), each actuator's design-model beta_e,
+     omega0, k3s and k2s by coordinate descent for the least worst Me over plants of 1.4, 2.0 and
+     2.6e8 Pa, no actuator above the shipped ESOC's on this plant: boom omega0 = 500 rad/s, k3s =
+     6e-4 V/N, k2s = 80 1/s, designed for 2.4e8 Pa; stick 350 rad/s, 4e-4 V/N, 80 1/s, the plant's
+     2e8 Pa; bucket 1000 rad/s, 1e-3 V/N, 80 1/s, 2.4e8 Pa. Worst Me 0.039 mm over the three plants
+     (0.59 designed for 2e8 Pa). The bucket is held back by its valve: its 120 Hz spool rings with
+     the loop (README). -->
 <scenario name="excavator_ofalugre">
   <mechanism urdf="excavator.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -26,7 +31,7 @@
     <barrel link="world" x="0.15 m" y="-0.30 m" z="0 m"/>
     <rod link="boom" x="0.50 m" y="-0.08 m" z="0 m"/>
     <controller name="OFALuGre" Ts="0.5 ms">
-      <estimator type="eso" omega0="350 rad/s"/>
+      <estimator type="eso" omega0="500 rad/s"/>
       <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
         <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
       </friction>
@@ -36,7 +41,8 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="4e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="6e-4 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -61,7 +67,7 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="4e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="4e-4 V/N"/>
     </controller>
   </actuator>
 
@@ -85,6 +91,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N"/>
+      <design_model bulk_modulus="2.4e8 Pa"/>
     </controller>
   </actuator>
 
@@ -98,8 +105,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/excavator_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.053"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.0032"/>
+    <index name="Me_mm" max="0.057"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0024"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>
