@@ -213,7 +213,7 @@ int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std:
     // Every file and baseline is loaded and checked before anything runs.
     const std::vector<SuiteCase> cases = collectSuite(paths, updateBaselines, &skipped);
     if (!junit.empty()) checkJUnitWritable(junit);
-    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    jobs = defaultJobs(jobs);
     jobs = std::min<unsigned>(jobs, unsigned(cases.size()));
     std::printf("hydrosim test: %zu scenario%s with expectations on %u parallel run%s%s\n", cases.size(),
                 cases.size() == 1 ? "" : "s", jobs, jobs == 1 ? "" : "s",
@@ -246,7 +246,7 @@ int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std:
 
 int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsigned jobs, const std::string& shard) {
     using namespace hydrosim;
-    if (jobs == 0) jobs = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    jobs = defaultJobs(jobs);
     auto report = [&](const SweepTotals& t) {
         std::printf("outputs: %s/{sweep.csv,sweep.json}", outDir.c_str());
         for (const std::string& p : t.plots) std::printf(", %s", p.c_str());

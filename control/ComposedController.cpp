@@ -84,7 +84,9 @@ double ComposedController::update(const ControllerInput& in) {
     const double M = model_.mass_kg;
     const LoadSample& load = in.load;
     if (started_) advance(in);
-    else estimator_->start(in.y_m, in.t_s, (load.force_N + theta()[kPayload] * M * load.payloadRegressor_N_per_kg) / M);
+    // The known load per unit design mass (p + m^_p gamma)/M, m^_p as this sample's advance left it.
+    const double L = load.force_N / M + theta()[kPayload] * load.payloadRegressor_N_per_kg;
+    if (!started_) estimator_->start(in.y_m, in.t_s, L);
     started_ = true;
 
     const ReferenceSample& r = in.ref;
@@ -93,7 +95,6 @@ double ComposedController::update(const ControllerInput& in) {
     const Theta& theta = this->theta();
     FrictionCompensation::Evaluation f = friction_->evaluate(x2, r.v_m_per_s, theta);
     f.phi[kPayload] = load.payloadRegressor_N_per_kg;
-    const double L = load.force_N / M + theta[kPayload] * load.payloadRegressor_N_per_kg;
     thetaRate_ = adaptation_ ? adaptation_->rates(f.phi, e2) : Theta{};
     const std::array<double, 2> z = friction_->states(), zRate = friction_->stateRates(x2, r.v_m_per_s, e2);
 
