@@ -8,6 +8,7 @@ hydrosim_layer(control
     ControllerFactory.cpp
     estimators/PaperStateEstimator.cpp
     estimators/ESOStateEstimator.cpp
+    estimators/PressureChannelIdentifier.cpp
     friction/LuGreCompensation.cpp
     friction/NominalFriction.cpp
     friction/ViscousCompensation.cpp

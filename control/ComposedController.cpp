@@ -15,9 +15,11 @@ const Theta kNoTheta{};
 ComposedController::ComposedController(std::string name, std::unique_ptr<StateEstimator> estimator,
                                        std::unique_ptr<FrictionCompensation> friction,
                                        std::unique_ptr<Adaptation> adaptation, std::optional<BandLimit> bandLimit,
-                                       Law law, const HydraulicDesignModel& model, double Ts)
+                                       Law law, const HydraulicDesignModel& model, double Ts,
+                                       std::optional<ValveLead> valveLead)
     : name_(std::move(name)), estimator_(std::move(estimator)), friction_(std::move(friction)),
-      adaptation_(std::move(adaptation)), bandLimit_(std::move(bandLimit)), law_(law), model_(model), Ts_(Ts) {
+      adaptation_(std::move(adaptation)), bandLimit_(std::move(bandLimit)), law_(law), valveLead_(std::move(valveLead)),
+      model_(model), Ts_(Ts) {
     if (!(Ts > 0)) throw std::invalid_argument("ComposedController: sample period must be > 0 s");
     if (!estimator_ || !friction_) throw std::invalid_argument("ComposedController: needs an estimator and a friction block");
     if (friction_->adaptive() != bool(adaptation_))
@@ -28,7 +30,7 @@ ComposedController::ComposedController(std::string name, std::unique_ptr<StateEs
 ComposedController::ComposedController(const ComposedController& o)
     : name_(o.name_), estimator_(o.estimator_->clone()), friction_(o.friction_->clone()),
       adaptation_(o.adaptation_ ? o.adaptation_->clone() : nullptr), bandLimit_(o.bandLimit_), law_(o.law_),
-      model_(o.model_), Ts_(o.Ts_), started_(o.started_), thetaRate_(o.thetaRate_), x2_(o.x2_), vd_(o.vd_), e2_(o.e2_),
+      valveLead_(o.valveLead_), model_(o.model_), Ts_(o.Ts_), started_(o.started_), thetaRate_(o.thetaRate_), x2_(o.x2_), vd_(o.vd_), e2_(o.e2_),
       friction_m_per_s2_(o.friction_m_per_s2_), observerFriction_(o.observerFriction_), a2_(o.a2_), a2dot_(o.a2dot_),
       load_m_per_s2_(o.load_m_per_s2_), at_(o.at_), dir_(o.dir_) {}
 
@@ -39,6 +41,7 @@ void ComposedController::reset() {
     friction_->reset();
     if (adaptation_) adaptation_->reset();
     if (bandLimit_) bandLimit_->reset();
+    if (valveLead_) valveLead_->reset();
     started_ = false;
     thetaRate_ = {};
     x2_ = vd_ = e2_ = friction_m_per_s2_ = observerFriction_ = a2_ = a2dot_ = load_m_per_s2_ = 0;
@@ -119,7 +122,10 @@ double ComposedController::update(const ControllerInput& in) {
     a2dot_ = rateOf(a2);
     const double d = estimator_->disturbance();
     const double u =
-        std::visit([&](const auto& law) { return law.command(model_, x2, x3, d, a2_, a2dot_); }, law_);
+        std::visit([&](const auto& law) {
+            if (const PressureChannelIdentifier* id = estimator_->identifier()) return law.command(id->corrected(model_), x2, x3, d, a2_, a2dot_);
+            return law.command(model_, x2, x3, d, a2_, a2dot_);
+        }, law_);
 
     x2_ = x2;
     vd_ = r.v_m_per_s;
@@ -127,7 +133,7 @@ double ComposedController::update(const ControllerInput& in) {
     friction_m_per_s2_ = f.perMass;
     load_m_per_s2_ = L;
     observerFriction_ = friction_->observerInput(r.v_m_per_s, f.perMass) + L;
-    return u;
+    return valveLead_ ? valveLead_->apply(u) : u;
 }
 
 std::vector<std::string> ComposedController::signalNames() const {
@@ -136,6 +142,7 @@ std::vector<std::string> ComposedController::signalNames() const {
                                    "x3_hat_m_per_s2",   "z1_hat_m",         "z2_hat_m",         "alpha2_m_per_s2",
                                    "alpha2_rate_m_per_s3"};
     if (adaptation_ && adaptation_->carriesPayload()) names.push_back("payload_hat_kg");
+    if (estimator_->identifier()) names.insert(names.end(), {"leakage_hat_m3_per_s_Pa", "flow_gain_hat"});
     return names;
 }
 
@@ -145,7 +152,11 @@ void ComposedController::signalValues(double* out) const {
     const std::array<double, 2> z = friction_->states();
     const double v[] = {th[0], th[1], th[2], x2_, estimator_->pressureAcceleration(), z[0], z[1], a2_, a2dot_};
     out = std::copy(std::begin(v), std::end(v), out);
-    if (adaptation_ && adaptation_->carriesPayload()) *out = th[kPayload] * model_.mass_kg;
+    if (adaptation_ && adaptation_->carriesPayload()) *out++ = th[kPayload] * model_.mass_kg;
+    if (const PressureChannelIdentifier* id = estimator_->identifier()) {
+        out[0] = id->leakage();
+        out[1] = id->flowGain();
+    }
 }
 
 } // namespace hydrosim

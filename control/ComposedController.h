@@ -11,7 +11,7 @@
 //   adaptation  theta' = Proj(-Gamma phi e^2), phi4 = gamma
 //   a2, a2'c    the law's alpha2 evaluated once on AutoDiff scalars seeded with the rates
 //               (x1 -> x^2, x^2 -> x^2', theta -> theta', z^ -> z^', x1d -> its rates, F -> F')
-//   command     the law's u
+//   command     the law's u, through the valve lead if there is one
 // and across each sample every block advances with what was held over it and the command
 // actually applied. State: the blocks' (copyable: the controller can be copied), the values held
 // from the last sample, and whether the first sample has been seen.
@@ -28,7 +28,8 @@ public:
     using Law = std::variant<ARCLaw, ESOCLaw>;
     ComposedController(std::string name, std::unique_ptr<StateEstimator> estimator,
                        std::unique_ptr<FrictionCompensation> friction, std::unique_ptr<Adaptation> adaptation,
-                       std::optional<BandLimit> bandLimit, Law law, const HydraulicDesignModel& model, double samplePeriod_s);
+                       std::optional<BandLimit> bandLimit, Law law, const HydraulicDesignModel& model, double samplePeriod_s,
+                       std::optional<ValveLead> valveLead = std::nullopt);
     ComposedController(const ComposedController& other);
     ComposedController& operator=(const ComposedController&) = delete;
 
@@ -66,6 +67,7 @@ private:
     std::unique_ptr<Adaptation> adaptation_;  // null for a fixed friction model
     std::optional<BandLimit> bandLimit_;
     Law law_;
+    std::optional<ValveLead> valveLead_;
     HydraulicDesignModel model_;
     double Ts_;
 

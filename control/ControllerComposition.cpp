@@ -53,6 +53,7 @@ std::string compositionError(const ControllerComposition& c) {
                             : !none                                          ? "<friction>"
                             : adapts                                         ? "<adaptation>"
                             : c.bandLimit                                    ? "<band_limit>"
+                            : c.valveLead                                    ? "<valve_lead>"
                                                                              : nullptr;
         if (extra) return law + " takes no " + extra + " (nor any other block): PI feeds back the sampled position alone";
         return "";

@@ -1,6 +1,6 @@
 #pragma once
 // A controller as a composition of blocks (README "Controllers"), as data: which estimator,
-// friction compensation, adaptation, band limit and law, each with its parameters. The factory
+// friction compensation, adaptation, band limit, law and valve lead, each with its parameters. The factory
 // (control/ControllerFactory) checks that the blocks make sense together and builds the
 // controller; the scenario loader fills this from nested XML. The paper's controllers are
 // named compositions with the paper's parameters (namedComposition):
@@ -19,6 +19,7 @@
 #include <hydrosim/control/friction/ViscousCompensation.h>
 #include <hydrosim/control/laws/ARCLaw.h>
 #include <hydrosim/control/laws/ESOCLaw.h>
+#include <hydrosim/control/laws/ValveLead.h>
 
 #include <optional>
 #include <string>
@@ -43,6 +44,7 @@ struct ControllerComposition {
     AdaptationChoice adaptation;
     std::optional<BandLimitParameters> bandLimit;
     LawChoice law;
+    std::optional<ValveLeadParameters> valveLead;  // a lead on the law's command (none: u as the law gives it)
 
     bool isPI() const { return std::holds_alternative<PIGains>(law); }
 };

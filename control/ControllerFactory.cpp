@@ -61,7 +61,8 @@ std::unique_ptr<Controller> makeController(const ControllerComposition& c, const
                    [](const ESOCLawParameters& p) -> ComposedController::Law { return ESOCLaw(p); }},
         c.law);
     return std::make_unique<ComposedController>(c.name, std::move(estimator), std::move(friction), std::move(adaptation),
-                                                std::move(band), law, model, Ts);
+                                                std::move(band), law, model, Ts,
+                                                c.valveLead ? std::optional<ValveLead>(ValveLead(*c.valveLead, Ts)) : std::nullopt);
 }
 
 } // namespace hydrosim

@@ -6,7 +6,10 @@
   <!-- A composition of its own, not the paper's (README "Controllers"): the tuned OFALuGre's
        blocks with the viscous friction model theta3 v instead of the LuGre one, as the paper's OFAC
        is its OFALuGre without the friction observers. The paper's composition with its gains:
-       paper_gains/normal_ofac.xml. -->
+       paper_gains/normal_ofac.xml.
+       The same valve lead as the OFALuGre file (0.3 ms), not its <identify>: with the viscous
+       model alone the friction left over flips with the velocity's sign, as leakage flow does, and
+       the identifier takes it for leakage (mu 4.2 -> 9.1 um on the normal trajectory). -->
   <controller name="OFAC" Ts="0.5 ms">
     <estimator type="eso" omega0="1000 rad/s"/>
     <friction type="viscous" velocity="reference"/>
@@ -17,13 +20,14 @@
     </adaptation>
     <band_limit bandwidth="600 rad/s"/>
     <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="0.022 V*s2/m"/>
+    <valve_lead time_constant="0.3 ms"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="baselines/normal_ofac.json" tolerance="5 %">
-    <index name="Me_mm" max="0.058"/>
+    <index name="Me_mm" max="0.054"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

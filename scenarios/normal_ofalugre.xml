@@ -9,9 +9,17 @@
        (170 rad/s through g). theta1 (the bristle stiffness per unit mass) adapts at Gamma1 = 1e15
        within [3.5e6, 1.05e7] 1/s2, sigma0 = 2.4e8 N/m +-30 % over 30-45 kg: its regressor z1 is about
        1e-6 m, so the paper's Gamma1 = 2e7 leaves theta1 where it starts (README "Sweeps"). theta2,
-       theta3 as the paper. The paper's composition with its gains: paper_gains/normal_ofalugre.xml. -->
+       theta3 as the paper. The paper's composition with its gains: paper_gains/normal_ofalugre.xml.
+       Two additions for what the design model does not know (README "Sweeps"): the leakage and the
+       valve's flow gain identified from the ESO's x4 and fed back into its model and the law
+       (<identify>: Ct within 2e-12 to 3e-11 m3/(s*Pa), the flow gain within 0.8 to 1.2 of the
+       design's, least squares forgetting over 2 s), and a lead of 0.3 ms on the command for the
+       valve's lag (<valve_lead>). On this plant Me 11.4 -> 8.2 um and mu 1.40 -> 1.28 um (normal
+       trajectory); best of the four in uncertainty_normal.xml's samples 59 of 64 (44 without). -->
   <controller name="OFALuGre" Ts="0.5 ms">
-    <estimator type="eso" omega0="700 rad/s"/>
+    <estimator type="eso" omega0="700 rad/s">
+      <identify leakage_min="2e-12 m3/(s*Pa)" leakage_max="3e-11 m3/(s*Pa)" flow_gain_min="0.8" flow_gain_max="1.2" time_constant="2 s"/>
+    </estimator>
     <friction type="lugre" velocity="reference" r1="0" r2="0 s" z_min="-2e-5 m" z_max="2e-5 m">
       <nominal fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m" sigma0="2.4e8 N/m"/>
     </friction>
@@ -22,13 +30,14 @@
     </adaptation>
     <band_limit bandwidth="600 rad/s"/>
     <law type="arc" k1="120 1/s" k2s="150 1/s" k3s="0.022 V*s2/m"/>
+    <valve_lead time_constant="0.3 ms"/>
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="baselines/normal_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.018"/>
+    <index name="Me_mm" max="0.013"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

@@ -393,7 +393,21 @@ void readEstimator(ElementReader& e, EstimatorChoice& slot, const Field& named) 
                  p.velocityRate);
     }
     if (kind == 2) {
-        e.quantity("omega0", D::AngularFrequency, parametersOf<ESOEstimatorParameters>(slot).omega0_rad_per_s, Range::positive());
+        auto& p = parametersOf<ESOEstimatorParameters>(slot);
+        e.quantity("omega0", D::AngularFrequency, p.omega0_rad_per_s, Range::positive());
+        // <identify leakage_min= leakage_max= flow_gain_min= flow_gain_max= time_constant=>: the
+        // pressure channel's Ct and kt estimated from x4 (control/estimators/PressureChannelIdentifier.h).
+        e.child("identify", [&](ElementReader& l) {
+            if (!p.identify) p.identify = PressureChannelIdentifierParameters{};
+            PressureChannelIdentifierParameters& q = *p.identify;
+            const Field lo = l.quantity("leakage_min", D::Leakage, q.leakageMin_m3_per_s_Pa, Range::nonNegative());
+            const Field hi = l.quantity("leakage_max", D::Leakage, q.leakageMax_m3_per_s_Pa, Range::positive());
+            const Field klo = l.quantity("flow_gain_min", D::Dimensionless, q.flowGainMin, Range::between(0.0, false, 1.0, true));
+            const Field khi = l.quantity("flow_gain_max", D::Dimensionless, q.flowGainMax, Range::between(1.0, true, 10.0, true));
+            l.quantity("time_constant", D::Time, q.timeConstant_s, Range::positive());
+            if (!(q.leakageMin_m3_per_s_Pa < q.leakageMax_m3_per_s_Pa)) failContradiction(hi, {lo}, "leakage_max > leakage_min");
+            if (!(q.flowGainMin < q.flowGainMax)) failContradiction(khi, {klo}, "flow_gain_max > flow_gain_min");
+        });
     }
 }
 
@@ -534,6 +548,14 @@ Field readController(ElementReader& r, ControllerSpec& c) {
                        names[index] + " has none (for another composition, name the controller with name= instead of type=)");
         if (!k.bandLimit) k.bandLimit = BandLimitParameters{};
         e.quantity("bandwidth", D::AngularFrequency, k.bandLimit->bandwidth_rad_per_s, Range::positive());
+    });
+    r.child("valve_lead", [&](ElementReader& e) {
+        if (type.present)
+            e.failHere("<valve_lead> contradicts " + type.name() + " at " + type.where + " = " + type.got + ": the paper's " +
+                       names[index] + " has none (for another composition, name the controller with name= instead of type=)");
+        if (!k.valveLead) k.valveLead = ValveLeadParameters{};
+        const Field tau = e.quantity("time_constant", D::Time, k.valveLead->timeConstant_s, Range::nonNegative());
+        if (!tau.present) e.failHere("<valve_lead>: expected time_constant= (the lead's tau, e.g. \"0.45 ms\")");
     });
     const auto readLawChild = [&](ElementReader& e) { readLaw(e, k.law, type); };
     if (type.present) r.child("law", readLawChild);

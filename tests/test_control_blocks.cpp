@@ -109,7 +109,7 @@ TEST(PaperStateEstimator, VelocityRateIsTheObserversPRateOrItWithTheMeasuredRate
 
 TEST(ESOStateEstimator, VelocityRateIsTheObserversOwnDerivative) {
     const HydraulicDesignModel m;
-    const ESOEstimatorParameters p{200};
+    const ESOEstimatorParameters p{200, std::nullopt};
     ESOStateEstimator e(p, 4000.0, m, kTs);
     e.start(1e-3, 0.0, 0.0);
     for (int k = 1; k <= 30; ++k) e.advance(1e-3 + 0.01 * k * kTs, k * kTs, HeldSample{0.2, 1.5, 0.0});
@@ -372,6 +372,18 @@ TEST(ESOCLaw, AlphaTwoAndCommandAreTheHeadersFormulas) {
     EXPECT_NEAR(law.command(m, p.x2, p.x3, p.d, -15.8, p.a2dot), expected, 1e-12 * std::abs(expected));
 }
 
+// u + tau (u_k - u_k-1) / Ts, nothing added at the first sample or after a reset.
+TEST(ValveLead, AddsTauTimesTheBackwardDifferenceOfTheCommand) {
+    ValveLead lead(ValveLeadParameters{0.45e-3}, 0.5e-3);
+    EXPECT_DOUBLE_EQ(lead.apply(1.0), 1.0);
+    EXPECT_DOUBLE_EQ(lead.apply(3.0), 3.0 + 0.9 * 2.0);
+    EXPECT_DOUBLE_EQ(lead.apply(2.0), 2.0 - 0.9 * 1.0);
+    lead.reset();
+    EXPECT_DOUBLE_EQ(lead.apply(-4.0), -4.0);
+    EXPECT_DOUBLE_EQ(lead.apply(-4.0), -4.0);
+    EXPECT_THROW(ValveLead(ValveLeadParameters{-1e-3}, 0.5e-3), std::invalid_argument);
+}
+
 // ---- composition ---------------------------------------------------------------------------
 
 TEST(ControllerComposition, EachMeaninglessCombinationIsRefusedNamingTheOffendingBlock) {
@@ -408,6 +420,8 @@ TEST(ControllerComposition, EachMeaninglessCombinationIsRefusedNamingTheOffendin
                     c.adaptation = NoAdaptation{};
                     c.bandLimit = BandLimitParameters{600};
                 }),
+        refused("PI with a valve lead", "PI", "<valve_lead>",
+                [](ControllerComposition& c) { c.valveLead = ValveLeadParameters{0.45e-3}; }),
     };
     const HydraulicDesignModel m;
     for (const Case& k : cases) {
@@ -446,7 +460,7 @@ namespace {
 // The paper's compositions, OFALuGre also band-limited on the ESO (the tuned scenario's blocks).
 std::vector<ControllerComposition> composedControllers() {
     ControllerComposition tuned = *namedComposition("OFALuGre");
-    tuned.estimator = ESOEstimatorParameters{1000};
+    tuned.estimator = ESOEstimatorParameters{1000, std::nullopt};
     std::get<LuGreCompensationParameters>(tuned.friction).velocity = FrictionVelocity::Reference;
     tuned.bandLimit = BandLimitParameters{600};
     tuned.law = ARCLawParameters{120, 150, 0.022};
@@ -522,6 +536,30 @@ TEST(ComposedController, ResetGivesTheCommandsOfAFreshController) {
             ASSERT_TRUE(sameBits(a, b)) << "sample " << k << ": " << a << " vs " << b;
             ASSERT_TRUE(sameBits(a, firstRun[k])) << "sample " << k;
             uf = b;
+        }
+    }
+}
+
+// A valve lead changes nothing but the command that leaves the controller: fed the same inputs
+// (the command held the one actually applied, that of the controller with the lead), the
+// controller without it gives the law's u, and the one with it u + tau du/dt of those u.
+TEST(ComposedController, AValveLeadShapesTheLawsCommandAndNothingElse) {
+    const HydraulicDesignModel m(ActuatorParameters{}, 30.0);
+    const Feed f;
+    for (ControllerComposition c : composedControllers()) {
+        SCOPED_TRACE(c.name + " on " + kindName(c.estimator));
+        ControllerComposition led = c;
+        led.valveLead = ValveLeadParameters{0.3e-3};
+        const auto plain = makeComposed(c, m, kTs), withLead = makeComposed(led, m, kTs);
+        double u = 0, lawLast = 0;
+        for (int k = 0; k < 2000; ++k) {
+            const ControllerInput in = f.at(k, u);
+            const double law = plain->update(in), out = withLead->update(in);
+            const double expected = law + (k == 0 ? 0.0 : 0.6 * (law - lawLast));
+            ASSERT_NEAR(out, expected, 1e-12 * (1 + std::abs(expected))) << "sample " << k;
+            expectSameSignals(*plain, *withLead, k);
+            lawLast = law;
+            u = out;
         }
     }
 }

@@ -350,7 +350,7 @@ TEST(ESOC, TracksTheNormalTrajectoryOnTheDefaultPlantWithThePapersGains) {
 // Measured: Me = 16 um, mu = 2.4 um.
 TEST(ESOC, RetunedGainsDampTheFrictionInducedBursts) {
     ControllerComposition retuned = *namedComposition("ESOC");
-    retuned.estimator = ESOEstimatorParameters{800};  // <estimator type="eso" omega0="800 rad/s">
+    retuned.estimator = ESOEstimatorParameters{800, std::nullopt};  // <estimator type="eso" omega0="800 rad/s">
     retuned.law = ESOCLawParameters{200, 200, 100};   // <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s">
     const ClosedLoopResult r = runDefaultPlant(retuned, 6.0);
     EXPECT_LT(r.indexes.Me_m, 25e-6);

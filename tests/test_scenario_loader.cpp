@@ -877,6 +877,22 @@ TEST(ControllerCompositions, MeaninglessOrContradictoryBlocksAreRefusedNamingThe
                    {"inline/t.xml:14", "<law> attribute 'type'", "'pi', the kind of the paper's 'PI'", "name="});
     expectContains(errorOf(controller("  <controller type=\"ESOC\" Ts=\"0.5 ms\">\n    <band_limit bandwidth=\"600 rad/s\"/>\n  </controller>")),
                    {"inline/t.xml:14", "<band_limit> contradicts", "the paper's ESOC has none"});
+    expectContains(errorOf(controller("  <controller type=\"ESOC\" Ts=\"0.5 ms\">\n    <valve_lead time_constant=\"0.45 ms\"/>\n  </controller>")),
+                   {"inline/t.xml:14", "<valve_lead> contradicts", "the paper's ESOC has none"});
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\"/>\n    <law type=\"esoc\"/>\n"
+                                      "    <valve_lead/>\n  </controller>")),
+                   {"inline/t.xml:16", "<valve_lead>: expected time_constant="});
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <law type=\"pi\"/>\n"
+                                      "    <valve_lead time_constant=\"0.3 ms\"/>\n  </controller>")),
+                   {"inline/t.xml:13", "takes no <valve_lead>"});
+    // The ESO's identifier: bounds in order.
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\">\n"
+                                      "      <identify leakage_min=\"3e-11 m3/(s*Pa)\" leakage_max=\"2e-12 m3/(s*Pa)\"/>\n"
+                                      "    </estimator>\n    <law type=\"esoc\"/>\n  </controller>")),
+                   {"inline/t.xml:15", "leakage_max", "leakage_max > leakage_min"});
+    expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\">\n"
+                                      "      <identify flow_gain_min=\"1.1\"/>\n    </estimator>\n    <law type=\"esoc\"/>\n  </controller>")),
+                   {"inline/t.xml:15", "flow_gain_min"});
     // Own compositions: the law is required, the blocks must fit it.
     expectContains(errorOf(controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\"/>\n  </controller>")),
                    {"inline/t.xml:13", "missing required element <law>"});
@@ -894,20 +910,29 @@ TEST(ControllerCompositions, MeaninglessOrContradictoryBlocksAreRefusedNamingThe
                    {"inline/t.xml:17", "unknown attribute 'gamma' on <theta3>"});
     // And a well-formed own composition loads, its blocks as written.
     const ScenarioSpec s = parseScenario(
-        controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\" omega0=\"700 rad/s\"/>\n"
+        controller("  <controller name=\"mine\" Ts=\"0.5 ms\">\n    <estimator type=\"eso\" omega0=\"700 rad/s\">\n"
+                   "      <identify leakage_min=\"1e-12 m3/(s*Pa)\" leakage_max=\"4e-11 m3/(s*Pa)\" flow_gain_max=\"1.3\" time_constant=\"3 s\"/>\n"
+                   "    </estimator>\n"
                    "    <friction type=\"viscous\" velocity=\"reference\"/>\n    <adaptation type=\"frozen\">\n"
                    "      <theta3 initial=\"120 1/s\"/>\n    </adaptation>\n    <band_limit bandwidth=\"300 rad/s\"/>\n"
-                   "    <law type=\"arc\" k1=\"100 1/s\"/>\n  </controller>"),
+                   "    <law type=\"arc\" k1=\"100 1/s\"/>\n    <valve_lead time_constant=\"0.45 ms\"/>\n  </controller>"),
         kFile);
     const ControllerComposition& c = s.controller.composition;
     EXPECT_EQ(c.name, "mine");
     EXPECT_EQ(std::get<ESOEstimatorParameters>(c.estimator).omega0_rad_per_s, 700.0);
+    const auto& id = *std::get<ESOEstimatorParameters>(c.estimator).identify;
+    EXPECT_EQ(id.leakageMin_m3_per_s_Pa, 1e-12);
+    EXPECT_EQ(id.leakageMax_m3_per_s_Pa, 4e-11);
+    EXPECT_EQ(id.flowGainMin, 0.8);   // the default
+    EXPECT_EQ(id.flowGainMax, 1.3);
+    EXPECT_EQ(id.timeConstant_s, 3.0);
     EXPECT_EQ(std::get<ViscousCompensationParameters>(c.friction).velocity, FrictionVelocity::Reference);
     EXPECT_EQ(std::get<FrozenAdaptationParameters>(c.adaptation).theta0[2], 120.0);
     EXPECT_EQ(std::get<FrozenAdaptationParameters>(c.adaptation).theta0[0], 8e6);  // the paper's, not given
     EXPECT_EQ(c.bandLimit->bandwidth_rad_per_s, 300.0);
     EXPECT_EQ(std::get<ARCLawParameters>(c.law).k1_per_s, 100.0);
     EXPECT_EQ(std::get<ARCLawParameters>(c.law).k2s_per_s, 3000.0);
+    EXPECT_DOUBLE_EQ(c.valveLead->timeConstant_s, 0.45e-3);
 }
 
 // --set reaches the blocks, and can switch a kind of an own composition's block.
@@ -924,7 +949,7 @@ TEST(ControllerCompositions, OverridesReachTheBlocks) {
     EXPECT_EQ(std::get<LuGreCompensationParameters>(lugre.controller.composition.friction).velocity, FrictionVelocity::Reference);
     // An attribute the new kind does not have is refused, as in a file.
     expectContains(loadErrorOf(kSourceDir + "/scenarios/normal_ofac.xml", {parseOverride("controller.friction.type=none")}),
-                   {"normal_ofac.xml:12", "unknown attribute 'velocity' on <friction>"});
+                   {"normal_ofac.xml:15", "unknown attribute 'velocity' on <friction>"});
     // A named composition's kind cannot be switched: the --set is blamed.
     expectContains(loadErrorOf(kSourceDir + "/scenarios/normal_esoc.xml", {parseOverride("controller.friction.type=lugre")}),
                    {"--set controller.friction.type=lugre", "'nominal', the kind of the paper's 'ESOC'"});

@@ -4,16 +4,25 @@
 // x^2' = xh3 - f + 6 w0^2 (y - xh1), its own derivative with the controller's friction per unit
 // mass f now. Its friction model: a viscous coefficient in its linear part (the ESOC's nominal
 // bv; 0 with an adaptive friction estimate) and the friction block's observerInput held over each
-// sample. States: xh = [xh1 m, xh2 m/s, xh3 m/s^2, xh4 m/s^3]. At the first sample xh = [y0, 0, x3_0, 0]
+// sample. States: xh = [xh1 m, xh2 m/s, xh3 m/s^2, xh4 m/s^3]. With the pressure channel's
+// identifier (control/estimators/PressureChannelIdentifier) the observer runs on its leakage and
+// flow gain, their correction of xh3' held over each sample as an input (as g(u, xh3) u is), and
+// the identifier updated from xh3, xh4 at each sample. At the first sample xh = [y0, 0, x3_0, 0]
 // (the plant starts at rest holding its load: PL = 0 on the bench); samples must come every Ts (std::logic_error otherwise).
 #include <hydrosim/control/HydraulicDesignModel.h>
+
+#include <optional>
 #include <hydrosim/control/estimators/ExtendedStateObserver.h>
+#include <hydrosim/control/estimators/PressureChannelIdentifier.h>
 #include <hydrosim/control/estimators/StateEstimator.h>
 
 namespace hydrosim {
 
 struct ESOEstimatorParameters {
     double omega0_rad_per_s = 200;  // observer bandwidth w0 (paper Sect. 4)
+    // The leakage and flow gain estimated from x4 and fed back into the observer's model and the
+    // law (none: the design model's throughout).
+    std::optional<PressureChannelIdentifierParameters> identify;
 };
 
 class ESOStateEstimator : public StateEstimator {
@@ -29,7 +38,9 @@ public:
     double velocityRate(double y_m, double friction_m_per_s2) const override;
     double pressureAcceleration() const override { return eso_.state()(2); }
     double disturbance() const override { return eso_.state()(3); }
-    // eso_x1_m, eso_x2_m_per_s, eso_x3_m_per_s2, eso_x4_m_per_s3.
+    const PressureChannelIdentifier* identifier() const override { return identifier_ ? &*identifier_ : nullptr; }
+    // eso_x1_m, eso_x2_m_per_s, eso_x3_m_per_s2, eso_x4_m_per_s3; with the identifier
+    // leakage_hat_m3_per_s_Pa and flow_gain_hat.
     std::vector<std::string> signalNames() const override;
     void signalValues(double* out) const override;
 
@@ -38,6 +49,7 @@ public:
 private:
     double Ts_;
     ExtendedStateObserver eso_;
+    std::optional<PressureChannelIdentifier> identifier_;
     double tPrev_s_ = 0;
 };
 

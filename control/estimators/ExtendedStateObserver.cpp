@@ -45,9 +45,9 @@ void ExtendedStateObserver::advance(double yNext, double refVelocity, double u) 
     advanceWithFriction(yNext, nominalFrictionPerMass(0.0, refVelocity), u);
 }
 
-void ExtendedStateObserver::advanceWithFriction(double yNext, double frictionPerMass, double u) {
+void ExtendedStateObserver::advanceWithFriction(double yNext, double frictionPerMass, double u, double pressureInput) {
     Eigen::Vector3d w;  // inputs at t_k
-    w << y_, -frictionPerMass, model_.g(u, x_(2)) * u;
+    w << y_, -frictionPerMass, model_.g(u, x_(2)) * u + pressureInput;
     const Eigen::Vector3d dw(yNext - y_, 0.0, 0.0);  // only y moves over the interval
     x_ = d_.Phi * x_ + d_.Gamma0 * w + d_.Gamma1 * dw;
     y_ = yNext;

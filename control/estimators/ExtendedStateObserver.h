@@ -65,7 +65,9 @@ public:
     // The same with the friction per unit mass [m/s^2] held over the interval given by the caller
     // (an adaptive friction estimate) in place of the nominal atan term; with nominalViscous = 0
     // and nominalCoulomb = 0 it is the only friction the observer's model has.
-    void advanceWithFriction(double yNext_m, double frictionPerMass_m_per_s2, double u_V);
+    // pressureInput: a term added to xh3' and held over the interval, like g(u, xh3) u [m/s^3]
+    // (a correction of the model's c2 times xh3 at t_k, say).
+    void advanceWithFriction(double yNext_m, double frictionPerMass_m_per_s2, double u_V, double pressureInput_m_per_s3 = 0.0);
 
     const Vector4& state() const { return x_; }
     // xh' of the continuous observer at the current state for measurement y, reference velocity

@@ -8,6 +8,8 @@
 // Implementations: PaperStateEstimator (the paper's velocity observer, Eq. 15, and model-based
 // x^3) and ESOStateEstimator (the ESOC's extended state observer, Eq. 45-47). Its state is a
 // copyable value (clone()), so that a controller can be copied or checkpointed.
+#include <hydrosim/control/estimators/PressureChannelIdentifier.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +40,9 @@ public:
     virtual double velocityRate(double y_m, double friction_m_per_s2) const = 0;
     virtual double pressureAcceleration() const = 0;    // x^3 [m/s^2]
     virtual double disturbance() const { return 0.0; }  // d [m/s^3]
+    // Its estimates of the design model's leakage and flow gain, if it has them (the law then
+    // takes the design model with them in place, PressureChannelIdentifier::corrected()).
+    virtual const PressureChannelIdentifier* identifier() const { return nullptr; }
 
     // Its own states for logging, SI units in the names (fixed for its life; no allocation in
     // values): the ESOC law logs its estimator's; the ARC law logs x^2 and x^3 among its own.

@@ -5,7 +5,8 @@
      design model's beta_e (2.6e8 Pa) and the same gravity load p(q) from the pose the stroke sensor
      gives, the design mass the cylinder's effective mass at the initial pose (156.6 kg).
      OFAC is the paper's comparison without the LuGre model: the same ARC law, observer and gains
-     as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity). -->
+     as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity).
+     The same valve lead as the OFALuGre file (tau = 0.45 ms). -->
 <scenario name="boom_ofac">
   <mechanism urdf="boom.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -27,6 +28,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="6e-4 V/N"/>
       <design_model bulk_modulus="2.6e8 Pa"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
     <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   </actuator>
@@ -39,8 +41,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/boom_ofac.json" tolerance="5 %">
-    <index name="Me_mm" max="0.046"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.0075"/>
+    <index name="Me_mm" max="0.043"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0053"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

@@ -12,7 +12,10 @@
      only slows the loop; designed for the plant's 2e8 Pa, the boom rings on a cylinder 10 % stiffer),
      then omega0, k3s and k2s on a grid for the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa:
      omega0 = 500 rad/s (700 on the bench), k3s = 6e-4 V/N (7.3e-4), k2s = 100 1/s (150); 0.016 mm
-     on this plant, at most 0.022 over the three. -->
+     on this plant, at most 0.022 over the three.
+     Then a lead on the command for the valve's lag (README "Controllers", <valve_lead>): tau from
+     0.3, 0.45 and 0.6 ms for the least worst Me over the three plants, 0.45 ms (0.016 -> 0.013 mm on
+     this plant, at most 0.022 over the three). -->
 <scenario name="boom_ofalugre">
   <mechanism urdf="boom.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -38,6 +41,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="100 1/s" k3s="6e-4 V/N"/>
       <design_model bulk_modulus="2.6e8 Pa"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
     <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   </actuator>
@@ -50,8 +54,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/boom_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.024"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.0069"/>
+    <index name="Me_mm" max="0.021"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0047"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

@@ -4,7 +4,8 @@
      observer with the same per-actuator gains and design models' beta_e, the same load p(q) from the pose the stroke
      sensors give, each design mass the cylinder's effective mass at the initial pose.
      OFAC is the paper's comparison without the LuGre model: the same ARC law, observer and gains
-     as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity). -->
+     as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity).
+     The same valve lead as the OFALuGre file (tau = 0.45 ms) and its bucket's band limit (800 rad/s). -->
 <scenario name="excavator_ofac">
   <mechanism urdf="excavator.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -29,6 +30,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="6e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
 
@@ -50,6 +52,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="4e-4 V/N"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
 
@@ -67,9 +70,10 @@
       <adaptation type="projection">
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
-      <band_limit bandwidth="600 rad/s"/>
+      <band_limit bandwidth="800 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
 
@@ -83,8 +87,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/excavator_ofac.json" tolerance="5 %">
-    <index name="Me_mm" max="0.057"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.0027"/>
+    <index name="Me_mm" max="0.038"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0018"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

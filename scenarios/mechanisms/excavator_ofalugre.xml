@@ -14,7 +14,11 @@
      6e-4 V/N, k2s = 80 1/s, designed for 2.4e8 Pa; stick 350 rad/s, 4e-4 V/N, 80 1/s, the plant's
      2e8 Pa; bucket 1000 rad/s, 1e-3 V/N, 80 1/s, 2.4e8 Pa. Worst Me 0.039 mm over the three plants
      (0.59 designed for 2e8 Pa). The bucket is held back by its valve: its 120 Hz spool rings with
-     the loop (README). -->
+     the loop (README).
+     Then a lead on each command for the valves' lag (README "Controllers", <valve_lead>): tau from
+     0.3, 0.45 and 0.6 ms for the least worst Me over the three plants, 0.45 ms: worst Me 0.024 mm on
+     this plant (0.037 without), at most 0.037 over the three (0.039); with it the bucket's band
+     limit raised to 800 rad/s (mu 0.0058 -> 0.0052 mm, below OFAC's), its loop being the fastest. -->
 <scenario name="excavator_ofalugre">
   <mechanism urdf="excavator.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -43,6 +47,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="6e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
 
@@ -68,6 +73,7 @@
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="4e-4 V/N"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
 
@@ -89,9 +95,10 @@
         <theta2 min="1.5e4 N*s/m" max="4.5e4 N*s/m" initial="3.6e4 N*s/m" gamma="1.2e10"/>
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
-      <band_limit bandwidth="600 rad/s"/>
+      <band_limit bandwidth="800 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
 
@@ -105,8 +112,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/excavator_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.057"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.0024"/>
+    <index name="Me_mm" max="0.037"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.0016"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

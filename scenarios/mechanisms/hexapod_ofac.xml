@@ -5,7 +5,8 @@
      model's beta_e (2.4e8 Pa) and the same load
      p(q) from the pose the stroke sensors give, each design mass the leg's effective mass at home.
      OFAC is the paper's comparison without the LuGre model: the same ARC law, observer and gains
-     as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity). -->
+     as the OFALuGre file, viscous friction alone (theta3 v on the reference velocity).
+     The same valve lead as the OFALuGre file (tau = 0.2 ms). -->
 <scenario name="hexapod_ofac">
   <mechanism urdf="hexapod.urdf">
     <gravity x="0 m/s2" y="0 m/s2" z="-9.81 m/s2"/>
@@ -27,6 +28,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -43,6 +45,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -59,6 +62,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -75,6 +79,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -91,6 +96,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -107,6 +113,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -120,7 +127,7 @@
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/hexapod_ofac.json" tolerance="5 %">
     <index name="Me_mm" max="0.16"/>   <!-- the worst actuator's -->
-    <index name="leg1.mu_mm" max="0.011"/>
+    <index name="leg1.mu_mm" max="0.012"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

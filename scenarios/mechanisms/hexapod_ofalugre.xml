@@ -12,7 +12,11 @@
      controllers do not know (README "Sweeps"): designed for the plant's 2e8 Pa the legs ring on
      cylinders 30 % stiffer (0.135 mm); the design model's beta_e (2.2, 2.4 or 2.6e8 Pa), omega0 and
      k3s gridded for the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa give 2.4e8 Pa and
-     omega0 = 500 rad/s: 0.015 mm on this plant (0.010 before), at most 0.032 over the three. -->
+     omega0 = 500 rad/s: 0.015 mm on this plant (0.010 before), at most 0.032 over the three.
+     Then a lead on each command for the valves' lag (README "Controllers", <valve_lead>): tau from
+     0.2, 0.25, 0.3 and 0.45 ms for the least worst Me over the three plants with mu no worse than
+     without it, 0.2 ms (from 0.25 ms the legs' mu grows, at 0.45 it doubles): worst Me 0.012 mm on
+     this plant (0.015 without), at most 0.031 over the three (0.032). -->
 <scenario name="hexapod_ofalugre">
   <mechanism urdf="hexapod.urdf">
     <gravity x="0 m/s2" y="0 m/s2" z="-9.81 m/s2"/>
@@ -38,6 +42,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -58,6 +63,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -78,6 +84,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -98,6 +105,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -118,6 +126,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -138,6 +147,7 @@
       <band_limit bandwidth="600 rad/s"/>
       <law type="arc" k1="120 1/s" k2s="40 1/s" k3s="5e-4 V/N"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
+      <valve_lead time_constant="0.2 ms"/>
     </controller>
   </actuator>
 
@@ -150,8 +160,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/hexapod_ofalugre.json" tolerance="5 %">
-    <index name="Me_mm" max="0.023"/>   <!-- the worst actuator's -->
-    <index name="leg1.mu_mm" max="0.0029"/>
+    <index name="Me_mm" max="0.018"/>   <!-- the worst actuator's -->
+    <index name="leg1.mu_mm" max="0.0028"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>
