@@ -5,7 +5,10 @@
      Gains by excavator_esoc.xml's rule: the paper's v1, v2, v3 = 500, 400, 200 1/s saturate the
      valve 48 % of the last period here (Me 2.24 mm; the boom rings at 177 rad/s, the paper's bench
      near 430), so the backstepping gains are halved (200, 200, 100 1/s) and the paper's observer
-     bandwidth omega0 = 200 rad/s kept. -->
+     bandwidth omega0 = 200 rad/s kept. Then against the bulk modulus it does not know, the design
+     model's beta_e by the OFALuGre files' rule (README "Sweeps"): of 2.4, 2.6, 2.8, 3.0 and
+     3.4e8 Pa, the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa is 3e8 Pa's: 0.034 mm on this
+     plant (0.151 designed for 2e8), at most 0.039 over the three (2.11, the valve 18 % saturated). -->
 <scenario name="boom_esoc">
   <mechanism urdf="boom.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -22,6 +25,7 @@
       <estimator type="eso" omega0="200 rad/s"/>
       <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
       <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
+      <design_model bulk_modulus="3e8 Pa"/>
     </controller>
     <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   </actuator>
@@ -34,8 +38,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/boom_esoc.json" tolerance="5 %">
-    <index name="Me_mm" max="0.23"/>   <!-- the worst actuator's -->
-    <index name="boom.mu_mm" max="0.021"/>
+    <index name="Me_mm" max="0.052"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.016"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>

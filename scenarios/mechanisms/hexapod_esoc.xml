@@ -4,7 +4,10 @@
      (102.4 kg), compensating the load p(q) at the pose the six stroke sensors give.
      Gains by excavator_esoc.xml's rule: with the paper's v1, v2, v3 = 500, 400, 200 1/s leg 2
      cavitates at t = 2.51 s, so the backstepping gains are halved (200, 200, 100 1/s) and the
-     paper's observer bandwidth omega0 = 200 rad/s kept. -->
+     paper's observer bandwidth omega0 = 200 rad/s kept. Then against the bulk modulus it does not
+     know, each leg's design-model beta_e by the OFALuGre files' rule (README "Sweeps"): of 2.6 and
+     3e8 Pa, the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa is 3e8 Pa's: 0.036 mm on this
+     plant (0.179 designed for 2e8), at most 0.109 over the three (0.639). -->
 <scenario name="hexapod_esoc">
   <mechanism urdf="hexapod.urdf">
     <gravity x="0 m/s2" y="0 m/s2" z="-9.81 m/s2"/>
@@ -21,6 +24,7 @@
       <estimator type="eso" omega0="200 rad/s"/>
       <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
       <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
+      <design_model bulk_modulus="3e8 Pa"/>
     </controller>
   </actuator>
 
@@ -32,6 +36,7 @@
       <estimator type="eso" omega0="200 rad/s"/>
       <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
       <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
+      <design_model bulk_modulus="3e8 Pa"/>
     </controller>
   </actuator>
 
@@ -43,6 +48,7 @@
       <estimator type="eso" omega0="200 rad/s"/>
       <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
       <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
+      <design_model bulk_modulus="3e8 Pa"/>
     </controller>
   </actuator>
 
@@ -54,6 +60,7 @@
       <estimator type="eso" omega0="200 rad/s"/>
       <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
       <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
+      <design_model bulk_modulus="3e8 Pa"/>
     </controller>
   </actuator>
 
@@ -65,6 +72,7 @@
       <estimator type="eso" omega0="200 rad/s"/>
       <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
       <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
+      <design_model bulk_modulus="3e8 Pa"/>
     </controller>
   </actuator>
 
@@ -76,6 +84,7 @@
       <estimator type="eso" omega0="200 rad/s"/>
       <friction type="nominal" viscous="4000 N*s/m" coulomb="100 N" coulomb_shape="900 s/m"/>
       <law type="esoc" v1="200 1/s" v2="200 1/s" v3="100 1/s"/>
+      <design_model bulk_modulus="3e8 Pa"/>
     </controller>
   </actuator>
 
@@ -88,8 +97,8 @@
   <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/hexapod_esoc.json" tolerance="5 %">
-    <index name="Me_mm" max="0.27"/>   <!-- the worst actuator's -->
-    <index name="leg1.mu_mm" max="0.05"/>
+    <index name="Me_mm" max="0.054"/>   <!-- the worst actuator's -->
+    <index name="leg1.mu_mm" max="0.008"/>
     <index name="saturated_fraction" max="0"/>
     <status is="ok"/>
   </expect>
