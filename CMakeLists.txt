@@ -57,7 +57,7 @@ file(CREATE_LINK "${PROJECT_SOURCE_DIR}/hydrosim.h" "${HYDROSIM_BUILD_INCLUDE_DI
 # Warnings for hydrosim's own code only (a directory property: the parent's is untouched).
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# One target per layer; each links only the layers below it (README "Architecture").
+# One target per layer; each links only the layers below it (docs/architecture.md).
 function(hydrosim_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC" ${ARGN})
   if(L_SOURCES)

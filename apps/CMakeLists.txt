@@ -12,7 +12,7 @@ target_compile_definitions(hydrosim-bench PRIVATE HYDROSIM_SOURCE_DIR="${PROJECT
 
 # Simbody allocates and frees small vectors in every realization; the executables run on mimalloc
 # (Debian's libmimalloc-dev), which makes the simulation about 5 % faster than glibc's malloc with
-# byte-identical outputs (README "Speed"). Only the executables: a library leaves the allocator to
+# byte-identical outputs (docs/accuracy-and-performance.md "Speed"). Only the executables: a library leaves the allocator to
 # its host. tools/sanitize turns it off, for ASan's own allocator.
 option(HYDROSIM_MIMALLOC "Link the hydrosim executables with the mimalloc allocator" ON)
 if(HYDROSIM_MIMALLOC)

@@ -1,5 +1,5 @@
 #pragma once
-// A controller as a composition of blocks (README "Controllers"), as data: which estimator,
+// A controller as a composition of blocks (docs/controllers.md), as data: which estimator,
 // friction compensation, adaptation, band limit, law and valve lead, each with its parameters. The factory
 // (control/ControllerFactory) checks that the blocks make sense together and builds the
 // controller; the scenario loader fills this from nested XML. The paper's controllers are
@@ -58,7 +58,7 @@ const char* kindName(const LawChoice&);
 
 // The paper's compositions with the paper's parameters; std::nullopt for another name.
 std::optional<ControllerComposition> namedComposition(const std::string& name);
-// The names namedComposition knows, in the order the README lists them.
+// The names namedComposition knows, in the order docs/controllers.md lists them.
 const char* const* namedCompositionNames();  // null-terminated
 
 // Empty when the blocks make sense together; otherwise what is wrong, naming the block

@@ -3,7 +3,7 @@
 // files (spec/ScenarioLoader.h: every element and attribute known, every value with its unit,
 // every error an InputError "FILE:LINE: <element> attribute 'name': expected ..., got ...") and
 // those against the URDF it names: links, coordinates, and the strokes the reference asks for.
-// The format is in README.md "Mechanisms".
+// The format is in docs/mechanisms.md.
 #include <hydrosim/mechanism/MechanismSpec.h>
 #include <hydrosim/spec/ScenarioLoader.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // What a mechanism scenario file says, in SI units, after validation (mechanism/MechanismLoader;
-// the format is in README.md "Mechanisms"): a URDF mechanism under gravity at an initial pose,
+// the format is in docs/mechanisms.md): a URDF mechanism under gravity at an initial pose,
 // hydraulic actuators mounted between its links, each with its own controller and sensor, and a
 // reference motion in the mechanism's coordinates (KinematicMap's: joint angles, or a floating
 // joint's x, y, z, roll, pitch, yaw), given as offsets from the initial pose.

@@ -77,7 +77,7 @@ nlohmann::ordered_json summaryJson(const RunResult& r) {
     j["u_max_V"] = m.uMax_V;
     j["saturated_fraction"] = m.saturatedFraction;
     j["u_max_run_V"] = r.uMaxRun_V;
-    // Where an adaptation ended (theta_hat against the plant's true theta, README "Sweeps").
+    // Where an adaptation ended (theta_hat against the plant's true theta, docs/sweeps.md).
     if (!r.signalNames.empty() && r.finalSignals.size() == r.signalNames.size()) {
         nlohmann::ordered_json e;
         for (std::size_t i = 0; i < r.signalNames.size(); ++i) e[r.signalNames[i]] = r.finalSignals[i];

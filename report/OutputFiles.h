@@ -1,7 +1,7 @@
 #pragma once
 // The files a run leaves in its output folder (written into an OutputSet's staging folder, so
 // they appear together or not at all; report/OutputSet.h):
-//   timeseries.csv  one row per output interval, SI units (columns in README.md); streamed as the
+//   timeseries.csv  one row per output interval, SI units (columns in docs/running.md); streamed as the
 //                   run goes by report/TimeseriesWriter.h, or whole from rows held in memory
 //   summary.json    scenario, tracking indexes over the last reference period, run statistics
 #include <hydrosim/run/Simulation.h>

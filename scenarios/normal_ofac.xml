@@ -3,7 +3,7 @@
 <scenario name="normal_ofac">
   <plant file="models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="3.14 rad/s" ramp_time_constant="1 s"/>
-  <!-- A composition of its own, not the paper's (README "Controllers"): the tuned OFALuGre's
+  <!-- A composition of its own, not the paper's (docs/controllers.md): the tuned OFALuGre's
        blocks with the viscous friction model theta3 v instead of the LuGre one, as the paper's OFAC
        is its OFALuGre without the friction observers. The paper's composition with its gains:
        paper_gains/normal_ofac.xml.
@@ -24,7 +24,7 @@
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="baselines/normal_ofac.json" tolerance="5 %">
     <index name="Me_mm" max="0.054"/>

@@ -3,14 +3,14 @@
 <scenario name="slow_ofalugre">
   <plant file="models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="1.256 rad/s" ramp_time_constant="1 s"/>
-  <!-- A composition of its own, not the paper's (README "Controllers"): the ARC law on the ESOC's
+  <!-- A composition of its own, not the paper's (docs/controllers.md): the ARC law on the ESOC's
        extended state observer at 700 rad/s, the LuGre friction evaluated on the reference velocity
        (r1 = r2 = 0) and band-limited to 600 rad/s, k1 = 120, k2s = 150 1/s, k3s = 0.022 V*s2/m
        (170 rad/s through g). theta1 (the bristle stiffness per unit mass) adapts at Gamma1 = 1e15
        within [3.5e6, 1.05e7] 1/s2, sigma0 = 2.4e8 N/m +-30 % over 30-45 kg: its regressor z1 is about
-       1e-6 m, so the paper's Gamma1 = 2e7 leaves theta1 where it starts (README "Sweeps"). theta2,
+       1e-6 m, so the paper's Gamma1 = 2e7 leaves theta1 where it starts (docs/sweeps.md). theta2,
        theta3 as the paper. The paper's composition with its gains: paper_gains/slow_ofalugre.xml.
-       Two additions for what the design model does not know (README "Sweeps"): the leakage and the
+       Two additions for what the design model does not know (docs/sweeps.md): the leakage and the
        valve's flow gain identified from the ESO's x4 and fed back into its model and the law
        (<identify>: Ct within 2e-12 to 3e-11 m3/(s*Pa), the flow gain within 0.8 to 1.2 of the
        design's, least squares forgetting over 2 s), and a lead of 0.3 ms on the command for the
@@ -34,7 +34,7 @@
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="baselines/slow_ofalugre.json" tolerance="5 %">
     <index name="Me_mm" max="0.022"/>

@@ -9,7 +9,7 @@
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="baselines/slow_pi.json" tolerance="5 %">
     <index name="Me_mm" max="0.47"/>

@@ -1,5 +1,5 @@
 #pragma once
-// What a scenario file's <expect> says its run must show (README "Testing your scenarios"),
+// What a scenario file's <expect> says its run must show (docs/testing-scenarios.md),
 // checked by `hydrosim test` against the run's summary.json (suite/Expectations):
 //   <expect baseline="baselines/normal_pi.json" tolerance="5 %">
 //     <index name="Me_mm" max="0.05"/>          min and/or max, in the index's own unit

@@ -1,7 +1,7 @@
 #pragma once
 // Scenario and plant XML files -> validated ScenarioSpec / PlantSpec in SI units. Every value may
 // carry a unit (spec/Units.h); every element and attribute is checked, so a misspelt name is an
-// error rather than a silently kept default. The format is in README.md "Scenario files".
+// error rather than a silently kept default. The format is in docs/scenario-files.md.
 #include <hydrosim/spec/ScenarioSpec.h>
 
 #include <stdexcept>

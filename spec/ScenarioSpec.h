@@ -1,6 +1,6 @@
 #pragma once
 // What a scenario file says, in SI units, after validation (spec/ScenarioLoader). Defaults are
-// PLANT.md's and the paper's; the file format is described in README.md "Scenario files".
+// PLANT.md's and the paper's; the file format is described in docs/scenario-files.md.
 #include <hydrosim/control/ControllerComposition.h>
 #include <hydrosim/control/Sensor.h>
 #include <hydrosim/spec/ExpectSpec.h>
@@ -65,7 +65,7 @@ enum class IntegratorType { RungeKuttaMerson, RungeKutta3, RungeKutta2, CPodes, 
 struct SimulationSpec {
     double duration_s = 50.0;
     // Runge-Kutta 3 at 1e-3: integration error 1e-4 of the tracking error at 4 realizations a
-    // sample (README "Accuracy and speed", hydrosim-bench).
+    // sample (docs/accuracy-and-performance.md, hydrosim-bench).
     IntegratorType integrator = IntegratorType::RungeKutta3;
     double accuracy = 3e-3;           // Simbody relative accuracy on the scaled states
     double outputInterval_s = 1e-3;   // one row of timeseries.csv per interval; a multiple of Ts

@@ -1,7 +1,7 @@
 #pragma once
 // `hydrosim sweep`: every sample of a sweep file (sweep/SweepSpec.h) applied to its scenario(s) as
 // --set overrides, all loaded and checked before the first run (InputError naming the
-// <parameter> line and the sample), then run in parallel. Output folder DIR (README "Sweeps"):
+// <parameter> line and the sample), then run in parallel. Output folder DIR (docs/sweeps.md):
 //   sweep_plan.json        what the sweep is (its fingerprint, parameters, controllers)
 //   samples/<i>.json       one per finished sample: its values and its runs' indexes or failure,
 //                          written (whole, by rename) as it finishes; a rerun skips them

@@ -37,7 +37,7 @@ bool inferQuantity(const std::string& text, Dimension& d, double& si) {
 
 double quantityOf(const Field& f, const std::string& text, Dimension& d) {
     double si = 0;
-    if (!inferQuantity(text, d, si)) fail(f, "a finite number, with or without one of hydrosim's units (README \"Units\")");
+    if (!inferQuantity(text, d, si)) fail(f, "a finite number, with or without one of hydrosim's units (docs/scenario-files.md \"Units\")");
     return si;
 }
 

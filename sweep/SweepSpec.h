@@ -1,5 +1,5 @@
 #pragma once
-// Sweep files (root <sweep>, README "Sweeps"): a base scenario or the four-controller comparison
+// Sweep files (root <sweep>, docs/sweeps.md): a base scenario or the four-controller comparison
 // of one trajectory, and parameters addressed by --set paths, each varied by a list, a grid or a
 // distribution. Read with the strict ElementReader like every input file (InputError
 // "FILE:LINE: <element> attribute 'x': expected ..., got ..."). The samples are generated here,
@@ -55,7 +55,7 @@ struct SweepSample {
 SweepSpec loadSweep(const std::string& file);
 SweepSpec parseSweep(const std::string& xmlText, const std::string& fileNameForMessages);
 
-// The documented transforms (README "Sweeps"):
+// The documented transforms (docs/sweeps.md):
 //   unitUniform: ((g() >> 11) + 0.5) / 2^53, in (0, 1), from one 64-bit draw;
 //   uniformIndex(g, n): g() % n (one draw);
 //   inverseNormalCdf: Acklam's rational approximation refined by one Halley step with erfc.

@@ -53,7 +53,7 @@ if(HYDROSIM_CLANGXX)
 endif()
 
 # The repository uses the feature it offers: every shipped scenario's expectations
-# (README "Testing your scenarios"), with a JUnit report beside the build's test results.
+# (docs/testing-scenarios.md), with a JUnit report beside the build's test results.
 add_test(NAME HydrosimTest.EveryShippedScenarioMeetsItsExpectations
          COMMAND hydrosim test ${PROJECT_SOURCE_DIR}/scenarios --jobs 2
                  --junit ${CMAKE_CURRENT_BINARY_DIR}/scenario-tests.junit.xml)

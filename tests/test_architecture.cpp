@@ -1,4 +1,4 @@
-// The layers of README "Architecture": each folder includes only the layers below it, and the
+// The layers of docs/architecture.md: each folder includes only the layers below it, and the
 // Simbody-free layers (physics, control, spec) include no Simbody header, so a controller can be
 // built for a rig without Simbody.
 #include <gtest/gtest.h>

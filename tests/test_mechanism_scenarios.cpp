@@ -828,7 +828,7 @@ TEST(MechanismScenarios, ADesignModelBulkModulusChangesTheDesignPlantOnly) {
 // Why the design model's beta_e is worth setting: the boom's OFALuGre with the gains it had before
 // boom_ofalugre.xml took its design model at the stiff end (pinned here) rings on a cylinder 30 %
 // stiffer than the one it was designed for, and holds its nominal accuracy on 1.4 to 2.6e8 Pa once
-// designed for the stiff end (README "Sweeps": an underestimated pressure gain is safe, an
+// designed for the stiff end (docs/sweeps.md: an underestimated pressure gain is safe, an
 // overestimated one is not).
 TEST(MechanismScenarios, ADesignModelAtTheStiffEndOfBulkModulusKeepsTheBoomFromRinging) {
     const std::string file = HYDROSIM_SOURCE_DIR "/scenarios/mechanisms/boom_ofalugre.xml";

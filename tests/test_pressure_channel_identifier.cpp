@@ -79,7 +79,7 @@ TEST(PressureChannelIdentifier, RecoversLeakageAndFlowGainOfTheRegressionWithinT
 // estimates a little on the design's own plant; what must follow the plant is their change: from
 // the design's plant to this one, Ct^ moves by the 1.4e-11 added within 5 %, and the flow gain by
 // the 8 % within 1.5 percentage points. That with the friction adaptation held (Gamma = 0): adapting,
-// theta^ wanders slowly over a run and drags the two estimates with it (README "Sweeps"). And,
+// theta^ wanders slowly over a run and drags the two estimates with it (docs/sweeps.md). And,
 // adapting as shipped, the tracking error is a fraction of the one without the identifier, where
 // the ESO's x4 alone must follow each jump of the leakage flow at a friction reversal.
 TEST(PressureChannelIdentifier, OnTheBenchItFindsTheLeakageAndValveGainTheDesignModelDoesNotKnow) {

@@ -1,4 +1,4 @@
-// The README's embedding section shows examples/boom, which the package test builds and checks
+// The embedding section of docs/building-and-embedding.md shows examples/boom, which the package test builds and checks
 // (tests/check_example.cpp): the shown code must be that example's files, character for character.
 #include <gtest/gtest.h>
 
@@ -32,8 +32,8 @@ std::string fencedBlockAfter(const std::string& text, const std::string& heading
 } // namespace
 
 TEST(Readme, EmbeddingSectionShowsTheTestedExampleVerbatim) {
-    const std::string readme = slurp(HYDROSIM_SOURCE_DIR "/README.md");
-    const std::string heading = "### Embedding the actuator in your own mechanism";
+    const std::string readme = slurp(HYDROSIM_SOURCE_DIR "/docs/building-and-embedding.md");
+    const std::string heading = "## Embedding the actuator in your own mechanism";
     ASSERT_NE(readme.find(heading), std::string::npos);
     std::size_t at = readme.find(heading);
     const std::string cmake = fencedBlockAfter(readme, heading, "cmake", at);

@@ -468,7 +468,7 @@ TEST(ScenarioLoader, TheDefaultPlantsTimeScalesAreFarBelowTheStepBudget) {
     for (const double rate : {t.hydraulic_rad_per_s, t.valve_rad_per_s, t.endStop_rad_per_s, t.bristle_per_s,
                               t.preSliding_rad_per_s, t.viscous_per_s, t.leakage_per_s})
         EXPECT_LE(stepsPerSample(rate, 0.5e-3), 1.0) << rate;
-    // Exact LuGre (README's --set plant.friction.bristle_rate_cap=inf) is 200 steps a sample.
+    // Exact LuGre (docs/running.md: --set plant.friction.bristle_rate_cap=inf) is 200 steps a sample.
     EXPECT_NEAR(stepsPerSample(t.bristleUncapped_per_s, 0.5e-3), 200.7, 0.1);
     EXPECT_EQ(errorOf(kScenario, {parseOverride("plant.friction.bristle_rate_cap=inf")}), "");
 }
@@ -862,7 +862,7 @@ TEST(Overrides, CannotCreateARequiredElement) {
                    {"--set trajectory.type=constant:", "no <trajectory>", "required"});
 }
 
-// Controllers as compositions (README "Controllers"): a meaningless combination cannot be written,
+// Controllers as compositions (docs/controllers.md): a meaningless combination cannot be written,
 // and each refusal names the file, the line and the block.
 TEST(ControllerCompositions, MeaninglessOrContradictoryBlocksAreRefusedNamingTheLine) {
     const std::string ctl = "  <controller type=\"PI\" Ts=\"0.5 ms\">\n    <law kp=\"1500 V/m\" ki=\"500 V/(m*s)\"/>\n  </controller>";

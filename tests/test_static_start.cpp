@@ -2,7 +2,7 @@
 // chamber pressures (HydraulicActuator::setStaticState) and every valve closed, the platform stays
 // where it is; started at P1 = P2 instead it drops onto its hydraulic springs. Internal leakage is
 // off here: with it, each leg's pressure difference would leak away (the valve has no null
-// leakage to balance it) and the platform would creep down (README "The plant").
+// leakage to balance it) and the platform would creep down (docs/plant.md).
 #include <hydrosim/forces/HydraulicActuator.h>
 #include <hydrosim/mechanism/StaticForces.h>
 #include <hydrosim/mechanism/UrdfMechanism.h>

@@ -1,5 +1,5 @@
 #pragma once
-// An optional band limit on the friction feedforward (README "Controllers"): a first-order filter
+// An optional band limit on the friction feedforward (docs/controllers.md): a first-order filter
 //   F' = w_f (target - F)
 // on theta^T phi before it enters a2, so that a2'c carries its rate w_f (target - F) and no more
 // (without it, a2'c differentiates theta^T phi through N, z^ and theta). State: F [m/s^2];

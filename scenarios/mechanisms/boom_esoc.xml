@@ -6,7 +6,7 @@
      valve 48 % of the last period here (Me 2.24 mm; the boom rings at 177 rad/s, the paper's bench
      near 430), so the backstepping gains are halved (200, 200, 100 1/s) and the paper's observer
      bandwidth omega0 = 200 rad/s kept. Then against the bulk modulus it does not know, the design
-     model's beta_e by the OFALuGre files' rule (README "Sweeps"): of 2.4, 2.6, 2.8, 3.0 and
+     model's beta_e by the OFALuGre files' rule (docs/sweeps.md): of 2.4, 2.6, 2.8, 3.0 and
      3.4e8 Pa, the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa is 3e8 Pa's: 0.034 mm on this
      plant (0.151 designed for 2e8), at most 0.039 over the three (2.11, the valve 18 % saturated). -->
 <scenario name="boom_esoc">
@@ -35,7 +35,7 @@
   </reference>
 
   <simulation duration="8 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/boom_esoc.json" tolerance="5 %">
     <index name="Me_mm" max="0.052"/>   <!-- the worst actuator's -->

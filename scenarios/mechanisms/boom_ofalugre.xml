@@ -5,15 +5,15 @@
      parameters in physical units so that they mean the same on any actuator: theta = [sigma0,
      sigma1, sigma2] in N/m and N*s/m (the bench's bounds times its 30 kg), Gamma for theta' =
      -Gamma phi e2 with the force regressor, k3s in V/N. The controller compensates the boom's
-     gravity load p(q) at the pose its stroke sensor gives (README "The paper's controllers on a
+     gravity load p(q) at the pose its stroke sensor gives (docs/mechanisms.md "The paper's controllers on a
      mechanism"); its design mass is the cylinder's effective mass at the initial pose, 156.6 kg.
-     Tuned for this actuator against the bulk modulus it does not know (README "Sweeps"): the design
+     Tuned for this actuator against the bulk modulus it does not know (docs/sweeps.md): the design
      model at the stiff end of beta_e's +-30 %, 2.6e8 Pa (a pressure gain the model underestimates
      only slows the loop; designed for the plant's 2e8 Pa, the boom rings on a cylinder 10 % stiffer),
      then omega0, k3s and k2s on a grid for the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa:
      omega0 = 500 rad/s (700 on the bench), k3s = 6e-4 V/N (7.3e-4), k2s = 100 1/s (150); 0.016 mm
      on this plant, at most 0.022 over the three.
-     Then a lead on the command for the valve's lag (README "Controllers", <valve_lead>): tau from
+     Then a lead on the command for the valve's lag (docs/controllers.md, <valve_lead>): tau from
      0.3, 0.45 and 0.6 ms for the least worst Me over the three plants, 0.45 ms (0.016 -> 0.013 mm on
      this plant, at most 0.022 over the three). -->
 <scenario name="boom_ofalugre">
@@ -51,7 +51,7 @@
   </reference>
 
   <simulation duration="8 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/boom_ofalugre.json" tolerance="5 %">
     <index name="Me_mm" max="0.021"/>   <!-- the worst actuator's -->

@@ -3,19 +3,19 @@
      under the paper's OFALuGre as tuned on the bench (scenarios/normal_ofalugre.xml), each actuator
      with its parameters in physical units (theta in N/m and N*s/m: the bench's bounds times its
      30 kg; k3s in V/N), compensating the load p(q) that gravity puts on it through the linkage at
-     the pose the three stroke sensors give (README "The paper's controllers on a mechanism"); each
+     the pose the three stroke sensors give (docs/mechanisms.md "The paper's controllers on a mechanism"); each
      design mass the cylinder's effective mass at the initial pose (431.1, 389.1, 30.2 kg).
      Tuned per actuator by one rule: the observer and the pressure loop scaled to its hydraulic
      frequency (the boom and the stick, about 107 and 113 rad/s; the light bucket, about 400 rad/s),
      k2s lowered from the bench's 150 1/s where the arm's coupled modes ring; then, against the bulk
-     modulus the controllers do not know (README "Sweeps"), each actuator's design-model beta_e,
+     modulus the controllers do not know (docs/sweeps.md), each actuator's design-model beta_e,
      omega0, k3s and k2s by coordinate descent for the least worst Me over plants of 1.4, 2.0 and
      2.6e8 Pa, no actuator above the shipped ESOC's on this plant: boom omega0 = 500 rad/s, k3s =
      6e-4 V/N, k2s = 80 1/s, designed for 2.4e8 Pa; stick 350 rad/s, 4e-4 V/N, 80 1/s, the plant's
      2e8 Pa; bucket 1000 rad/s, 1e-3 V/N, 80 1/s, 2.4e8 Pa. Worst Me 0.039 mm over the three plants
      (0.59 designed for 2e8 Pa). The bucket is held back by its valve: its 120 Hz spool rings with
-     the loop (README).
-     Then a lead on each command for the valves' lag (README "Controllers", <valve_lead>): tau from
+     the loop (docs/mechanisms.md).
+     Then a lead on each command for the valves' lag (docs/controllers.md, <valve_lead>): tau from
      0.3, 0.45 and 0.6 ms for the least worst Me over the three plants, 0.45 ms: worst Me 0.024 mm on
      this plant (0.037 without), at most 0.037 over the three (0.039); with it the bucket's band
      limit raised to 800 rad/s (mu 0.0058 -> 0.0052 mm, below OFAC's), its loop being the fastest. -->
@@ -109,7 +109,7 @@
   </reference>
 
   <simulation duration="8 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/excavator_ofalugre.json" tolerance="5 %">
     <index name="Me_mm" max="0.037"/>   <!-- the worst actuator's -->

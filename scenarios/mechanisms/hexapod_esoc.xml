@@ -5,7 +5,7 @@
      Gains by excavator_esoc.xml's rule: with the paper's v1, v2, v3 = 500, 400, 200 1/s leg 2
      cavitates at t = 2.51 s, so the backstepping gains are halved (200, 200, 100 1/s) and the
      paper's observer bandwidth omega0 = 200 rad/s kept. Then against the bulk modulus it does not
-     know, each leg's design-model beta_e by the OFALuGre files' rule (README "Sweeps"): of 2.6 and
+     know, each leg's design-model beta_e by the OFALuGre files' rule (docs/sweeps.md): of 2.6 and
      3e8 Pa, the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa is 3e8 Pa's: 0.036 mm on this
      plant (0.179 designed for 2e8), at most 0.109 over the three (0.639). -->
 <scenario name="hexapod_esoc">
@@ -94,7 +94,7 @@
   </reference>
 
   <simulation duration="4 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/hexapod_esoc.json" tolerance="5 %">
     <index name="Me_mm" max="0.054"/>   <!-- the worst actuator's -->

@@ -9,11 +9,11 @@
      hydraulic frequency (omega0 = 350 rad/s, k3s = 5e-4 V/N), then k2s lowered from the bench's
      150 1/s until the platform's coupled modes stop ringing: with 150 1/s the legs lock into an
      87 Hz oscillation of the platform (Me 0.42 mm); k2s = 40 1/s. Then against the bulk modulus the
-     controllers do not know (README "Sweeps"): designed for the plant's 2e8 Pa the legs ring on
+     controllers do not know (docs/sweeps.md): designed for the plant's 2e8 Pa the legs ring on
      cylinders 30 % stiffer (0.135 mm); the design model's beta_e (2.2, 2.4 or 2.6e8 Pa), omega0 and
      k3s gridded for the least worst Me over plants of 1.4, 2.0 and 2.6e8 Pa give 2.4e8 Pa and
      omega0 = 500 rad/s: 0.015 mm on this plant (0.010 before), at most 0.032 over the three.
-     Then a lead on each command for the valves' lag (README "Controllers", <valve_lead>): tau from
+     Then a lead on each command for the valves' lag (docs/controllers.md, <valve_lead>): tau from
      0.2, 0.25, 0.3 and 0.45 ms for the least worst Me over the three plants with mu no worse than
      without it, 0.2 ms (from 0.25 ms the legs' mu grows, at 0.45 it doubles): worst Me 0.012 mm on
      this plant (0.015 without), at most 0.031 over the three (0.032). -->
@@ -157,7 +157,7 @@
   </reference>
 
   <simulation duration="4 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/mechanisms/hexapod_ofalugre.json" tolerance="5 %">
     <index name="Me_mm" max="0.018"/>   <!-- the worst actuator's -->

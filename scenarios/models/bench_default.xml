@@ -25,7 +25,7 @@
   <!-- fs, fc, b1, b2, b3: paper Sect. 2 (fit of its Fig. 2). sigma0, sigma1: inferred from the
        paper's initial estimates theta1(0) = sigma0/M = 8e6 and theta2(0) = sigma1/M = 1200.
        sigma2: the paper's nominal viscous coefficient. bristle_rate_cap: numerical treatment of the
-       stiff bristle state where N(v) > 2000 1/s, with LuGre's slow manifold kept (README "The
+       stiff bristle state where N(v) > 2000 1/s, with LuGre's slow manifold kept (docs/plant.md "The
        bristle state's stiffness"); "inf" is exact LuGre. -->
   <friction model="lugre" fs="300 N" fc="100 N" b1="500 s/m" b2="80 s/m" b3="900 s/m"
             sigma0="2.4e8 N/m" sigma1="3.6e4 N*s/m" sigma2="4000 N*s/m" bristle_rate_cap="2000 1/s"/>

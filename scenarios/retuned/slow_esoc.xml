@@ -3,7 +3,7 @@
 <scenario name="slow_esoc_retuned">
   <plant file="../models/bench_default.xml"/>
   <trajectory type="atan_sine" amplitude="10 mm" frequency="1.256 rad/s" ramp_time_constant="1 s"/>
-  <!-- ESOC retuned by the analysis in README "Controllers": the observer's slowest pole moves
+  <!-- ESOC retuned by the analysis in docs/controllers.md: the observer's slowest pole moves
        from -8.5 to -202 1/s, the softer position loop keeps the sampled loop stable on the
        Stribeck branch. -->
   <controller type="ESOC" Ts="0.5 ms">
@@ -13,7 +13,7 @@
   </controller>
   <sensor quantization="5 nm" noise_std="0 m" delay_samples="0"/>
   <simulation duration="50 s" integrator="rk3" accuracy="3e-3" output_interval="1 ms" seed="1"/>
-  <!-- What `hydrosim test scenarios/` checks (README "Testing your scenarios"): limits at about
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
        1.5 times this run's indexes, and every index within 5 % of its baseline. -->
   <expect baseline="../baselines/retuned/slow_esoc.json" tolerance="5 %">
     <index name="Me_mm" max="0.025"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The paper's claim on the boom under plant uncertainty: the four shipped controllers' files
      (scenarios/mechanisms/boom_{ofalugre,ofac,esoc,pi}.xml) unchanged, the cylinder's LuGre friction
-     parameters +-30 % and its bulk modulus +-30 %, which the controllers do not know (README "Sweeps"). -->
+     parameters +-30 % and its bulk modulus +-30 %, which the controllers do not know (docs/sweeps.md). -->
 <sweep name="boom_uncertainty" samples="32" seed="1" design="latin_hypercube">
   <compare mechanism="boom" scenarios="../mechanisms"/>
   <parameter path="actuator[boom].plant.friction.fs" distribution="uniform" low="210 N" high="390 N"/>

@@ -1,8 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The paper's claim on the hexapod under plant uncertainty: the four shipped controllers' files
      (scenarios/mechanisms/hexapod_{ofalugre,ofac,esoc,pi}.xml) unchanged, each leg's LuGre friction
-     parameters and bulk modulus +-30 % on its own, which the controllers do not know (README
-     "Sweeps"). The ranking is taken on the worst leg, as in `compare hexapod`. -->
+     parameters and bulk modulus +-30 % on its own, which the controllers do not know (docs/sweeps.md). The ranking is taken on the worst leg, as in `compare hexapod`. -->
 <sweep name="hexapod_uncertainty" samples="32" seed="1" design="latin_hypercube">
   <compare mechanism="hexapod" scenarios="../mechanisms"/>
   <parameter path="actuator[leg1].plant.friction.fs" distribution="uniform" low="210 N" high="390 N"/>

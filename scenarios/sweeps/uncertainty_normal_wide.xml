@@ -1,6 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The paper's claim under a wider plant uncertainty than uncertainty_normal.xml's (README
-     "Sweeps"): the normal trajectory's four tuned controllers' files unchanged, the plant varied
+<!-- The paper's claim under a wider plant uncertainty than uncertainty_normal.xml's (docs/sweeps.md): the normal trajectory's four tuned controllers' files unchanged, the plant varied
      around bench_default.xml further than their design rules assumed. Friction parameters +-40 %,
      load mass 25-60 kg (the design's 30 kg and twice its top), bulk modulus +-40 %, total volume
      +-25 %, internal leakage x0.3-4, valve flow gain +-15 %, sensor noise 0-0.5 um std. -->

@@ -3,7 +3,7 @@
 // real scenario. The first byte of an input picks the entry point ('0' to '3', see kinds below),
 // the rest is the text. Bad input must end in InputError or QuantityError (what the program turns
 // into exit 2); any other exception, a crash, a leak or undefined behaviour is a finding.
-// Built and run by tests/fuzz/run_fuzz.cmake; README "Fuzzing".
+// Built and run by tests/fuzz/run_fuzz.cmake; docs/tests.md "Fuzzing".
 #include <hydrosim/spec/ScenarioLoader.h>
 #include <hydrosim/spec/Units.h>
 
