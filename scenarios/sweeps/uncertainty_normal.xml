@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The paper's claim under uncertainty (issue 9, item 3): the normal trajectory's four tuned
+<!-- The paper's claim under uncertainty: the normal trajectory's four tuned
      controllers' files unchanged, the plant varied around bench_default.xml (docs/sweeps.md).
      Friction parameters +-30 %, load mass 30-45 kg, bulk modulus +-30 %, total volume +-20 %,
      internal leakage x0.5-3, valve flow gain (rated flow) +-10 %, sensor noise 0-0.5 um std. -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The adaptation's share (issue 9, item 3; docs/sweeps.md): uncertainty_normal.xml's OFALuGre on
+<!-- The adaptation's share (docs/sweeps.md): uncertainty_normal.xml's OFALuGre on
      the same 64 plants (the same seed, and the same parameters first, so the same samples), with
      its adaptation frozen: Gamma = 0 holds theta_hat at theta_hat(0), bit for bit as
      <adaptation type="frozen"> would (tests/test_control_blocks.cpp). -->
