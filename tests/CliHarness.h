@@ -22,14 +22,11 @@ inline std::string slurp(const std::filesystem::path& p) {
     return ss.str();
 }
 
-// A fresh, empty directory of this process for one test.
-inline std::filesystem::path scratch(const std::string& suite, const std::string& name) {
-    const auto d = std::filesystem::temp_directory_path() /
-                   ("hydrosim_" + suite + "_" + name + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    return d;
-}
+// A fresh, empty directory of this process for one test, under the build tree's test area
+// (tests/scratch/ of the build folder, where ctest runs the tests), never the system's temporary
+// folder. tests/test_scratch.cpp removes it when the test passes and keeps it, naming it, when
+// the test fails.
+std::filesystem::path scratch(const std::string& suite, const std::string& name);
 
 // env: assignments put before the command, e.g. "PATH=/nonexistent". Output goes to dir.
 // exe: the executable, hydrosim unless told.

@@ -1,5 +1,7 @@
 // The plots' data reduction (m4Envelope) and the scripts built from in-memory results: no gnuplot
 // is run here (test_compare.cpp draws the PNGs).
+#include "CliHarness.h"
+
 #include <hydrosim/report/Plots.h>
 
 #include <gtest/gtest.h>
@@ -250,9 +252,7 @@ TEST(PlotScripts, ComparisonScriptsHaveABlockPerRunAndColumn) {
 // written script again: a title (a scenario's name) must never run anything.
 TEST(PlotScripts, ATitleCannotRunACommandWhenTheScriptIsDrawn) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("hydrosim_plots_title_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = hydrosim::testing::scratch("plots", "title");
     const fs::path marker = dir / "ran";
     const RunResult r = resultWith(300);
     const std::string title = "x`touch " + marker.string() + "`\n$(touch " + marker.string() + ")\nnext line";

@@ -1,4 +1,6 @@
 // Scenario/plant XML loading: shipped files, units, every class of bad input, --set overrides.
+#include "CliHarness.h"
+
 #include "LoaderHarness.h"
 
 #include <hydrosim/sweep/Sweep.h>
@@ -81,13 +83,7 @@ std::string withPlantFile(const std::string& file) {
     return "<scenario>\n  <plant file=\"" + file + "\"/>\n" + kScenario.substr(kScenario.find("  <trajectory"));
 }
 
-// A fresh directory under the test temp dir.
-fs::path scratchDir(const std::string& name) {
-    const fs::path d = fs::path(::testing::TempDir()) / ("hydrosim_loader_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path scratchDir(const std::string& name) { return hydrosim::testing::scratch("loader", name); }
 
 void writeFile(const fs::path& p, const std::string& text) {
     fs::create_directories(p.parent_path());
@@ -334,9 +330,7 @@ TEST(ScenarioLoader, NulBytesAndCharacterReferencesXmlForbidsAreBadInput) {
 
 TEST(ScenarioLoader, DevicesPipesAndHugeFilesAreRefusedBeforeReading) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("hydrosim_loader_files_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = hydrosim::testing::scratch("loader", "files");
     const std::string fifo = (dir / "pipe.xml").string();
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     const fs::path huge = dir / "huge.xml";
