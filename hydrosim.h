@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // hydrosim: electro-hydraulic servo actuators in Simbody multibody models, with the digital
 // controllers that drive them. One include for everything a consumer of hydrosim::hydrosim needs;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The executables.
 find_package(CLI11 REQUIRED)
 

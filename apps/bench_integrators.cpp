@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // hydrosim-bench: speed and accuracy of each supported integrator on one scenario (default: the
 // 50 s normal-motion PI scenario), so that both are seen together. Not a test: it prints figures.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // hydrosim: runs scenario files.
 //   hydrosim run SCENARIO.xml [--out DIR] [--set PATH=VALUE ...]
 //   hydrosim compare normal|slow|boom|excavator|hexapod [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Install rules: headers under include/hydrosim/LAYER, the libraries, and a package config with
 # a version file, so that an out-of-tree project needs only
 #   find_package(hydrosim CONFIG REQUIRED)

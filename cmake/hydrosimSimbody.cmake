@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # hydrosim_simbody_ndebug(<out>): ON if the Simbody that find_package(Simbody) found was
 # compiled with NDEBUG. SimTKcommon's StateImpl.h changes a class layout under NDEBUG, so every
 # file that includes Simbody.h must be compiled with the same setting as Simbody itself, or it

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Controllers, their estimators and numerics; no Simbody (a controller could run on a rig).
 hydrosim_layer(control
   SOURCES

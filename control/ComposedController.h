@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A model-based controller composed of blocks (control/ControllerComposition): an estimator, a
 // friction compensation, an adaptation (for an adaptive friction model), an optional band limit

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The digital controller interface: one update per sample period maps the sampled position (and
 // the reference with its derivatives) to a valve command. No Simbody here, so the same object can

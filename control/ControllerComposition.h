@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A controller as a composition of blocks (docs/controllers.md), as data: which estimator,
 // friction compensation, adaptation, band limit, law and valve lead, each with its parameters. The factory

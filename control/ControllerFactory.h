@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one factory of controllers: a composition (control/ControllerComposition) and the design
 // model the model-based blocks take (ignored by PI) give a Controller. A composition whose blocks

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The controllers' design model of the actuator (paper Eq. 6-8, CONTROLLERS.md "Notation"),
 // with x3 = PL A / M, the load pressure as an acceleration [m/s^2]:

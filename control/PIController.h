@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // PI position controller (CONTROLLERS.md "PI"): u = kp e + ki \int e dt, e = x1d - y.
 // State: the error integral [m s], accumulated once per sample (backward rectangle rule at Ts), which is

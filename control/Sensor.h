@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Position sensor as the digital controller sees it (PLANT.md "Sensor"): optional white noise of
 // standard deviation sigma_n (seeded, reproducible), quantisation to steps of q, and a transport

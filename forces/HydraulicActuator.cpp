@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/forces/HydraulicActuator.h>
 
 #include <hydrosim/physics/OrificeFlow.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Electro-hydraulic servo actuator as a Simbody force element (PLANT.md; the cylinder in general
 // as MECHANISMS.md "Single-rod (differential) cylinder", of which PLANT.md's double rod is the

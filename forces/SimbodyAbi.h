@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // <Simbody.h>, guarded against the one build mismatch that crashes: SimTKcommon's StateImpl.h
 // changes a class layout under NDEBUG, so code that includes Simbody must be compiled with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How a mechanism's actuators move with it: each actuator's length rate per mobility (J = dl/du,
 // from Simbody's station Jacobians), and the mass each one alone sees, (J_i M^-1 J_i^T)^-1: the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Mechanisms driven by the actuators, the optional top layer (it needs urdfdom): URDF files read
 # with urdfdom (the lines for messages with tinyxml2) and built as Simbody MobilizedBodies; their
 # kinematics and statics; mechanism scenario files, their Simbody system, run and outputs. urdfdom

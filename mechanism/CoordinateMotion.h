@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A mechanism's reference motion in its own coordinates (KinematicMap's), MECHANISMS.md
 // "References": q(t) = q(0) + offset(t) per coordinate that has a reference, q(0) for the others,

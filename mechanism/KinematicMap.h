@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // From a mechanism's own coordinates to an actuator's length (MECHANISMS.md "References"): a
 // reference given as joint angles or a platform pose q(t) becomes each actuator's length

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/mechanism/MechanismComparison.h>
 
 #include <hydrosim/mechanism/MechanismOutputs.h>

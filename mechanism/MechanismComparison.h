@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `hydrosim compare boom|excavator|hexapod`: the four controllers on one mechanism, as `compare
 // normal` is for the bench. Each from its own scenario file <dir>/<mechanism>_<controller in lower

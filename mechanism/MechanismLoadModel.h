@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The model-based controllers' model of a mechanism (MECHANISM-CONTROL.md): from the strokes the
 // sensors give, the pose q (forward kinematics, a few Newton steps on l(q) - l_mid = s, warm

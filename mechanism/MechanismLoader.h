@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Mechanism scenario files -> validated MechanismSpec, with the checks of the bench's scenario
 // files (spec/ScenarioLoader.h: every element and attribute known, every value with its unit,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The files a mechanism run leaves in its output folder (an OutputSet's staging folder, so they
 // appear together or not at all):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs a mechanism scenario (run/MechanismSystem) to its end: each actuator's samples checked and
 // recorded by its own RunRecorder (the bench's checks: pressures, volumes, finite values, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a mechanism scenario file says, in SI units, after validation (mechanism/MechanismLoader;
 // the format is in docs/mechanisms.md): a URDF mechanism under gravity at an initial pose,

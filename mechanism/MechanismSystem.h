@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A mechanism scenario's runnable Simbody system (MECHANISMS.md): the URDF's bodies
 // (mechanism/UrdfMechanism) under gravity, one HydraulicActuator per <actuator> between its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The actuator forces that hold a mechanism at rest at its pose (MECHANISMS.md "Static initial
 // pressures"): with J = dl/du (each actuator's length rate per mobility, from Simbody's station

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One actuator's stroke reference from the mechanism's reference motion (MECHANISMS.md
 // "References"): s_ref(t) = l(q(t)) - l_mid with l the distance between its barrel pin and rod

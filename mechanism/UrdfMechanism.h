@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A mechanism described by a URDF file (ROS's Unified Robot Description Format, version 1.0),
 // read with urdfdom and built as Simbody MobilizedBodies in a SimbodyMatterSubsystem.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's reference trajectory (Sect. 4) as a SimTK::Function of time:
 //   x1d(t) = A atan(sin(w t)) (1 - exp(-t/tau)) / (pi/4)    [m]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The test bench of PLANT.md as a runnable Simbody system: Ground holds the barrel, the rod and
 // load are one body of mass M on a Slider along the cylinder axis (stroke s = q), the hydraulic

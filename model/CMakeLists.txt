@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Simbody assembly: references, the controller adapter, the bench builder.
 hydrosim_layer(model
   SOURCES

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The thin adapter from a Simbody-free Controller to the Simbody event machinery: every Ts it
 // samples the stroke through the Sensor, gives the controller the sample and the reference with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A reference trajectory x1d(t) [m] for a controller: a SimTK::Function of time that also gives
 // its first three time derivatives in one call (the adaptive controllers need x1d'''), so the

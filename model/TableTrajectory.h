@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A reference x1d(t) [m] from a table of points (t_i, x_i): the quintic spline through them
 // (Simbody's SplineFitter with no smoothing, so it interpolates every point), whose value and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Physical parameters of the electro-hydraulic actuator (PLANT.md), SI units, PLANT.md defaults.
 // model/ fills these from a plant file; a user embedding the actuator may fill them in code.

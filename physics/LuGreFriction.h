@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Modified continuous LuGre friction (paper Eq. 2-3, with sigma0 inside N as CONTROLLERS.md
 // explains, so that z is a bristle deflection in metres):

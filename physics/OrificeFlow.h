@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Turbulent orifice flow through one valve land (PLANT.md "Servo valve"):
 //   Q = kq xv sroot(dp),  sroot(dp) = sign(dp) sqrt(|dp|)  for |dp| >= dp_laminar,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Outputs of runs: files, plots, the four-controller comparison and the paper's tables.
 hydrosim_layer(report
   SOURCES

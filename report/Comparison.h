@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `hydrosim compare`: the paper's four controllers on one trajectory, each from its own scenario
 // file SCENARIOS/<trajectory>_<controller in lower case>.xml, run in parallel (each run is its own

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A CSV file of numbers written as a run goes: a header line, then rows of a fixed number of
 // columns, each number as appendCsvNumber writes it (report/OutputFiles.h). Rows are copied in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Drawing a picture with gnuplot (Debian's gnuplot-nox) as a child process, shared by the plots of
 // results (report/Plots.h) and the pictures of a mechanism's motion (report/MechanismPictures.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The M4 envelope of a time series, built sample by sample: [t0, tEnd] split into `bins` equal
 // bins, and of the samples in each bin its first, its min, its max and its last (the earliest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Pictures of a mechanism's motion, drawn by gnuplot from plain data (no Simbody here: the
 // mechanism side samples its state into PictureFrames):

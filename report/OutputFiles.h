@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The files a run leaves in its output folder (written into an OutputSet's staging folder, so
 // they appear together or not at all; report/OutputSet.h):

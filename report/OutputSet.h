@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The output folder of one command, replaced as a whole. Everything is written into a temporary
 // sibling folder, PARENT/.NAME.tmpPID, and commit() puts it in the folder's place with one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's experimental tracking indexes over the last cycle (Li, Yao et al. 2017, Table 2:
 // normal motion, Table 3: slow motion), in mm, in the order of its tables. `hydrosim compare`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // PNG plots of runs' results, drawn by gnuplot (Debian's gnuplot-nox) as a child process.
 // Each plot is a script DIR/<stem>.gp kept beside DIR/<stem>.png. The script holds its data as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the plots draw of one run: the M4 envelope (report/M4Envelope.h) of each plotted
 // timeseries.csv column (x1d, y, e, u and every controller signal) at the plots' pixel width,

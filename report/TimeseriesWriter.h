@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The bench's timeseries.csv written as the run goes (a RowSink): the header at the first row,
 // then each row in the format of timeseriesCsv (report/OutputFiles.h), byte for byte, through a

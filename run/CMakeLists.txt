@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Running a scenario: its Simbody system, the simulation with its checks, the indexes.
 hydrosim_layer(run
   SOURCES

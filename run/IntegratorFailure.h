@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // An integrator's exception in words. Simbody's text names C++ methods, source lines and
 // conditions over several lines; what it means for the run fits on one line, which is what a

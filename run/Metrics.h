@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's tracking indexes (its ref. [2]) over a window [t_end - T, t_end]:
 //   Me = max |e|,  mu = (1/T) \int |e| dt,  sigma = sqrt((1/T) \int (|e| - mu)^2 dt)

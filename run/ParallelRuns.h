@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Independent pieces of work (runs, each its own Simbody system) on a number of threads, their
 // results taken in index order whatever the number of threads: work(i) runs on a worker thread and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where a run's output rows (one controller sample per output interval: the sample's record and
 // the controller's logged signals) go as the run goes, so that a long run's memory does not grow

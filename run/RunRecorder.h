@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The sink of a scenario run's controller samples: keeps the error and command of the samples the
 // indexes are taken over (the last reference period), one full record (plant readout and the

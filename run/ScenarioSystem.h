@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // From a scenario file's spec to its runnable Simbody system: the controller, reference, external
 // load and bench the spec describes, assembled by model/BenchSystem.

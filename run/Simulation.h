@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs a scenario to its end with the chosen Simbody integrator, records the controller's samples,
 // watches for divergence, and computes the tracking indexes over the reference's last period.

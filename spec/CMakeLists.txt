@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Scenario and plant files: what they say (specs), units, the strict XML reader, the loader.
 hydrosim_layer(spec
   SOURCES

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a scenario file's <expect> says its run must show (docs/testing-scenarios.md),
 // checked by `hydrosim test` against the run's summary.json (suite/Expectations):

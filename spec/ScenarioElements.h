@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The readers of a scenario file's elements, shared by the bench's scenarios (spec/ScenarioLoader)
 // and the mechanisms' (mechanism/MechanismLoader), so that a <plant>, <controller>, <sensor>,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Scenario and plant XML files -> validated ScenarioSpec / PlantSpec in SI units. Every value may
 // carry a unit (spec/Units.h); every element and attribute is checked, so a misspelt name is an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a scenario file says, in SI units, after validation (spec/ScenarioLoader). Defaults are
 // PLANT.md's and the paper's; the file format is described in docs/scenario-files.md.

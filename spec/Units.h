@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Quantities in input files: "NUMBER" (SI) or "NUMBER UNIT", checked against the physical
 // dimension the field has. The accepted units live in one table (Units.cpp) and are printed in

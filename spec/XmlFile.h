@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Reading hydrosim's XML input files (scenarios, plants, URDF mechanisms) before any schema: the
 // file whole within a size limit, the characters tinyxml2 would pass silently, and the DOM, every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Strict reading of one tinyxml2 element: the reader records every attribute and child it is
 // asked for, and finish() rejects whatever was not asked for, listing what was. So the schema is

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Scenario test suites (`hydrosim test`): expectations in scenario files checked against the runs'
 # summaries, baselines, the parallel runner and the JUnit report. Above mechanism, whose
 # scenarios it runs too.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/suite/Expectations.h>
 
 #include <hydrosim/spec/Units.h>

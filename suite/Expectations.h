@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A run's summary.json checked against its scenario's <expect> (spec/ExpectSpec.h): each
 // <index> against its min and max, and, with a baseline, every index of the summary against the

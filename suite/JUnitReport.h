@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The JUnit XML report of a `hydrosim test` run, the form CI systems read: one <testsuite>
 // "hydrosim" in <testsuites>, one <testcase> per scenario (name: the scenario's, classname: its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `hydrosim test`: every scenario file with an <expect> under the given files and folders (bench
 // and mechanism scenarios alike), each loaded and checked before anything runs (bad input, a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Parameter sweeps (`hydrosim sweep`): sweep files, the samples from a seed, the parallel and
 # resumable runner, shards and their merge, sweep.csv/json and the plots; bench and mechanism
 # scenarios alike. Above mechanism, report and run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `hydrosim sweep`: every sample of a sweep file (sweep/SweepSpec.h) applied to its scenario(s) as
 // --set overrides, all loaded and checked before the first run (InputError naming the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Sweep files (root <sweep>, docs/sweeps.md): a base scenario or the four-controller comparison
 // of one trajectory, and parameters addressed by --set paths, each varied by a list, a grid or a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // MECHANISMS.md "Reference mechanism 1": the C50/30 single-rod cylinder written out as literals,
 // on PLANT.md's valve and fluid, for the tests that check the program against it.

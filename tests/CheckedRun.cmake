@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # run(COMMAND ...): executes a command from a ctest script and stops the test with the command
 # line and everything it printed if it fails.
 function(run)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Running the hydrosim executable from a test: its exit code and what it printed.
 #include <cstdlib>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Composed controllers in a test: makeController's product as the ComposedController it is (for
 // its state getters), and a plausible closed-loop-like input sequence to feed it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // MECHANISMS.md "Reference mechanism 3": the hexapod's leg attachment points, written out for
 // the tests that check the program against hand statics and modes. Leg i joins B_i (Ground,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Loading a scenario text in a test: the InputError message, or "" when it loads.
 #include <hydrosim/spec/ScenarioLoader.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Configures, builds and runs tests/subproject (hydrosim through add_subdirectory in a parent with
 # its own flags, missing dependencies and the opposite NDEBUG setting), then checks that only the
 # linked layers were built; then configures it once more with only urdfdom missing.

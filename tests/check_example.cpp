@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // examples/boom, built out of tree against an installed hydrosim (tests/install_and_build_example.cmake
 // runs it first), must hold the boom at the reference stroke with the load pressure of its statics,
 // computed here from the example's geometry without Simbody.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # ctest fixture: installs this build of hydrosim into a fresh prefix, then configures, builds and
 # runs examples/boom out of tree against it through find_package(hydrosim), exactly as a user would.
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P install_and_build_example.cmake

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shared scaffolding of the physics tests (tests/test_physics_*.cpp): a bench built exactly as a
 // user embedding the actuator would build it, and a precise integration helper. Nothing here

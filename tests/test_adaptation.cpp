@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OFALuGre's parameter adaptation (CONTROLLERS.md steps 4-5: theta = [sigma0, sigma1, sigma2]/M,
 // phi1 = [z^1, x^2 - N(x^2) z^2, x^2], theta^' = Proj(-Gamma phi1 e^2)) in an idealised plant, the
 // controller's own design model integrated here (no Simbody):

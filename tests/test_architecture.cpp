@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The layers of docs/architecture.md: each folder includes only the layers below it, and the
 // Simbody-free layers (physics, control, spec) include no Simbody header, so a controller can be
 // built for a rig without Simbody.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The hydrosim executable: outputs, determinism, exit codes and error messages.
 #include "CliHarness.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `hydrosim compare` and the plots: on four short PI scenarios with different gains standing in
 // for the four controllers' files (2.1 s each, just over one reference period), never on the
 // shipped 50 s scenarios.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `hydrosim compare boom`: the four shipped boom files (8 s each, about 0.2 s of wall time), their
 // per-actuator table, compare.json against each run's own summary.json, the log-axis error plot,
 // and the refusals (an unknown name, four files whose actuators differ).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The blocks a composed controller is made of (control/estimators, control/friction,
 // control/adaptation, control/laws), each against its header's equation evaluated independently
 // here; the composition rules (compositionError); and the composed controller's state as

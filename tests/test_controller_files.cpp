@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper-gains scenario set loads with the paper's Sect. 4 gains for each controller type.
 #include <hydrosim/spec/ScenarioLoader.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The shipped tuned controllers on the default plant and the paper's normal trajectory: each
 // tracks, none saturates, and friction compensation is what separates OFALuGre from OFAC.
 #include <hydrosim/spec/ScenarioLoader.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The digital loop: zero-order hold at the sample instants, the PI law, the sensor, the
 // reference's derivatives, the tracking indexes.
 #include <hydrosim/control/PIController.h>

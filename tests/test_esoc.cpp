@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ESOC (CONTROLLERS.md "ESOC", Yao, Jiao, Ma, IEEE TIE 2014): the extended state observer alone
 // (exact discretisation, convergence at the rate its poles give), the AutoDiff derivative of the
 // virtual control, the control law, and the closed loop on the default Simbody plant. The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How a run that fails says so: integrator failures in words on one line (Simbody's own text only
 // with --verbose), and compare's wall-time bound.
 #include "CliHarness.h"

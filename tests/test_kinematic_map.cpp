@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The kinematic map from mechanism coordinates to actuator lengths and their time derivatives
 // (mechanism/KinematicMap): against the closed form for the boom, against central differences
 // for the hexapod, and against Simbody's own kinematics for the excavator and the hexapod.

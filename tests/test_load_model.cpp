@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The controllers' model of a mechanism (mechanism/MechanismLoadModel, MECHANISM-CONTROL.md),
 // against numbers computed independently of it:
 //   - p(q) against the static start's forces (mechanism/StaticForces, which solves J^T F = -f from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pictures of a mechanism's motion (report/MechanismPictures.h) from synthetic frames: a bar
 // rotating about the origin, pushed by one cylinder, and a spatial platform on six. gnuplot draws
 // them here (as in test_compare.cpp); the GIF and PNG files are read back by their block structure.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The shipped mechanism scenarios (scenarios/mechanisms/*_pi.xml) end to end, against numbers
 // computed in this file from MECHANISMS.md's geometry and never from the code under test:
 //   - the boom's first timeseries.csv row at its hand-statics chamber pressures;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The default numerics (Runge-Kutta 3 at the scenarios' accuracy, 3e-3, and the bristle rate cap)
 // against the exact LuGre plant integrated tightly: the tracking indexes must agree.
 #include <hydrosim/spec/ScenarioLoader.h>

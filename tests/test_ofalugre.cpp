@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OFALuGre / OFAC building blocks: the AD rate of a2, projection, the velocity observer's
 // frequency response, the friction observer against the plant's bristle, OFAC = OFALuGre with
 // the observers forced to zero. The controllers are the named compositions (control/

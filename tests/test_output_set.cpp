@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The output folder as a whole (report/OutputSet.h): written into a staging sibling and swapped
 // into place in one step, so a reader sees the previous complete set or the new one; a failed run
 // leaves the previous set as it was and no temporary behind; a killed run's staging folder is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Physics of the friction (PLANT.md "Friction", modified continuous LuGre), each test against a
 // number derived here from the formulas (g_s, N, the bristle ODE), never from the program:
 //   - the steady-sliding force g_s(v) + sigma2 v at prescribed velocities, exact and rate-capped,

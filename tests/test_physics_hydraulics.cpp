@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Physics of the hydraulic half of the plant (PLANT.md "Hydraulics"), each test against a number
 // derived here from the formulas, never from the program's output:
 //   - the small-signal hydraulic natural frequency sqrt(4 be A^2 / (Vt M)) and its 1/sqrt(M) law,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The actuator in mechanisms, each test against a number derived here from physics:
 //   - the end stops hold the rod inside the stroke under full command (penetration bounded by the
 //     contact stiffness, the hydraulic force and the impact energy; the stalled penetration from

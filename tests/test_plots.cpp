@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plots' data reduction (m4Envelope) and the scripts built from in-memory results: no gnuplot
 // is run here (test_compare.cpp draws the PNGs).
 #include "CliHarness.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pressure channel's identifier (control/estimators/PressureChannelIdentifier.h): its least
 // squares recover a leakage coefficient and a flow-gain factor from a disturbance built as the
 // header's regression says, keep them within the declared bounds, and in closed loop on the bench

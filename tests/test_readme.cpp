@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The embedding section of docs/building-and-embedding.md shows examples/boom, which the package test builds and checks
 // (tests/check_example.cpp): the shown code must be that example's files, character for character.
 #include <gtest/gtest.h>

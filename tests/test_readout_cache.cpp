@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The actuator's readout is one evaluation cached in the State per realization. It must never be
 // stale: each input it depends on (the Z states, the command, the rod's position and velocity,
 // the time through the external load) must invalidate it. Expected values come from the inputs set

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scenario/plant XML loading: shipped files, units, every class of bad input, --set overrides.
 #include "CliHarness.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `hydrosim test` and <expect> in scenario files (spec/ExpectSpec.h, suite/): limits on the
 // indexes, baselines with a tolerance, expected divergence, bad expectations as bad input before
 // anything runs, the JUnit report, the same report for any --jobs, folder discovery, mechanism

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The tests' scratch folders (tests/CliHarness.h scratch()): under the build tree's test area,
 // removed when the test that made them passes, kept and named when it fails. A GoogleTest
 // listener does the removal at the end of each test, so a test needs no clean-up of its own.

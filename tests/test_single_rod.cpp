@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The single-rod (differential) cylinder of MECHANISMS.md, each test against a number derived here
 // from MECHANISMS.md's equations and the C50/30 cylinder's literal figures, never from the program:
 //   - closed valve: each chamber's compressibility invariant P + be ln V (exact, not linearised),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The controllers' design model of a single-rod cylinder (control/HydraulicDesignModel.h), each
 // test against numbers computed here from MECHANISMS.md's and PLANT.md's equations, never from
 // the model's own formulas:

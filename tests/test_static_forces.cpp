@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The actuator forces that hold a mechanism at rest (mechanism/StaticForces), against statics
 // computed in the test without Simbody: the boom's moment balance, the excavator's virtual work,
 // the hexapod's six-leg wrench balance at home and at a tilted pose.
@@ -154,8 +155,9 @@ TEST(StaticForces, HexapodAgainstTheWrenchBalance) {
         W << 0, 0, 300 * g, 0, 0, 0;
         const Eigen::Matrix<double, 6, 1> expected = A.fullPivLu().solve(W);
         for (int i = 0; i < 6; ++i) EXPECT_NEAR(F[std::size_t(i)], expected(i), 1e-7 * 300 * g) << "pose " << k << " leg " << i;
-        if (k == 0)
+        if (k == 0) {
             for (double f : F) EXPECT_NEAR(f, 572.9, 0.05);
+        }
     }
     // Five legs cannot hold a six-degree-of-freedom platform.
     legs.pop_back();

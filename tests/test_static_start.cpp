@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // MECHANISMS.md's static start on the hexapod: with the leg forces of staticActuatorForces set as
 // chamber pressures (HydraulicActuator::setStaticState) and every valve closed, the platform stays
 // where it is; started at P1 = P2 instead it drops onto its hydraulic springs. Internal leakage is

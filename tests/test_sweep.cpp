@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // hydrosim sweep (docs/sweeps.md): the sweep file's validation, the sample values a seed gives
 // (computed here from the documented transforms of std::mt19937_64), the Latin hypercube's
 // strata, and the runner: job counts, resume, shards and merge giving byte-identical files.

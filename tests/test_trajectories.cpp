@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // References beyond the paper's: sine, and a table of points through a quintic spline, as files
 // describe them and as the controllers get them (value and three derivatives).
 #include "CliHarness.h"

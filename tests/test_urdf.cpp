@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // URDF mechanisms (mechanism/UrdfMechanism), each test against numbers computed here by hand,
 // not with the class's own frame arithmetic:
 //   - a pendulum whose axis is given in a rotated joint frame and whose centre of mass and inertia

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The adaptation block of a composed controller (control/ComposedController): it holds theta, the
 // friction parameters per unit mass in the paper's grouping [sigma0, sigma1, sigma2]/M

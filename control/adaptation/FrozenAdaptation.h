@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // theta held at theta(0): the same law with its adaptation off (the comparison that shows what
 // the adaptation does). State: theta [1/s^2, 1/s, 1/s, -], constant.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/control/adaptation/ProjectionAdaptation.h>
 
 #include <hydrosim/control/numerics/Projection.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's adaptation law (Eq. 11-14, 29): theta' = Proj(-Gamma phi e^2), each estimate kept in
 // [theta_min, theta_max] by the discontinuous projection (control/numerics/Projection.h). Across a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The friction dual observer (Tan & Kanellakopoulos; the paper's Eq. 16-17, learning functions
 // recovered from its proof, Eq. 52-54; CONTROLLERS.md step 3):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The ESOC's state estimates (CONTROLLERS.md "ESOC"; paper Eq. 45-47): the extended state
 // observer control/estimators/ExtendedStateObserver gives x^2 = xh2, x^3 = xh3 and d = xh4, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The 4th-order extended state observer of the ESOC (Yao, Jiao, Ma, IEEE TIE 2014, the paper's
 // ref. [33]; the paper's Eq. 45-47; CONTROLLERS.md "ESOC"), on the controllers' design model

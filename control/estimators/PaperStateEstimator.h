@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's state estimates (CONTROLLERS.md steps 1 and 7): the discontinuous velocity observer
 // of Eq. 15 (control/estimators/VelocityObserver) for x^2, and x^3 from the design model alone,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // An indirect estimate of two hydraulic parameters that the design model takes as known, from
 // the extended state observer (control/estimators/ESOStateEstimator): the cylinder's leakage

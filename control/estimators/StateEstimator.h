@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The state-estimator block of a composed controller (control/ComposedController): from the
 // sampled position y it estimates, at each sample,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Discontinuous velocity observer (Xian, de Queiroz, Dawson, McIntyre, Automatica 2004; the
 // paper's Eq. 15), with x~1 = y - x^1 (CONTROLLERS.md: measurement minus estimate):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // An optional band limit on the friction feedforward (docs/controllers.md): a first-order filter
 //   F' = w_f (target - F)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The friction-compensation block of a composed controller (control/ComposedController): its
 // estimate of the friction force per unit mass [m/s^2] that the law cancels, in the paper's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's LuGre friction compensation (CONTROLLERS.md steps 3-5; paper Eq. 16-17, 21, 28):
 // the dual observer control/estimators/DualFrictionObserver estimates the bristle state twice,

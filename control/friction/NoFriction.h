@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // No friction compensation: F/M = 0, nothing to adapt, no state.
 #include <hydrosim/control/friction/FrictionCompensation.h>

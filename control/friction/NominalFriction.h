@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The ESOC's fixed friction model (CONTROLLERS.md "ESOC"; paper Eq. 46): per unit mass
 //   F/M = (bv x^2 + fc atan(bs x1d')) / M

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's backstepping adaptive robust law (CONTROLLERS.md steps 2, 6, 8; paper Eq. 18-31):
 //   e1 = y - x1d,  x2eq = x1d' - k1 e1,  e^2 = x^2 - x2eq                               (Eq. 18)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The ESOC's backstepping law (Yao, Jiao, Ma, IEEE TIE 2014, the paper's ref. [33]; CONTROLLERS.md
 // "ESOC"), on an extended state observer's xh:

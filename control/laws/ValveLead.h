@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // An optional lead on a law's command (docs/controllers.md), for the servo valve's lag that the
 // design model leaves out (paper Eq. 8 takes xv = u / u_rated; PLANT.md's spool is second order,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Forward-mode automatic differentiation along one direction (Eigen's AutoDiff module): a scalar
 // carries its value and its rate along the direction, so evaluating a control law once on such

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Exact discretisation of a linear observer x' = A x + B w over one sample period Ts, for inputs
 // held constant (zero-order hold) or moving linearly between two samples (first-order hold):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Discontinuous projection (paper Eq. 11-14): the rate of an estimate on a bound is set to zero
 // when it points outward, so the estimate stays in [lo, hi] (property P1) and, for any rate, the

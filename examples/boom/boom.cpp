@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A boom hinged to the ground, lifted by one double-rod cylinder under PI control: the actuator
 // added to a user's own Simbody mechanism like a native force.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The libFuzzer build of the loaders: hydrosim's spec layer (with what it links) compiled by clang
 # with coverage, ASan and UBSan, and the fuzz target. Configured by run_fuzz.cmake:
 #   cmake -S tests/fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target over everything that reads untrusted text: the scenario and plant loaders
 // (XML, schema, units, cross-field checks), the unit parser, and --set overrides applied to a
 // real scenario. The first byte of an input picks the entry point ('0' to '3', see kinds below),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Builds the libFuzzer target (tests/fuzz) with clang, seeds it from scenarios/, replays the
 # regression inputs, then fuzzes for SECONDS and prints the executions and the coverage reached.
 # Fails on any finding (the input is kept in WORK_DIR, named in the message).

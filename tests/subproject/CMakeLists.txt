@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # A parent project that takes hydrosim in with add_subdirectory (tests/build_as_subproject.cmake
 # configures it): it has its own flags and cache variables and the NDEBUG setting opposite to the
 # Simbody's, finds no tinyxml2, nlohmann_json, CLI11 or GTest, and links hydrosim::control and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Uses one Simbody-free controller and the force element: compiled with the parent's NDEBUG
 // setting, which is the opposite of Simbody's, it runs only if hydrosim's targets made it match.
 #include <hydrosim/control/PIController.h>
