@@ -18,18 +18,22 @@ std::vector<std::filesystem::path>& made() {
     return dirs;
 }
 
+// At the end of a test: its scratch folders removed if it passed, kept and named if not.
+void endScratch(bool passed, const std::string& test) {
+    for (const std::filesystem::path& d : made()) {
+        if (passed) {
+            std::error_code ec;
+            std::filesystem::remove_all(d, ec);
+        } else {
+            std::cerr << "[ scratch  ] kept for the failed test " << test << ": " << d.string() << "\n";
+        }
+    }
+    made().clear();
+}
+
 class ScratchCleaner : public ::testing::EmptyTestEventListener {
     void OnTestEnd(const ::testing::TestInfo& info) override {
-        for (const std::filesystem::path& d : made()) {
-            if (info.result()->Passed()) {
-                std::error_code ec;
-                std::filesystem::remove_all(d, ec);
-            } else {
-                std::cerr << "[ scratch  ] kept for the failed test " << info.test_suite_name() << "." << info.name() << ": "
-                          << d.string() << "\\n";
-            }
-        }
-        made().clear();
+        endScratch(info.result()->Passed(), std::string(info.test_suite_name()) + "." + info.name());
     }
 };
 
@@ -52,21 +56,23 @@ std::filesystem::path scratch(const std::string& suite, const std::string& name)
 
 namespace {
 
-std::filesystem::path kept;
+using hydrosim::testing::endScratch;
+using hydrosim::testing::scratch;
 
-// The first of the pair makes a folder and passes; the second, run after it in the same process
-// (GoogleTest keeps a file's order), finds it gone. Under ctest each test is a process of its own,
-// so there the second only checks that its own folder lies under the build tree.
 TEST(Scratch, AFolderIsUnderTheBuildTreeAndGoneOnceItsTestPassed) {
-    kept = hydrosim::testing::scratch("scratch", "pass");
-    EXPECT_TRUE(std::filesystem::is_directory(kept));
-    EXPECT_EQ(kept.parent_path(), std::filesystem::current_path() / "scratch");
-    EXPECT_NE(kept.string().rfind(std::filesystem::temp_directory_path().string(), 0), 0u) << kept;
+    const std::filesystem::path d = scratch("scratch", "pass");
+    EXPECT_TRUE(std::filesystem::is_directory(d));
+    EXPECT_EQ(d.parent_path(), std::filesystem::current_path() / "scratch");
+    EXPECT_NE(d.string().rfind(std::filesystem::temp_directory_path().string(), 0), 0u) << d;
+    endScratch(true, "Scratch.pass");
+    EXPECT_FALSE(std::filesystem::exists(d)) << d;
 }
 
-TEST(Scratch, TheFolderOfTheTestBeforeIsGone) {
-    if (kept.empty()) GTEST_SKIP() << "run alone (ctest): the test before ran in another process";
-    EXPECT_FALSE(std::filesystem::exists(kept)) << kept;
+TEST(Scratch, AFailedTestsFolderIsKept) {
+    const std::filesystem::path d = scratch("scratch", "fail");
+    endScratch(false, "Scratch.fail");
+    EXPECT_TRUE(std::filesystem::is_directory(d)) << d;
+    std::filesystem::remove_all(d);
 }
 
 } // namespace

@@ -19,7 +19,7 @@ struct ValveLeadParameters {
 
 class ValveLead {
 public:
-    ValveLead(const ValveLeadParameters& p, double samplePeriod_s) : p_(p), gain_(p.timeConstant_s / samplePeriod_s) {
+    ValveLead(const ValveLeadParameters& p, double samplePeriod_s) : gain_(p.timeConstant_s / samplePeriod_s) {
         if (!(p.timeConstant_s >= 0) || !std::isfinite(p.timeConstant_s))
             throw std::invalid_argument("ValveLead: time constant must be >= 0 s and finite");
     }
@@ -33,7 +33,6 @@ public:
     }
 
 private:
-    ValveLeadParameters p_;
     double gain_;   // tau / Ts
     double last_V_ = 0;
     bool started_ = false;
