@@ -48,7 +48,7 @@ hydrosim_find(urdfdom)   # Debian's liburdfdom-dev, for mechanism/ (URDF files)
 # Headers are included as <hydrosim/LAYER/NAME.h> inside the project as outside it: the build
 # tree's include folder holds hydrosim/LAYER as links to the source folders, and config.h.
 set(HYDROSIM_BUILD_INCLUDE_DIR "${PROJECT_BINARY_DIR}/include")
-set(HYDROSIM_LAYERS physics control forces model spec run report mechanism suite sweep)
+set(HYDROSIM_LAYERS physics control forces model input run report mechanism suite sweep)
 file(MAKE_DIRECTORY "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim")
 foreach(layer IN LISTS HYDROSIM_LAYERS)
   file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${layer}" "${HYDROSIM_BUILD_INCLUDE_DIR}/hydrosim/${layer}" SYMBOLIC)
@@ -92,10 +92,10 @@ if(TARGET SimTKsimbody)
   endif()
 endif()
 if(TARGET hydrosim_control AND TARGET tinyxml2::tinyxml2)
-  add_subdirectory(spec)
+  add_subdirectory(input)
 endif()
 set(HYDROSIM_MECHANISM_TARGET)
-if(TARGET hydrosim_model AND TARGET hydrosim_spec)
+if(TARGET hydrosim_model AND TARGET hydrosim_input)
   add_subdirectory(run)
   if(TARGET nlohmann_json::nlohmann_json)
     add_subdirectory(report)
@@ -108,7 +108,7 @@ if(TARGET hydrosim_model AND TARGET hydrosim_spec)
     # Everything a consumer needs: the force element, controllers, the Simbody adapter, scenario
     # loading, running and outputs, URDF mechanisms and what runs them, sweeps and test suites (in
     # a subproject only if urdfdom is there).
-    hydrosim_layer(hydrosim PUBLIC ${HYDROSIM_MECHANISM_TARGET} hydrosim::report hydrosim::run hydrosim::spec
+    hydrosim_layer(hydrosim PUBLIC ${HYDROSIM_MECHANISM_TARGET} hydrosim::report hydrosim::run hydrosim::input
                    hydrosim::model hydrosim::forces hydrosim::control hydrosim::physics)
   endif()
 endif()

@@ -24,8 +24,8 @@
 #include <hydrosim/model/BenchSystem.h>
 #include <hydrosim/model/ControllerEventHandler.h>
 
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <hydrosim/run/ScenarioSystem.h>
 #include <hydrosim/run/Simulation.h>

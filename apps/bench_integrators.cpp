@@ -22,7 +22,7 @@
 #include <hydrosim/physics/ActuatorParameters.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/MechanismSimulation.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <CLI/CLI.hpp>

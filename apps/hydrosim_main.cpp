@@ -19,8 +19,9 @@
 #include <hydrosim/report/Plots.h>
 #include <hydrosim/report/RunEnvelopes.h>
 #include <hydrosim/report/TimeseriesWriter.h>
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/PlantParameter.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/XmlFile.h>
 #include <hydrosim/suite/JUnitReport.h>
 #include <hydrosim/suite/ScenarioSuite.h>
 #include <hydrosim/sweep/Sweep.h>
@@ -366,9 +367,20 @@ CLI::App* addSweep(CLI::App& app, Options& o) {
     return sweep;
 }
 
+CLI::App* addParameters(CLI::App& app) {
+    return app.add_subcommand("parameters",
+                              "print every plant parameter: its --set path, default, accepted values and meaning "
+                              "(the table of docs/scenario-files.md)");
+}
+
 // The chosen command, its failures turned into the exit codes of this file's header.
-int runChosen(const Options& o, CLI::App& run, CLI::App& compare, CLI::App& test, CLI::App& sweep) {
+int runChosen(const Options& o, CLI::App& run, CLI::App& compare, CLI::App& test, CLI::App& sweep,
+              CLI::App& parameters) {
     try {
+        if (parameters) {
+            std::fputs(hydrosim::plantParameterTable().c_str(), stdout);
+            return 0;
+        }
         if (run) return runCommand(o.scenarioFile, o.outDir, o.sets, o.maxWall_s);
         if (compare) return compareCommand(o.trajectory, o.outDir, o.sets, o.scenariosDir, o.jobs, o.maxWall_s);
         if (test) return testCommand(o.testPaths, o.jobs, o.junit, o.updateBaselines);
@@ -401,12 +413,13 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     Options o;
     app.add_flag("-v,--verbose", o.verbose, "on a failure, also print what the integrator said (several lines)");
-    CLI::App *run = addRun(app, o), *compare = addCompare(app, o), *test = addTest(app, o), *sweep = addSweep(app, o);
+    CLI::App *run = addRun(app, o), *compare = addCompare(app, o), *test = addTest(app, o), *sweep = addSweep(app, o),
+             *parameters = addParameters(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? 0 : kExitBadInput;
     }
-    return runChosen(o, *run, *compare, *test, *sweep);
+    return runChosen(o, *run, *compare, *test, *sweep, *parameters);
 }

@@ -18,5 +18,5 @@ hydrosim_layer(mechanism
     MechanismLoadModel.cpp
     MechanismOutputs.cpp
     MechanismComparison.cpp
-  PUBLIC hydrosim::report hydrosim::run hydrosim::model hydrosim::forces hydrosim::spec)
+  PUBLIC hydrosim::report hydrosim::run hydrosim::model hydrosim::forces hydrosim::input)
 target_link_libraries(hydrosim_mechanism PRIVATE urdfdom::urdfdom_model)

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/mechanism/MechanismLoader.h>
 
-#include <hydrosim/spec/ScenarioElements.h>
-#include <hydrosim/spec/Units.h>
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/ScenarioElements.h>
+#include <hydrosim/input/Units.h>
+#include <hydrosim/input/XmlFile.h>
 
 #include <tinyxml2.h>
 

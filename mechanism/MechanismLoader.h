@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Mechanism scenario files -> validated MechanismSpec, with the checks of the bench's scenario
-// files (spec/ScenarioLoader.h: every element and attribute known, every value with its unit,
+// files (input/ScenarioLoader.h: every element and attribute known, every value with its unit,
 // every error an InputError "FILE:LINE: <element> attribute 'name': expected ..., got ...") and
 // those against the URDF it names: links, coordinates, and the strokes the reference asks for.
 // The format is in docs/mechanisms.md.
 #include <hydrosim/mechanism/MechanismSpec.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include <string>
 #include <vector>
@@ -17,7 +17,7 @@ namespace hydrosim {
 // text is not one (the bench's loader then says what is wrong with it).
 bool isMechanismScenario(const std::string& xmlText);
 
-// overrides: --set PATH=VALUE as for the bench (spec/ScenarioLoader.h), on the scenario file's
+// overrides: --set PATH=VALUE as for the bench (input/ScenarioLoader.h), on the scenario file's
 // elements below <scenario>; a path into an <actuator> names it by its name,
 // "actuator[boom].controller.law.kp", and "plant.*" is not available (the plants are per actuator).
 MechanismSpec loadMechanismScenario(const std::string& file, const std::vector<Override>& overrides = {});

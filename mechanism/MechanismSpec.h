@@ -7,7 +7,7 @@
 // joint's x, y, z, roll, pitch, yaw), given as offsets from the initial pose.
 #include <hydrosim/mechanism/KinematicMap.h>
 #include <hydrosim/mechanism/UrdfMechanism.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <memory>
 #include <optional>

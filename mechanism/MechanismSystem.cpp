@@ -5,7 +5,7 @@
 #include <hydrosim/mechanism/StrokeReference.h>
 #include <hydrosim/run/ScenarioSystem.h>
 #include <hydrosim/run/Simulation.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include <cmath>
 #include <cstdio>

@@ -2,8 +2,8 @@
 #include <hydrosim/mechanism/UrdfMechanism.h>
 
 #include <hydrosim/mechanism/UrdfReader.h>
-#include <hydrosim/spec/ScenarioLoader.h> // InputError
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/ScenarioLoader.h> // InputError
+#include <hydrosim/input/XmlFile.h>
 
 #include <algorithm>
 #include <cmath>

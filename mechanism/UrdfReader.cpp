@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/mechanism/UrdfReader.h>
 
-#include <hydrosim/spec/ScenarioLoader.h> // InputError
-#include <hydrosim/spec/XmlFile.h>
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ScenarioLoader.h> // InputError
+#include <hydrosim/input/XmlFile.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>

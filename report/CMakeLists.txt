@@ -12,4 +12,4 @@ hydrosim_layer(report
     Plots.cpp
     MechanismPictures.cpp
     Comparison.cpp
-  PUBLIC hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json)
+  PUBLIC hydrosim::run hydrosim::input nlohmann_json::nlohmann_json)

@@ -12,7 +12,7 @@
 #include <hydrosim/report/OutputSet.h>
 #include <hydrosim/report/PaperResults.h>
 #include <hydrosim/report/RunEnvelopes.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <nlohmann/json.hpp>

@@ -7,4 +7,4 @@ hydrosim_layer(run
     Simulation.cpp
     IntegratorFailure.cpp
     Metrics.cpp
-  PUBLIC hydrosim::model hydrosim::spec)
+  PUBLIC hydrosim::model hydrosim::input)

@@ -3,7 +3,7 @@
 // An integrator's exception in words. Simbody's text names C++ methods, source lines and
 // conditions over several lines; what it means for the run fits on one line, which is what a
 // SimulationFailure says (the text itself is kept as its details; hydrosim --verbose prints them).
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <string>
 

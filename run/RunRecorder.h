@@ -10,7 +10,7 @@
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/run/RowSink.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <chrono>
 #include <cmath>
@@ -29,7 +29,7 @@ public:
 
     const ScenarioSpec& spec() const { return spec_; }
     bool record(const SampleRecord& r, const Controller& c) override;
-    // Stop the run when the integrator takes more than kMaxStepsPerSample (spec/ScenarioSpec.h,
+    // Stop the run when the integrator takes more than kMaxStepsPerSample (input/ScenarioSpec.h,
     // whose bound loading checks the plant's time scales against) attempted steps a sample over a
     // window of kStepWindow samples: a plant too stiff for it that loading cannot foresee (stiff
     // only at times, or through the error control) would otherwise run for hours. Counted, not

@@ -4,7 +4,7 @@
 // load and bench the spec describes, assembled by model/BenchSystem.
 #include <hydrosim/control/Controller.h>
 #include <hydrosim/model/BenchSystem.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <hydrosim/forces/SimbodyAbi.h>
 

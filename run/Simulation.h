@@ -5,7 +5,7 @@
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/run/RowSink.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <chrono>
 #include <cmath>

@@ -7,5 +7,5 @@ hydrosim_layer(suite
     Expectations.cpp
     ScenarioSuite.cpp
     JUnitReport.cpp
-  PUBLIC hydrosim::mechanism hydrosim::report hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json
+  PUBLIC hydrosim::mechanism hydrosim::report hydrosim::run hydrosim::input nlohmann_json::nlohmann_json
          tinyxml2::tinyxml2)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/suite/Expectations.h>
 
-#include <hydrosim/spec/Units.h>
+#include <hydrosim/input/Units.h>
 
 #include <cmath>
 #include <cstdio>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// A run's summary.json checked against its scenario's <expect> (spec/ExpectSpec.h): each
+// A run's summary.json checked against its scenario's <expect> (input/ExpectSpec.h): each
 // <index> against its min and max, and, with a baseline, every index of the summary against the
 // baseline's value: lower is better for all of them, so an index may exceed its baseline by at
 // most the relative tolerance (and by 1e-9 absolute, for indexes that are 0). Plain JSON in, plain
 // results out: no Simbody, no files but the baseline's.
-#include <hydrosim/spec/ExpectSpec.h>
+#include <hydrosim/input/ExpectSpec.h>
 
 #include <nlohmann/json.hpp>
 

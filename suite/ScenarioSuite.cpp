@@ -7,8 +7,8 @@
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/run/ParallelRuns.h>
 #include <hydrosim/run/Simulation.h>
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/XmlFile.h>
 
 #include <tinyxml2.h>
 

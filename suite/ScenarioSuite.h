@@ -6,7 +6,7 @@
 // against its expectations (suite/Expectations). Results come in the order of the files (sorted
 // within a folder), whatever the number of jobs, so the report is the same for any --jobs.
 #include <hydrosim/mechanism/MechanismSpec.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 #include <hydrosim/suite/Expectations.h>
 
 #include <nlohmann/json.hpp>

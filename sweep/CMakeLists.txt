@@ -8,4 +8,4 @@ hydrosim_layer(sweep
     Sweep.cpp
     SweepOutputs.cpp
     SweepPlots.cpp
-  PUBLIC hydrosim::mechanism hydrosim::report hydrosim::run hydrosim::spec nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+  PUBLIC hydrosim::mechanism hydrosim::report hydrosim::run hydrosim::input nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

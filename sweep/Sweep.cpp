@@ -12,8 +12,8 @@
 #include <hydrosim/run/ParallelRuns.h>
 #include <hydrosim/run/RowSink.h>
 #include <hydrosim/run/Simulation.h>
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/XmlFile.h>
 
 #include <cmath>
 #include <cstdio>

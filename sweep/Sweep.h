@@ -12,7 +12,7 @@
 // Unlike `run` and `compare`, DIR is not replaced as a whole (report/OutputSet.h): it keeps the
 // finished samples, which is what makes a sweep resumable; each file in it is replaced whole.
 #include <hydrosim/mechanism/MechanismSpec.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 #include <hydrosim/sweep/SweepSpec.h>
 
 #include <nlohmann/json.hpp>

@@ -5,7 +5,7 @@
 #include <hydrosim/sweep/SweepInternal.h>
 
 #include <hydrosim/report/OutputFiles.h>
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/XmlFile.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/sweep/SweepSpec.h>
 
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/XmlFile.h>
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/XmlFile.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <tinyxml2.h>
 

@@ -6,7 +6,7 @@
 // "FILE:LINE: <element> attribute 'x': expected ..., got ..."). The samples are generated here,
 // up front, from the seed with hydrosim's own transforms of std::mt19937_64 output (no
 // std::*_distribution, whose algorithms differ between standard libraries).
-#include <hydrosim/spec/Units.h>
+#include <hydrosim/input/Units.h>
 
 #include <cstdint>
 #include <random>

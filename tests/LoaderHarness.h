@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Loading a scenario text in a test: the InputError message, or "" when it loads.
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include <string>
 #include <vector>

@@ -14,7 +14,7 @@ run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/subproject" -B "${WORK_DIR}" -DHYDR
     -DPARENT_NDEBUG=${PARENT_NDEBUG} -DHYDROSIM_SIMBODY_ROOT=${SIMBODY_ROOT} ${disabled})
 run(${CMAKE_COMMAND} --build "${WORK_DIR}" -j2)
 run("${WORK_DIR}/app")
-foreach(layer model spec mechanism run report)
+foreach(layer model input mechanism run report)
   file(GLOB_RECURSE built "${WORK_DIR}/*libhydrosim_${layer}.a")
   if(built)
     message(FATAL_ERROR "hydrosim::${layer} was built though the parent does not link it: ${built}")

@@ -21,7 +21,7 @@ foreach(header hydrosim/hydrosim.h hydrosim/config.h hydrosim/forces/HydraulicAc
   endif()
 endforeach()
 # The parsers and writers are internal: not installed, and no installed header names tinyxml2.
-foreach(header hydrosim/spec/XmlFile.h hydrosim/spec/XmlSchema.h hydrosim/spec/ReaderSupport.h
+foreach(header hydrosim/input/XmlFile.h hydrosim/input/XmlSchema.h hydrosim/input/ReaderSupport.h
                hydrosim/report/TimeseriesWriter.h hydrosim/run/RunRecorder.h)
   if(EXISTS "${WORK_DIR}/prefix/include/${header}")
     message(FATAL_ERROR "the install has include/${header}, an internal header")

@@ -19,17 +19,17 @@ TEST(Architecture, EveryLayerIncludesOnlyTheLayersBelowIt) {
         {"control", {"control", "physics"}},
         {"forces", {"forces", "physics", "config.h"}},
         {"model", {"model", "forces", "control", "physics"}},
-        {"spec", {"spec", "control", "physics"}},
-        {"mechanism", {"mechanism", "report", "run", "model", "forces", "spec", "control", "physics"}},
-        {"run", {"run", "model", "spec", "forces", "control", "physics"}},
-        {"report", {"report", "run", "model", "spec", "forces", "control", "physics"}},
-        {"suite", {"suite", "mechanism", "report", "run", "model", "spec", "forces", "control", "physics"}},
-        {"sweep", {"sweep", "mechanism", "report", "run", "model", "spec", "forces", "control", "physics"}},
+        {"input", {"input", "control", "physics"}},
+        {"mechanism", {"mechanism", "report", "run", "model", "forces", "input", "control", "physics"}},
+        {"run", {"run", "model", "input", "forces", "control", "physics"}},
+        {"report", {"report", "run", "model", "input", "forces", "control", "physics"}},
+        {"suite", {"suite", "mechanism", "report", "run", "model", "input", "forces", "control", "physics"}},
+        {"sweep", {"sweep", "mechanism", "report", "run", "model", "input", "forces", "control", "physics"}},
         {"apps",
-         {"hydrosim.h", "suite", "sweep", "report", "run", "mechanism", "model", "spec", "forces", "control",
+         {"hydrosim.h", "suite", "sweep", "report", "run", "mechanism", "model", "input", "forces", "control",
           "physics"}},
     };
-    const std::set<std::string> simbodyFree = {"physics", "control", "spec"};
+    const std::set<std::string> simbodyFree = {"physics", "control", "input"};
     const std::regex include(R"(^\s*#\s*include\s*<(hydrosim/([^/>]+)|Simbody\.h|SimTK[^>]*)[^>]*>)");
     int files = 0;
     for (const auto& [layer, deps] : allowed) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The paper-gains scenario set loads with the paper's Sect. 4 gains for each controller type.
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include <gtest/gtest.h>
 

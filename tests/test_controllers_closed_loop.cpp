@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The shipped tuned controllers on the default plant and the paper's normal trajectory: each
 // tracks, none saturates, and friction compensation is what separates OFALuGre from OFAC.
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>

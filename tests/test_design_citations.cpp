@@ -35,7 +35,7 @@ bool isCited(const fs::path& p) {
 // Every file that may cite a design document.
 std::vector<fs::path> citingFiles(const fs::path& root) {
     std::vector<fs::path> files = {root / "README.md", root / "CONTRIBUTING.md", root / "CMakeLists.txt"};
-    for (const char* dir : {"physics", "control", "forces", "model", "spec", "run", "report", "mechanism", "suite",
+    for (const char* dir : {"physics", "control", "forces", "model", "input", "run", "report", "mechanism", "suite",
                             "sweep", "apps", "tests", "examples", "cmake", "scenarios", "docs", "tools"})
         for (const auto& e : fs::recursive_directory_iterator(root / dir))
             if (e.is_regular_file() && (isCited(e.path()) || e.path().parent_path().filename() == "tools"))

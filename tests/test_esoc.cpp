@@ -13,7 +13,7 @@
 #include <hydrosim/model/AtanSineTrajectory.h>
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 #include <hydrosim/model/BenchSystem.h>
 
 #include <Eigen/Eigenvalues>

@@ -38,7 +38,7 @@ TEST(Licence, EverySourceFileNamesTheApacheLicence) {
 
     std::vector<fs::path> files = {root / "CMakeLists.txt", root / "tools" / "bootstrap", root / "tools" / "sanitize",
                                    root / "tools" / "benchmark", root / ".ci" / "run"};
-    for (const char* dir : {"physics", "control", "forces", "model", "spec", "run", "report", "mechanism", "suite",
+    for (const char* dir : {"physics", "control", "forces", "model", "input", "run", "report", "mechanism", "suite",
                             "sweep", "apps", "tests", "examples", "cmake"})
         for (const auto& e : fs::recursive_directory_iterator(root / dir))
             if (e.is_regular_file() && isSource(e.path())) files.push_back(e.path());

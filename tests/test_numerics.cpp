@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The default numerics (Runge-Kutta 3 at the scenarios' accuracy, 3e-3, and the bristle rate cap)
 // against the exact LuGre plant integrated tightly: the tracking indexes must agree.
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>

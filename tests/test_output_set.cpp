@@ -10,7 +10,7 @@
 #include <hydrosim/report/OutputSet.h>
 #include <hydrosim/report/Plots.h>
 #include <hydrosim/report/RunEnvelopes.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/report/TimeseriesWriter.h>
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // identify the plant's leakage and valve gain that the design model does not know.
 #include <hydrosim/control/estimators/PressureChannelIdentifier.h>
 #include <hydrosim/run/Simulation.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include <gtest/gtest.h>
 

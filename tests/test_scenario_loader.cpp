@@ -6,9 +6,9 @@
 
 #include <hydrosim/sweep/Sweep.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/Units.h>
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/Units.h>
+#include <hydrosim/input/XmlFile.h>
 
 #include <gtest/gtest.h>
 

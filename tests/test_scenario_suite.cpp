@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// `hydrosim test` and <expect> in scenario files (spec/ExpectSpec.h, suite/): limits on the
+// `hydrosim test` and <expect> in scenario files (input/ExpectSpec.h, suite/): limits on the
 // indexes, baselines with a tolerance, expected divergence, bad expectations as bad input before
 // anything runs, the JUnit report, the same report for any --jobs, folder discovery, mechanism
 // indexes, and the checks themselves on hand-written summaries. The scenarios are 1 s bench runs

@@ -19,7 +19,7 @@
 #include <hydrosim/control/HydraulicDesignModel.h>
 #include <hydrosim/control/PIController.h>
 #include <hydrosim/run/RunRecorder.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include "C5030.h"
 

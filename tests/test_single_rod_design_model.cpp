@@ -9,7 +9,7 @@
 //   - ESOC on the C50/30 on the bench tracks the normal trajectory far better than PI.
 #include <hydrosim/control/HydraulicDesignModel.h>
 #include <hydrosim/run/Simulation.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include "C5030.h"
 

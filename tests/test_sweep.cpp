@@ -4,7 +4,7 @@
 // strata, and the runner: job counts, resume, shards and merge giving byte-identical files.
 #include "CliHarness.h"
 
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/sweep/Sweep.h>
 #include <hydrosim/sweep/SweepSpec.h>
 

@@ -4,7 +4,7 @@
 #include "CliHarness.h"
 
 #include <hydrosim/model/TableTrajectory.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 //     angles, masses and inertias;
 //   - bad files: every error is one line naming the file, the line and the element.
 #include <hydrosim/mechanism/UrdfMechanism.h>
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
 #include <gtest/gtest.h>
 

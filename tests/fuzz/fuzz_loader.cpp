@@ -5,8 +5,8 @@
 // the rest is the text. Bad input must end in InputError or QuantityError (what the program turns
 // into exit 2); any other exception, a crash, a leak or undefined behaviour is a finding.
 // Built and run by tests/fuzz/run_fuzz.cmake; docs/tests.md "Fuzzing".
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/Units.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/Units.h>
 
 #include <cstddef>
 #include <cstdint>

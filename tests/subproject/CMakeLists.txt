@@ -33,7 +33,7 @@ endif()
 if(ONLY_URDFDOM_MISSING)
   # A parent with every dependency but urdfdom: only hydrosim::mechanism, hydrosim::suite and
   # hydrosim::sweep (which run mechanism scenarios too) are missing (configured, not built).
-  foreach(t hydrosim::physics hydrosim::control hydrosim::forces hydrosim::model hydrosim::spec hydrosim::run
+  foreach(t hydrosim::physics hydrosim::control hydrosim::forces hydrosim::model hydrosim::input hydrosim::run
             hydrosim::report hydrosim::hydrosim)
     if(NOT TARGET ${t})
       message(FATAL_ERROR "hydrosim as a subproject without urdfdom lacks ${t}, which does not need it")
@@ -44,7 +44,7 @@ if(ONLY_URDFDOM_MISSING)
   endif()
   return()
 endif()
-foreach(t hydrosim hydrosim-bench hydrosim_tests hydrosim::spec hydrosim::mechanism)
+foreach(t hydrosim hydrosim-bench hydrosim_tests hydrosim::input hydrosim::mechanism)
   if(TARGET ${t})
     message(FATAL_ERROR "hydrosim as a subproject defined ${t}, which needs what the parent does not have or want")
   endif()

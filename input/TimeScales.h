@@ -2,9 +2,9 @@
 #pragma once
 // The stiffness a scenario's plant puts on its integrator, checked before the run: an analysis of
 // the physics, apart from the file readers, which only hand it the fields it may blame.
-#include <hydrosim/spec/ScenarioElements.h> // PlantFields
-#include <hydrosim/spec/ScenarioSpec.h>
-#include <hydrosim/spec/XmlSchema.h> // Field
+#include <hydrosim/input/ScenarioElements.h> // PlantFields
+#include <hydrosim/input/ScenarioSpec.h>
+#include <hydrosim/input/XmlSchema.h> // Field
 
 namespace hydrosim {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/spec/Units.h>
+#include <hydrosim/input/Units.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -108,6 +108,12 @@ std::string formatQuantity(double si, Dimension d) {
     std::snprintf(buf, sizeof buf, "%.6g", si);
     const std::string unit = siUnit(d);
     return unit.empty() ? buf : buf + (" " + unit);
+}
+
+double toUnit(double si, Dimension d, const std::string& unit) {
+    for (const Unit& u : info(d).units)
+        if (unit == u.token) return si * u.denominator / u.numerator * std::pow(10.0, -u.pow10);
+    throw std::logic_error("toUnit: " + unit + " is not a unit of " + dimensionNoun(d));
 }
 
 double parseQuantity(const std::string& rawText, Dimension d, bool allowInfinity) {

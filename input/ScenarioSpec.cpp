@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // <controller>: a named composition of the paper's or one of the user's own, and each block slot's
 // element (estimator, friction, adaptation, law), read into control/ControllerComposition.
-#include <hydrosim/spec/ReaderSupport.h>
-#include <hydrosim/spec/ScenarioElements.h>
-#include <hydrosim/spec/Units.h>
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ReaderSupport.h>
+#include <hydrosim/input/ScenarioElements.h>
+#include <hydrosim/input/Units.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <array>
 #include <cmath>

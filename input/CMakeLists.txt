@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Scenario and plant files: what they say (specs), units, the strict XML reader, the loader.
-hydrosim_layer(spec
+hydrosim_layer(input
   SOURCES
     ScenarioSpec.cpp
     Units.cpp
@@ -8,6 +8,7 @@ hydrosim_layer(spec
     XmlFile.cpp
     ScenarioLoader.cpp
     ScenarioElements.cpp
+    PlantParameter.cpp
     PlantReader.cpp
     ControllerReader.cpp
     TimeScales.cpp

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one error every input reader throws, on its own so that the XML layer below the loader
-// (spec/XmlSchema.h, spec/XmlFile.h) can throw it without including the loader.
+// (input/XmlSchema.h, input/XmlFile.h) can throw it without including the loader.
 #include <stdexcept>
 
 namespace hydrosim {

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// The scenario elements spec/ScenarioElements.h declares that are neither the plant's
-// (spec/PlantReader.cpp) nor the controller's (spec/ControllerReader.cpp): the document, the name,
+// The scenario elements input/ScenarioElements.h declares that are neither the plant's
+// (input/PlantReader.cpp) nor the controller's (input/ControllerReader.cpp): the document, the name,
 // the reference trajectory, sensor, simulation and <expect>, and the run's sampling checked.
-#include <hydrosim/spec/ScenarioElements.h>
+#include <hydrosim/input/ScenarioElements.h>
 
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/Units.h>
-#include <hydrosim/spec/XmlFile.h>
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/Units.h>
+#include <hydrosim/input/XmlFile.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <tinyxml2.h>
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // --set PATH=VALUE: checked, then written into a scenario's or a plant's DOM before validation,
 // so that an override is read, ranged and blamed exactly like the file it changes.
-#include <hydrosim/spec/ReaderSupport.h>
-#include <hydrosim/spec/ScenarioElements.h>
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/Units.h>
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ReaderSupport.h>
+#include <hydrosim/input/ScenarioElements.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/Units.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <tinyxml2.h>
 

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // The top-level parse only: a scenario's elements in their order, --set overrides routed to the
 // scenario's DOM or the plant's, and the checks across elements; each element's reader is elsewhere.
-#include <hydrosim/spec/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioLoader.h>
 
-#include <hydrosim/spec/ReaderSupport.h>
-#include <hydrosim/spec/ScenarioElements.h>
-#include <hydrosim/spec/TimeScales.h>
-#include <hydrosim/spec/Units.h>
-#include <hydrosim/spec/XmlFile.h>
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ReaderSupport.h>
+#include <hydrosim/input/ScenarioElements.h>
+#include <hydrosim/input/TimeScales.h>
+#include <hydrosim/input/Units.h>
+#include <hydrosim/input/XmlFile.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <tinyxml2.h>
 

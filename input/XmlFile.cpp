@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/spec/XmlFile.h>
+#include <hydrosim/input/XmlFile.h>
 
 #include <algorithm>
 #include <cerrno>

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// The readers of a scenario file's elements, shared by the bench's scenarios (spec/ScenarioLoader)
+// The readers of a scenario file's elements, shared by the bench's scenarios (input/ScenarioLoader)
 // and the mechanisms' (mechanism/MechanismLoader), so that a <plant>, <controller>, <sensor>,
 // trajectory or <simulation> means the same and is checked the same wherever it appears.
-// Each reads one element through an ElementReader (spec/XmlSchema.h) and returns the fields a
+// Each reads one element through an ElementReader (input/XmlSchema.h) and returns the fields a
 // caller needs to blame in a contradiction.
-#include <hydrosim/spec/ScenarioLoader.h>
-#include <hydrosim/spec/ScenarioSpec.h>
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/ScenarioSpec.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <tinyxml2.h>
 
@@ -25,7 +25,7 @@ struct XmlDocument {
     tinyxml2::XMLElement& root() { return *dom.RootElement(); }
 };
 
-// text parsed (spec/XmlFile.h parseXml), with the root element rootName and nothing after it.
+// text parsed (input/XmlFile.h parseXml), with the root element rootName and nothing after it.
 std::unique_ptr<XmlDocument> parseXmlDocument(const std::string& text, const std::string& fileName,
                                               const char* rootName);
 
@@ -79,11 +79,11 @@ struct SimulationFields {
 };
 SimulationFields readSimulation(ElementReader& e, SimulationSpec& m);
 
-// <expect> (spec/ExpectSpec.h). qualifiers: the prefixes an index may take ("boom", "worst" for
+// <expect> (input/ExpectSpec.h). qualifiers: the prefixes an index may take ("boom", "worst" for
 // a mechanism; none for the bench); a mechanism also takes a bare index (its worst).
 ExpectSpec readExpect(ElementReader& e, const std::vector<std::string>& qualifiers);
 
-// --set overrides written into a scenario's DOM below root (spec/ScenarioLoader.h Override), so
+// --set overrides written into a scenario's DOM below root (input/ScenarioLoader.h Override), so
 // that validation then treats them as the file. A path part "name[key]" selects the child
 // <name name="key">, which must exist. skipParts: the first path parts name where root is (as
 // "actuator[boom].plant" for the root of that actuator's plant file) and are not followed;

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// What a scenario file says, in SI units, after validation (spec/ScenarioLoader). Defaults are
+// What a scenario file says, in SI units, after validation (input/ScenarioLoader). Defaults are
 // docs/design/plant.md's and the paper's; the file format is described in docs/scenario-files.md.
 #include <hydrosim/control/ControllerComposition.h>
 #include <hydrosim/control/Sensor.h>
-#include <hydrosim/spec/ExpectSpec.h>
+#include <hydrosim/input/ExpectSpec.h>
 #include <hydrosim/physics/ActuatorParameters.h>
 
 #include <cstdint>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the loader's source files share among themselves (a curve both a plant and a controller
-// carry, the --set machinery the scenario parse and applyOverrides both drive): spec/'s own
+// carry, the --set machinery the scenario parse and applyOverrides both drive): input/'s own
 // helpers, declared once here, not an interface for the layers above.
 #include <hydrosim/physics/LuGreFriction.h>
-#include <hydrosim/spec/ScenarioLoader.h> // Override
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/ScenarioLoader.h> // Override
+#include <hydrosim/input/XmlSchema.h>
 
 #include <tinyxml2.h>
 
@@ -15,13 +15,13 @@
 
 namespace hydrosim {
 
-// ---- spec/PlantReader.cpp -------------------------------------------------------------------
+// ---- input/PlantReader.cpp -------------------------------------------------------------------
 
 // The identified curve g_s and bristle stiffness: the plant's <friction> and a controller's
 // <nominal_friction> both carry it, with the same checks. Returns fc and sigma0 as read.
 std::pair<Field, Field> readStribeckCurve(ElementReader& e, LuGreParameters& f);
 
-// ---- spec/Overrides.cpp ---------------------------------------------------------------------
+// ---- input/Overrides.cpp ---------------------------------------------------------------------
 
 // An override's PATH cut at its dots: "controller.law.kp" -> {"controller", "law", "kp"}.
 std::vector<std::string> splitPath(const std::string& path);

@@ -54,6 +54,8 @@ std::string dimensionNoun(Dimension d); // "a mass", "an angular frequency"
 // "a mass in one of kg, g (a bare number is in kg)"; finite: "a finite mass ..."
 std::string describeDimension(Dimension d, bool finite = false);
 std::string formatQuantity(double si, Dimension d); // "0.044 m"
+// si in one of d's units ("mm" for a length: 0.044 -> 44); std::logic_error for a unit d has not.
+double toUnit(double si, Dimension d, const std::string& unit);
 
 // Allowed interval of an SI value, for the check and for the message ("> 0 kg", "in (0, 0.1]").
 struct Range {

@@ -4,8 +4,8 @@
 // asked for, and finish() rejects whatever was not asked for, listing what was. So the schema is
 // just the reading code, and a misspelt name is an error instead of a silently kept default.
 // Messages carry FILE:LINE, or the --set override that wrote the value into the DOM.
-#include <hydrosim/spec/InputError.h>
-#include <hydrosim/spec/Units.h>
+#include <hydrosim/input/InputError.h>
+#include <hydrosim/input/Units.h>
 
 #include <tinyxml2.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/spec/XmlSchema.h>
+#include <hydrosim/input/XmlSchema.h>
 
 #include <algorithm>
 #include <cstdio>

@@ -3,8 +3,8 @@
 // Reading hydrosim's XML input files (scenarios, plants, URDF mechanisms) before any schema: the
 // file whole within a size limit, the characters tinyxml2 would pass silently, and the DOM, every
 // failure an InputError on one line naming the file and, where there is one, the line.
-#include <hydrosim/spec/InputError.h>
-#include <hydrosim/spec/XmlSchema.h> // XmlOrigin
+#include <hydrosim/input/InputError.h>
+#include <hydrosim/input/XmlSchema.h> // XmlOrigin
 
 #include <tinyxml2.h>
 

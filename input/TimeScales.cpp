@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Each of the plant's fast time scales beside the fields that set it and by how much, so that a
 // plant too stiff for the run is refused with the one field to change named.
-#include <hydrosim/spec/TimeScales.h>
+#include <hydrosim/input/TimeScales.h>
 
-#include <hydrosim/spec/Units.h>
+#include <hydrosim/input/Units.h>
 
 #include <algorithm>
 #include <cmath>

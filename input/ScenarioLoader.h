@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Scenario and plant XML files -> validated ScenarioSpec / PlantSpec in SI units. Every value may
-// carry a unit (spec/Units.h); every element and attribute is checked, so a misspelt name is an
+// carry a unit (input/Units.h); every element and attribute is checked, so a misspelt name is an
 // error rather than a silently kept default. The format is in docs/scenario-files.md.
-#include <hydrosim/spec/InputError.h>
-#include <hydrosim/spec/ScenarioSpec.h>
+#include <hydrosim/input/InputError.h>
+#include <hydrosim/input/ScenarioSpec.h>
 
 #include <string>
 #include <vector>
