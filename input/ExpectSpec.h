@@ -10,7 +10,7 @@
 //   </expect>
 // A baseline is a stored summary of the indexes; each index may then be worse than it by at
 // most the tolerance (relative), so a regression is caught without hand-written limits.
-#include <hydrosim/input/IndexKeys.h>
+#include <hydrosim/input/IndexTable.h>
 
 #include <iterator>
 #include <optional>

@@ -28,7 +28,7 @@ std::string timeseriesCsv(const RunResult& r);
 // Appends v as timeseries.csv writes every number: printf's "%.10g", byte for byte.
 void appendCsvNumber(std::string& out, double v);
 nlohmann::ordered_json summaryJson(const RunResult& r);
-// The indexes under their keys (input/IndexKeys.h), in that order: the one writer of them.
+// The indexes under their keys (input/IndexTable.h), in that order: the one writer of them.
 void addIndexes(nlohmann::ordered_json& j, const TrackingIndexes& m);
 // A summary's last fields: sim_time_s, steps, steps_attempted, realizations, wall_time_s.
 nlohmann::ordered_json runStatisticsJson(double simTime_s, const RunStatistics& stats);

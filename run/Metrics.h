@@ -4,7 +4,7 @@
 //   Me = max |e|,  mu = (1/T) \int |e| dt,  sigma = sqrt((1/T) \int (|e| - mu)^2 dt)
 // from the error at the controller's sample instants (trapezoid rule), plus the command's peak
 // and the fraction of samples at saturation in the same window.
-#include <hydrosim/input/IndexKeys.h>
+#include <hydrosim/input/IndexTable.h>
 
 #include <array>
 #include <vector>
@@ -23,9 +23,9 @@ struct TrackingIndexes {
     double saturatedFraction = 0; // of the window's samples
 };
 
-// The indexes in kIndexKeys' order and units: Me, mu, sigma [mm], u_max [V], the saturated fraction.
-// A key added to kIndexKeys needs its value here too: an array left short would fill it with 0.
-static_assert(kIndexCount == 5, "indexValues gives five values, one per key of input/IndexKeys.h");
+// The indexes in kIndexTable's order and units: Me, mu, sigma [mm], u_max [V], the saturated fraction.
+// An entry added to kIndexTable needs its value here too: an array left short would fill it with 0.
+static_assert(kIndexCount == 5, "indexValues gives five values, one per entry of input/IndexTable.h");
 inline std::array<double, kIndexCount> indexValues(const TrackingIndexes& m) {
     return {m.Me_m * 1e3, m.mu_m * 1e3, m.sigma_m * 1e3, m.uMax_V, m.saturatedFraction};
 }

@@ -2,7 +2,7 @@
 #pragma once
 // What the sweep layer's files share and nothing outside it includes (not installed): the sweep
 // folder's files read and written whole, a folder loaded, and its plots.
-#include <hydrosim/input/IndexKeys.h>
+#include <hydrosim/input/IndexTable.h>
 
 #include <nlohmann/json.hpp>
 

@@ -14,8 +14,6 @@ using namespace sweep_internal;
 
 namespace {
 
-const char* const kIndexLabels[] = {"Me (mm)", "mu (mm)", "sigma (mm)", "u_max (V)", "saturated fraction"};
-
 std::string plotHeader(const std::string& stem, std::size_t w, std::size_t h) {
     return "# hydrosim sweep: " + stem +
            ".png, its data the inline blocks below (from sweep.csv).\n"
@@ -64,8 +62,9 @@ std::string thetaScript(const Loaded& l, const std::string& stem) {
     return s + "unset multiplot\n";
 }
 
-std::string boxplotScript(const Loaded& l, const char* index, const char* label, const std::string& stem) {
-    const std::vector<std::vector<double>> v = indexValues(l, index);
+std::string boxplotScript(const Loaded& l, const IndexEntry& index, const std::string& stem) {
+    const std::string label = indexAxisLabel(index);
+    const std::vector<std::vector<double>> v = indexValues(l, index.key);
     std::string blocks, xtics, plot;
     bool allPositive = true;
     for (std::size_t c = 0; c < v.size(); ++c) {
@@ -116,7 +115,7 @@ std::string scatterScript(const Loaded& l, std::size_t k, const std::string& ste
                     "set xlabel " + gnuplotQuoted(l.paths[k] + " (SI)") + "\n";
     for (std::size_t ix = 0; ix < 5; ++ix) {
         s += std::string(ix < 3 && positive[ix] ? "set logscale y\n" : "unset logscale y\n") + "set ylabel " +
-             gnuplotQuoted(kIndexLabels[ix]) + "\nplot ";
+             gnuplotQuoted(indexAxisLabel(kIndexTable[ix])) + "\nplot ";
         for (std::size_t c = 0; c < l.controllers.size(); ++c)
             s += std::string(c ? ", " : "") + "$c" + std::to_string(c) + " using 1:" + std::to_string(ix + 2) +
                  " with points pt 7 ps 0.6 lc " + std::to_string(c + 1) + " title " + gnuplotQuoted(l.controllers[c]);
@@ -134,8 +133,8 @@ std::vector<std::string> sweep_internal::drawSweepPlots(const fs::path& dir, con
         renderGnuplot(dir, stem, stem + ".png", script);
         plots.push_back(stem + ".png");
     };
-    draw("boxplot_Me", boxplotScript(l, "Me_mm", "Me (mm)", "boxplot_Me"));
-    draw("boxplot_mu", boxplotScript(l, "mu_mm", "mu (mm)", "boxplot_mu"));
+    draw("boxplot_Me", boxplotScript(l, kIndexTable[0], "boxplot_Me"));
+    draw("boxplot_mu", boxplotScript(l, kIndexTable[1], "boxplot_mu"));
     draw("theta_against_true", thetaScript(l, "theta_against_true"));
     for (std::size_t k = 0; k < l.paths.size(); ++k) {
         const std::string stem = "scatter_" + safeStem(l.paths[k]);
