@@ -100,14 +100,16 @@ std::string trackingPlotScript(const std::string& title, const std::vector<PlotS
 }
 
 std::string errorsPlotScript(const std::string& title, const std::vector<PlotSource>& runs) {
-    std::string blocks, s = "set title " + gnuplotQuoted(title) +
-                            "\nset xlabel \"t (s)\"\nset ylabel \"error e = y - x1d (mm)\"\nplot ";
+    // One panel per controller, each on its own scale (as the paper's Fig. 6 and 10): on one axis
+    // PI's 0.7 mm would flatten OFALuGre's 11 um into the zero line.
+    std::string blocks, s = multiplot(title, runs.size()) + "set ylabel \"e = y - x1d (mm)\"\n";
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const std::string e = blockName(i, "e");
         blocks += dataBlock(e, runs[i], "e");
-        s += (i ? ", \\\n     " : "") + curve(e, "1e3", "lc " + std::to_string(i + 1), runs[i].title);
+        s += xlabelIfLast(i, runs.size()) + "plot " + curve(e, "1e3", "lc " + std::to_string(i + 1), runs[i].title) +
+             "\n";
     }
-    return blocks + s + "\n";
+    return blocks + s + "unset multiplot\n";
 }
 
 std::string inputsPlotScript(const std::string& title, const std::vector<PlotSource>& runs) {
