@@ -40,7 +40,7 @@ ScenarioSpec readScenario(ElementReader& r, const XmlDocument* plantDoc) {
     SimulationFields sim;
     r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, s.simulation); });
     const Field &duration = sim.duration, &integrator = sim.integrator;
-    r.child("expect", [&](ElementReader& e) { s.expect = readExpect(e, {}); });
+    r.child("expect", [&](ElementReader& e) { s.expect = readExpect(e, {kBenchActuatorName, "worst"}); });
     r.finish();
 
     const double halfStroke = s.plant.actuator.halfStroke_m();

@@ -21,6 +21,10 @@ struct ExternalLoadSpec {
     double frequency_rad_per_s = 0; // sine only
 };
 
+// The bench's one actuator as summary.json and compare.json name it ("actuators": {"cylinder": ...}),
+// so that a bench's files have a mechanism's shape, and as <expect> may qualify an index.
+inline constexpr const char* kBenchActuatorName = "cylinder";
+
 struct PlantSpec {
     std::string sourceFile; // file the plant came from (scenario or referenced model file)
     double mass_kg = 30.0; // load mass M with the rod

@@ -118,6 +118,9 @@ nlohmann::ordered_json Comparison::json() const {
             const nlohmann::ordered_json s = summaryJson(*r.result);
             c["status"] = "ok";
             for (const char* k : kIndexKeys) c[k] = s[k];
+            // A mechanism's comparison's shape too: per actuator, and the worst.
+            for (const char* k : kIndexKeys) c["actuators"][kBenchActuatorName][k] = s["worst"][k];
+            for (const char* k : kIndexKeys) c["worst"][k] = s["worst"][k];
         } else if (r.diverged()) {
             c["status"] = "diverged";
             c["failure"] = r.failure;

@@ -94,6 +94,15 @@ nlohmann::ordered_json summaryJson(const RunResult& r) {
     j["index_window_s"] = {m.windowStart_s, m.windowEnd_s};
     addIndexes(j, m);
     j["u_max_run_V"] = r.uMaxRun_V;
+    // The shape of a mechanism's summary (mechanism/MechanismOutputs): the one actuator, and the worst.
+    nlohmann::ordered_json a;
+    a["controller"] = s.controller.name();
+    a["Ts_s"] = s.controller.samplePeriod_s;
+    addIndexes(a, m);
+    a["u_max_run_V"] = r.uMaxRun_V;
+    a["design_mass_kg"] = s.designPlant.mass_kg;
+    j["actuators"][kBenchActuatorName] = a;
+    addIndexes(j["worst"], m);
     // Where an adaptation ended (theta_hat against the plant's true theta, docs/sweeps.md).
     if (!r.signalNames.empty() && r.finalSignals.size() == r.signalNames.size()) {
         nlohmann::ordered_json e;

@@ -69,6 +69,16 @@ TEST(Cli, RunWritesTheTimeseriesAndSummary) {
         EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_EQ(j["controller"], "PI");
     EXPECT_NEAR(j["sim_time_s"].get<double>(), 2.1, 1e-9);
+    // A mechanism's shape as well: the bench's one actuator "cylinder" and the worst, the same numbers.
+    ASSERT_EQ(j["actuators"].size(), 1u);
+    const auto& a = j["actuators"]["cylinder"];
+    EXPECT_EQ(a["controller"], "PI");
+    EXPECT_EQ(a["design_mass_kg"], 30.0);
+    for (const char* k : {"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"}) {
+        EXPECT_EQ(a[k], j[k]) << k;
+        EXPECT_EQ(j["worst"][k], j[k]) << k;
+    }
+    EXPECT_EQ(a["u_max_run_V"], j["u_max_run_V"]);
     EXPECT_NE(r.out.find("Me"), std::string::npos);
     // No temporary files are left behind.
     for (const auto& e : fs::directory_iterator(d / "o")) EXPECT_NE(e.path().filename().string()[0], '.');

@@ -149,9 +149,15 @@ TEST_F(Compare, WritesCompareJsonShapedAsDocumented) {
     EXPECT_EQ(keys(j["paper"]), names);
     for (const char* name : kControllers) {
         const ordered_json& c = j["controllers"][name];
-        EXPECT_EQ(keys(c),
-                  (std::vector<std::string>{"status", "Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"}));
+        EXPECT_EQ(keys(c), (std::vector<std::string>{"status", "Me_mm", "mu_mm", "sigma_mm", "u_max_V",
+                                                     "saturated_fraction", "actuators", "worst"}));
         EXPECT_EQ(c["status"], "ok");
+        // A mechanism's comparison's shape: the one actuator, and the worst, each the same indexes.
+        EXPECT_EQ(keys(c["actuators"]), (std::vector<std::string>{"cylinder"}));
+        for (const char* k : {"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"}) {
+            EXPECT_EQ(c["actuators"]["cylinder"][k], c[k]) << k;
+            EXPECT_EQ(c["worst"][k], c[k]) << k;
+        }
         EXPECT_EQ(keys(j["paper"][name]), (std::vector<std::string>{"Me_mm", "mu_mm", "sigma_mm"}));
     }
     for (const auto& p : hydrosim::kPaperNormal) {

@@ -228,36 +228,41 @@ TEST(ScenarioSuite, UpdateBaselinesWritesTheRunsIndexesAndLaterRunsAreHeldToThem
     ASSERT_TRUE(b["indexes"].is_object()) << b.dump();
     std::vector<std::string> keys;
     for (const auto& item : b["indexes"].items()) keys.push_back(item.key());
-    EXPECT_EQ(keys,
-              (std::vector<std::string>{"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction", "u_max_run_V"}));
+    // The bench's summary has a mechanism's shape: its one actuator "cylinder", and the worst.
+    EXPECT_EQ(keys, (std::vector<std::string>{"worst.Me_mm", "worst.mu_mm", "worst.sigma_mm", "worst.u_max_V",
+                                              "worst.saturated_fraction", "worst.u_max_run_V", "cylinder.Me_mm",
+                                              "cylinder.mu_mm", "cylinder.sigma_mm", "cylinder.u_max_V",
+                                              "cylinder.saturated_fraction", "cylinder.u_max_run_V"}));
     for (const std::string& k : keys) {
-        const double stored = b["indexes"][k].get<double>(), ran = s[k].get<double>();
+        const std::string bare = k.substr(k.find('.') + 1);
+        const double stored = b["indexes"][k].get<double>(), ran = s[bare].get<double>();
         EXPECT_NEAR(stored, ran, 1e-12 * std::abs(ran)) << k << ": the baseline is not the run's summary";
     }
-    const double Me = b["indexes"]["Me_mm"].get<double>();
+    const double Me = b["indexes"]["worst.Me_mm"].get<double>();
     ASSERT_GT(Me, 0);
 
-    // Against it: the <index>, the status and the six baseline indexes.
+    // Against it: the <index>, the status and the twelve baseline indexes.
     const Result again = runHydrosim(test(file.string()), d);
     EXPECT_EQ(again.exitCode, 0) << again.out << again.err;
-    EXPECT_NE(again.out.find("\nPASS  base (" + file.string() + ", 8 checks)\n"), std::string::npos) << again.out;
+    EXPECT_NE(again.out.find("\nPASS  base (" + file.string() + ", 14 checks)\n"), std::string::npos) << again.out;
 
     // A baseline 10 % lower: this run is 11 % worse than it, beyond 5 %.
     ordered_json edited = b;
-    edited["indexes"]["Me_mm"] = 0.9 * Me;
+    edited["indexes"]["worst.Me_mm"] = 0.9 * Me;
     write(baseline, edited.dump(2));
     const Result regressed = runHydrosim(test(file.string()), d);
     EXPECT_EQ(regressed.exitCode, 1) << regressed.out << regressed.err;
     const auto rl = lines(regressed.out);
     ASSERT_EQ(rl.size(), 3u) << regressed.out;
-    EXPECT_EQ(rl[1], "FAIL  base: Me_mm = " + g6(Me) + ", beyond 5 % above the baseline " + g6(0.9 * Me) + " (" +
+    EXPECT_EQ(rl[1], "FAIL  base: worst.Me_mm = " + g6(Me) + ", beyond 5 % above the baseline " + g6(0.9 * Me) + " (" +
                          baseline.string() + ")");
 
     // A wider tolerance admits it.
     scenario("20 %");
     const Result tolerant = runHydrosim(test(file.string()), d);
     EXPECT_EQ(tolerant.exitCode, 0) << tolerant.out << tolerant.err;
-    EXPECT_NE(tolerant.out.find("\nPASS  base (" + file.string() + ", 8 checks)\n"), std::string::npos) << tolerant.out;
+    EXPECT_NE(tolerant.out.find("\nPASS  base (" + file.string() + ", 14 checks)\n"), std::string::npos)
+        << tolerant.out;
 
     // --update-baselines does not read the baseline it rewrites: a broken one is replaced.
     write(baseline, "{ not json");
@@ -348,11 +353,14 @@ TEST(ScenarioSuite, BadExpectationsAreBadInputNamingFileLineAndAttributeBeforeAn
         expectBadInput(runHydrosim(test(good.string() + " " + file.string()), d), m);
     };
     const std::string names = "Me_mm, mu_mm, sigma_mm, u_max_V, saturated_fraction, u_max_run_V";
-    check("<expect>\n    <index name=\"Me_m\" max=\"1\"/>\n  </expect>",
-          "@:9: <index> attribute 'name': expected an index of the run's summary: " + names + ", got 'Me_m'");
-    // A bench has no actuators: no <actuator>. prefix, no worst.
-    check("<expect>\n    <index name=\"worst.Me_mm\" max=\"1\"/>\n  </expect>",
-          "@:9: <index> attribute 'name': expected an index of the run's summary: " + names + ", got 'worst.Me_mm'");
+    const std::string qualified = ", alone (the worst) or after one of cylinder, worst and a dot";
+    check(
+        "<expect>\n    <index name=\"Me_m\" max=\"1\"/>\n  </expect>",
+        "@:9: <index> attribute 'name': expected an index of the run's summary: " + names + qualified + ", got 'Me_m'");
+    // A bench's one actuator is "cylinder": no other name.
+    check("<expect>\n    <index name=\"boom.Me_mm\" max=\"1\"/>\n  </expect>",
+          "@:9: <index> attribute 'name': expected an index of the run's summary: " + names + qualified +
+              ", got 'boom.Me_mm'");
     check("<expect>\n    <index name=\"Me_mm\" min=\"2\" max=\"1\"/>\n  </expect>",
           "@:9: <index> attribute 'max': expected max >= min (<index> attribute 'min' at @:9 is '2'), got '1'");
     check("<expect>\n    <index name=\"Me_mm\"/>\n  </expect>",
