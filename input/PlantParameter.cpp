@@ -62,10 +62,9 @@ template <class E> PlantParameter choice(const char* element, const char* attrib
     return p;
 }
 
-std::vector<PlantParameter> makeTable() {
+// <mechanics>: the bench's load (a mechanism's loads are its links); <cylinder>.
+void mechanicsAndCylinderRows(std::vector<PlantParameter>& t) {
     using F = PlantFields;
-    std::vector<PlantParameter> t;
-    // <mechanics>: the bench's load (a mechanism's loads are its links).
     t.push_back(quantity(
         "mechanics", "mass", D::Mass, kPositive, [](PlantSpec& p) -> double& { return p.mass_kg; }, &F::mass, "kg",
         "load mass M moved with the rod (the bench; not used on a mechanism)"));
@@ -116,6 +115,11 @@ std::vector<PlantParameter> makeTable() {
                            [](PlantSpec& p) -> double& { return p.actuator.rodDeadVolume_m3; }, &F::deadVolumeRod,
                            "cm3", "V02, chamber 2 fully extended, lines included"),
                        CylinderScope::SingleRod, /*required=*/true));
+}
+
+// <fluid>, <supply> and <valve>.
+void hydraulicsRows(std::vector<PlantParameter>& t) {
+    using F = PlantFields;
     t.push_back(quantity(
         "fluid", "bulk_modulus", D::Pressure, kBulkModulus,
         [](PlantSpec& p) -> double& { return p.actuator.bulkModulus_Pa; }, &F::bulkModulus, "MPa",
@@ -162,6 +166,11 @@ std::vector<PlantParameter> makeTable() {
         "valve", "laminar_drop", D::Pressure, kPositive,
         [](PlantSpec& p) -> double& { return p.actuator.valve.laminarDrop_Pa; }, nullptr, "bar",
         "half-width of each orifice's laminar region (the root made smooth)"));
+}
+
+// <leakage> and <friction>.
+void frictionRows(std::vector<PlantParameter>& t) {
+    using F = PlantFields;
     t.push_back(quantity(
         "leakage", "internal", D::Leakage, kNonNegative,
         [](PlantSpec& p) -> double& { return p.actuator.internalLeakage_m3_per_s_Pa; }, &F::internalLeakage, "",
@@ -206,6 +215,11 @@ std::vector<PlantParameter> makeTable() {
         "the bristle's relaxation rate cap (docs/plant.md); inf = exact LuGre");
     cap.allowInfinity = true;
     t.push_back(cap);
+}
+
+// <end_stops> and <external_load>.
+void loadRows(std::vector<PlantParameter>& t) {
+    using F = PlantFields;
     PlantParameter enabled;
     enabled.element = "end_stops";
     enabled.attribute = "enabled";
@@ -232,6 +246,14 @@ std::vector<PlantParameter> makeTable() {
         "external_load", "frequency", D::AngularFrequency, Range::between(0.0, true, kFrequency.high, true),
         [](PlantSpec& p) -> double& { return p.externalLoad.frequency_rad_per_s; }, &F::loadFrequency, "rad/s",
         "sine: its angular frequency, > 0"));
+}
+
+std::vector<PlantParameter> makeTable() {
+    std::vector<PlantParameter> t;
+    mechanicsAndCylinderRows(t);
+    hydraulicsRows(t);
+    frictionRows(t);
+    loadRows(t);
     return t;
 }
 
