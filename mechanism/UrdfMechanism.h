@@ -38,9 +38,10 @@
 //   - Mass: <inertial><origin xyz rpy> is the centre of mass and the orientation of the inertia
 //     frame in the link frame; the inertia is about the centre of mass in that frame. It is turned
 //     into the link frame (R I R^T) and shifted to the link origin for Simbody's MassProperties.
-//     Every link but the root must have an <inertial> with mass > 0 and a physically valid
-//     inertia (positive definite, principal moments satisfying the triangle inequalities), except
-//     a link under a fixed joint without <inertial>, which is massless by design (a frame).
+//     Every link a joint moves must have an <inertial> with mass > 0 and a physically valid
+//     inertia (no negative principal moment, each at most the sum of the other two: a point mass
+//     and a slender rod are the limits, and valid). The root and a link under a fixed joint may
+//     have none, or a mass of 0 (CAD exports write that), and are then massless frames.
 //   - Order: links and joints in tree order, depth first from the root, children in the order of
 //     their joints in the file; the MobilizedBodies are added in that order.
 //
@@ -63,7 +64,7 @@ struct UrdfLink {
     std::string name;
     int line = 0; // of its <link> element
     std::string parentJoint; // "" for the root
-    bool massless = false; // no <inertial>: the root, or a link under a fixed joint
+    bool massless = false; // no <inertial>, or a mass of 0: the root, or a link under a fixed joint
     // In the link frame, about the link origin (Simbody's convention); zero when massless.
     SimTK::MassProperties massProperties{0, SimTK::Vec3(0), SimTK::Inertia(0)};
 };

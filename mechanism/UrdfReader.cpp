@@ -245,7 +245,9 @@ struct LinkMass {
     MassProperties mp{0, Vec3(0), Inertia(0)};
 };
 
-LinkMass massOf(const Source& src, const XMLElement& linkElement, const urdf::Link& link) {
+// mayBeMassless: the root, or a link under a fixed joint, which a mass of 0 leaves a frame (as no
+// <inertial> does): CAD exports and robot descriptions write <mass value="0"> for such frames.
+LinkMass massOf(const Source& src, const XMLElement& linkElement, const urdf::Link& link, bool mayBeMassless) {
     LinkMass out;
     const std::string name = link.name;
     const XMLElement* inertial = uniqueChild(src, linkElement, "inertial", "link " + inQuotes(name));
@@ -256,8 +258,12 @@ LinkMass massOf(const Source& src, const XMLElement& linkElement, const urdf::Li
     const XMLElement* inertiaElement = uniqueChild(src, *inertial, "inertia", owner);
     const urdf::Inertial& in = *link.inertial;
     const Transform X_LI = origin ? poseOf(src, in.origin, origin, "link", name) : Transform();
+    if (in.mass == 0 && mayBeMassless) return out;
     if (!(std::isfinite(in.mass) && in.mass > 0))
-        failAttribute(src.inside(*massElement, "link", name), *massElement, "value", "a mass > 0 (kg)");
+        failAttribute(src.inside(*massElement, "link", name), *massElement, "value",
+                      mayBeMassless ? "a mass >= 0 (kg)"
+                                    : "a mass > 0 (kg): a joint moves this link (0 only for the root or a link "
+                                      "under a fixed joint)");
     const std::array<std::pair<const char*, double>, 6> moments = {std::pair<const char*, double>{"ixx", in.ixx},
                                                                    {"ixy", in.ixy},
                                                                    {"ixz", in.ixz},
@@ -272,9 +278,10 @@ LinkMass massOf(const Source& src, const XMLElement& linkElement, const urdf::Li
     const Mat33 I_I(in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz);
     const Vec3 principal = symmetricEigenvalues(I_I);
     const double sum = principal[0] + principal[1] + principal[2];
-    const bool positiveDefinite = principal[0] > 1e-12 * principal[2] && principal[2] > 0;
+    // The limits are valid: a point mass (all three 0) and a slender rod (one 0, the others equal).
+    const bool nonNegative = principal[0] >= -1e-12 * std::abs(principal[2]);
     const bool triangle = principal[0] + principal[1] >= principal[2] - 1e-9 * sum;
-    if (!positiveDefinite || !triangle) {
+    if (!nonNegative || !triangle) {
         std::ostringstream got;
         got.precision(6);
         for (const auto& [attribute, value] : moments) {
@@ -283,8 +290,8 @@ LinkMass massOf(const Source& src, const XMLElement& linkElement, const urdf::Li
         }
         got << "(principal moments " << principal[0] << ", " << principal[1] << ", " << principal[2] << ")";
         throw InputError(src.inside(*inertiaElement, "link", name) +
-                         ": expected a physically valid inertia about the centre of mass (positive definite, each "
-                         "principal moment at most the sum of the other two), got " +
+                         ": expected a physically valid inertia about the centre of mass (no negative principal "
+                         "moment, each at most the sum of the other two), got " +
                          got.str());
     }
     const Mat33 R = X_LI.R().asMat33();
@@ -447,7 +454,8 @@ UrdfLink readLink(const Source& src, const Tree& t, const urdf::ModelInterface& 
     if (isRoot && link.name == kWorld && e.FirstChildElement("inertial"))
         throw InputError(src.inside(*e.FirstChildElement("inertial"), "link", link.name) +
                          ": expected none: the root link 'world' is Ground, which has no mass");
-    const LinkMass mass = massOf(src, e, *ul);
+    const bool underFixed = !isRoot && types[std::size_t(movedBy[l])] == UrdfJointType::Fixed;
+    const LinkMass mass = massOf(src, e, *ul, isRoot || underFixed);
     if (!isRoot) {
         const XMLElement& j = *src.joints[std::size_t(movedBy[l])];
         link.parentJoint = j.Attribute("name");

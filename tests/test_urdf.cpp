@@ -193,6 +193,42 @@ TEST(Urdf, PendulumInRotatedFramesSwingsWithThePeriodOfItsPivotInertia) {
     EXPECT_NEAR(com[2], 0.3, 1e-12);
 }
 
+// A point mass (no inertia at all, the limit the triangle inequality allows) on a weightless arm:
+// the simple pendulum, T = 2 pi sqrt(l / g).
+TEST(Urdf, APointMassSwingsAsTheSimplePendulum) {
+    const double l = 0.7, g = 9.81;
+    const std::string urdf = R"(<robot name="simple">
+  <link name="world"/>
+  <link name="bob">
+    <inertial>
+      <origin xyz="0 -0.7 0"/>
+      <mass value="1.5"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+    </inertial>
+  </link>
+  <joint name="pivot" type="continuous">
+    <parent link="world"/>
+    <child link="bob"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>
+)";
+    Rig rig(UrdfMechanism::parse(urdf, "inline/simple.urdf"), SimTK::Vec3(0, -g, 0));
+    const double amplitude = 0.02, T_expected = 2 * kPi * std::sqrt(l / g);
+    rig.mechanism.setQ(rig.state, "pivot", amplitude);
+    std::vector<double> crossings;
+    double tPrev = 0, qPrev = amplitude;
+    integrate(rig, 5.5 * T_expected, 1e-3, [&](const SimTK::State& s) {
+        const double q = rig.mechanism.getQ(s, "pivot");
+        if (qPrev > 0 && q <= 0) crossings.push_back(tPrev + (s.getTime() - tPrev) * qPrev / (qPrev - q));
+        tPrev = s.getTime();
+        qPrev = q;
+    });
+    ASSERT_GE(crossings.size(), 5u);
+    const double T = (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+    EXPECT_NEAR(T / T_expected, 1 + amplitude * amplitude / 16, 2e-5) << "T " << T << " s, expected " << T_expected;
+}
+
 // ---- frames ------------------------------------------------------------------------------------
 
 // world -j1 (revolute)-> l1 -j2 (prismatic)-> l2 -j3 (fixed)-> l3 (massless), every joint with an
@@ -577,12 +613,14 @@ TEST(UrdfErrors, EachNamesTheFileTheLineAndTheElement) {
         const std::string link =
             "<inertial><mass value=\"" + std::string(mass) +
             "\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>";
-        expectOneLineWith(errorOf(twoLinks("continuous", "world", "a", "0 0 1", link)),
-                          {"inline/bad.urdf:4: <mass> of link 'a' attribute 'value': expected a mass > 0 (kg), got '",
-                           (std::string(mass) + "'").c_str()});
+        expectOneLineWith(
+            errorOf(twoLinks("continuous", "world", "a", "0 0 1", link)),
+            {"inline/bad.urdf:4: <mass> of link 'a' attribute 'value': expected a mass > 0 (kg): a joint moves "
+             "this link (0 only for the root or a link under a fixed joint), got '",
+             (std::string(mass) + "'").c_str()});
     }
-    // Moments breaking the triangle inequality, and a tensor that is not positive definite
-    // (principal moments 0, 1, 2).
+    // Moments breaking the triangle inequality (3 > 1 + 1; principal moments 0, 1, 2 of a tensor
+    // with products), and negative ones.
     for (const char* inertia :
          {R"(ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3")", R"(ixx="1" ixy="1" ixz="0" iyy="1" iyz="0" izz="1")",
           R"(ixx="-1" ixy="0" ixz="0" iyy="-1" iyz="0" izz="-1")"}) {
@@ -596,6 +634,27 @@ TEST(UrdfErrors, EachNamesTheFileTheLineAndTheElement) {
         {"inline/bad.urdf:3: <link name='a'>: expected an <inertial> element", "continuous joint 'j' at line 6"});
     // ... but fine under a fixed one.
     EXPECT_EQ(errorOf(twoLinks("fixed", "world", "a", "0 0 1", "")), "(no error)");
+}
+
+// A slender rod (principal moments 0, I, I: on the triangle inequality's limit) is accepted, as
+// is a mass of 0 on the root and on a frame under a fixed joint (both then frames, as with no
+// <inertial>); a mass of 0 on a link a joint moves is not.
+TEST(Urdf, LimitInertiasAndZeroMassFramesAreAccepted) {
+    const std::string rod =
+        inertial("xyz=\"0.5 0 0\"", 2.0, R"(ixx="0" ixy="0" ixz="0" iyy="0.1667" iyz="0" izz="0.1667")");
+    EXPECT_EQ(errorOf(twoLinks("continuous", "world", "a", "0 0 1", rod)), "(no error)");
+    const std::string zero =
+        inertial("xyz=\"0 0 0\"", 0.0, R"(ixx="0.05" ixy="0" ixz="0" iyy="0.06" iyz="0" izz="0.03")");
+    EXPECT_EQ(errorOf(twoLinks("fixed", "world", "a", "0 0 1", zero)), "(no error)");
+    // The root (not world, so welded to Ground) with a mass of 0, as kuka_iiwa's description has it.
+    const std::string rooted = "<robot name=\"r\">\n  <link name=\"base\">" + zero + "</link>\n  <link name=\"a\">" +
+                               inertial() +
+                               "</link>\n  <joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child "
+                               "link=\"a\"/><axis xyz=\"0 0 1\"/></joint>\n</robot>\n";
+    EXPECT_EQ(errorOf(rooted), "(no error)");
+    expectOneLineWith(errorOf(twoLinks("continuous", "world", "a", "0 0 1", zero)),
+                      {"inline/bad.urdf:4: <mass> of link 'a' attribute 'value': expected a mass > 0 (kg): a joint "
+                       "moves this link"});
 }
 
 TEST(UrdfErrors, TheTreeMustHaveOneRootAndEveryLinkOneParent) {
