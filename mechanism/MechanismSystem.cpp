@@ -96,7 +96,7 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
     if (sinks.size() != spec_.actuators.size())
         throw std::invalid_argument("MechanismSystem: one sink (or null) per actuator");
     checkStrokes(spec_, *map_, *motion_);
-    urdf_.addTo(matter_);
+    urdf_.addTo(matter_, &forces_);
     if (spec_.payload) addPayloadMass();
     Force::Gravity(forces_, matter_, spec_.gravity);
     addActuators();

@@ -86,7 +86,7 @@ std::vector<std::string> UrdfMechanism::jointNames() const {
     return names;
 }
 
-void UrdfMechanism::addTo(SimbodyMatterSubsystem& matter) {
+void UrdfMechanism::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem* forces) {
     if (isAdded())
         throw std::logic_error("UrdfMechanism::addTo: " + fileName_ +
                                " is already in a system; copy the UrdfMechanism before addTo to build it again");
@@ -124,6 +124,11 @@ void UrdfMechanism::addTo(SimbodyMatterSubsystem& matter) {
             case UrdfJointType::Floating: bodies[child] = MobilizedBody::Free(parent, j.X_PJ, info, Transform()); break;
         }
     }
+    if (forces)
+        for (const UrdfJoint& j : joints_)
+            if (j.damping != 0)
+                Force::MobilityLinearDamper(*forces, bodies[std::size_t(linkIndex(j.childLink))], MobilizerUIndex(0),
+                                            j.damping);
     bodies_ = std::move(bodies);
 }
 

@@ -77,6 +77,9 @@ struct UrdfJoint {
     SimTK::Transform X_PJ; // the joint frame in the parent link frame (<origin>)
     SimTK::UnitVec3 axis{1, 0, 0}; // in the joint frame, normalised (unused by fixed and floating)
     int numQ = 0, numU = 0; // coordinates and speeds of its mobilizer (Free: 7 and 6)
+    // <dynamics damping>: a linear damper on the one coordinate, N*m*s/rad (revolute, continuous)
+    // or N*s/m (prismatic); 0 = none.
+    double damping = 0;
 };
 
 class UrdfMechanism {
@@ -100,8 +103,9 @@ public:
 
     // Adds one MobilizedBody per link but a "world" root (which is Ground) to matter, once: to
     // build the same file into several systems, copy the UrdfMechanism before calling this.
-    // std::logic_error if called twice.
-    void addTo(SimTK::SimbodyMatterSubsystem& matter);
+    // std::logic_error if called twice. With forces, each joint's <dynamics damping> becomes a
+    // Force::MobilityLinearDamper there (without, none: a model for statics needs none).
+    void addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem* forces = nullptr);
     bool isAdded() const { return !bodies_.empty(); }
 
     // After addTo (std::logic_error before). The link's MobilizedBody; Ground for a "world" root.

@@ -471,7 +471,7 @@ UrdfLink readLink(const Source& src, const Tree& t, const urdf::ModelInterface& 
     return link;
 }
 
-// Joint j with its frame, axis and numbers of coordinates; no damping or friction.
+// Joint j with its frame, axis, numbers of coordinates and damping; no friction.
 UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface& model, std::size_t j) {
     const XMLElement& e = *src.joints[j];
     UrdfJoint joint;
@@ -487,9 +487,17 @@ UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface
         joint.X_PJ = poseOf(src, uj->parent_to_joint_origin_transform, origin, "joint", joint.name);
     if (joint.type != UrdfJointType::Fixed && joint.type != UrdfJointType::Floating) joint.axis = axisOf(src, e, *uj);
     if (const XMLElement* d = uniqueChild(src, e, "dynamics", owner); d && uj->dynamics) {
-        if (uj->dynamics->damping != 0)
+        const double c = uj->dynamics->damping;
+        const bool oneCoordinate = joint.type == UrdfJointType::Revolute || joint.type == UrdfJointType::Continuous ||
+                                   joint.type == UrdfJointType::Prismatic;
+        if (c != 0 && !oneCoordinate)
             failAttribute(src.inside(*d, "joint", joint.name), *d, "damping",
-                          "0 or none: hydrosim models joint damping with its own forces");
+                          std::string("0 or none on a ") + urdfJointTypeName(joint.type) +
+                              " joint (a damper acts on one coordinate: revolute, continuous or prismatic)");
+        if (!(std::isfinite(c) && c >= 0))
+            failAttribute(src.inside(*d, "joint", joint.name), *d, "damping",
+                          "a damping >= 0 (N*m*s/rad on a revolute joint, N*s/m on a prismatic one)");
+        joint.damping = c;
         if (uj->dynamics->friction != 0)
             failAttribute(src.inside(*d, "joint", joint.name), *d, "friction",
                           "0 or none: hydrosim models joint friction with its own forces");

@@ -99,7 +99,7 @@ struct Rig {
 
     Rig(UrdfMechanism m, const SimTK::Vec3& gravity) : mechanism(std::move(m)) {
         if (gravity.norm() > 0) SimTK::Force::Gravity(forces, matter, SimTK::UnitVec3(gravity), gravity.norm());
-        mechanism.addTo(matter);
+        mechanism.addTo(matter, &forces);
         system.realizeTopology();
         state = system.getDefaultState();
         system.realizeModel(state);
@@ -634,6 +634,61 @@ TEST(UrdfErrors, EachNamesTheFileTheLineAndTheElement) {
         {"inline/bad.urdf:3: <link name='a'>: expected an <inertial> element", "continuous joint 'j' at line 6"});
     // ... but fine under a fixed one.
     EXPECT_EQ(errorOf(twoLinks("fixed", "world", "a", "0 0 1", "")), "(no error)");
+}
+
+// <dynamics damping> is a linear damper on the joint: I q'' + c q' + m g d q = 0 for small
+// swings, whose envelope decays as exp(-c t / (2 I)).
+TEST(Urdf, JointDampingDecaysAPendulumAtItsClosedFormRate) {
+    const double m = 2.5, d = 0.4, Icm = 0.1, c = 0.1, g = 9.81;
+    const double I = Icm + m * d * d, sigma = c / (2 * I);
+    const std::string urdf = R"(<robot name="damped">
+  <link name="world"/>
+  <link name="bob">
+    <inertial>
+      <origin xyz="0 -0.4 0"/>
+      <mass value="2.5"/>
+      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>
+    </inertial>
+  </link>
+  <joint name="pivot" type="continuous">
+    <parent link="world"/>
+    <child link="bob"/>
+    <axis xyz="0 0 1"/>
+    <dynamics damping="0.1" friction="0"/>
+  </joint>
+</robot>
+)";
+    Rig rig(UrdfMechanism::parse(urdf, "inline/damped.urdf"), SimTK::Vec3(0, -g, 0));
+    rig.mechanism.setQ(rig.state, "pivot", 0.02);
+    // The peaks of q (a parabola through each sampled maximum and its neighbours), and a straight
+    // line through their logarithms: its slope is -sigma.
+    std::vector<double> t, q;
+    integrate(rig, 8.0, 1e-3, [&](const SimTK::State& s) {
+        t.push_back(s.getTime());
+        q.push_back(rig.mechanism.getQ(s, "pivot"));
+    });
+    std::vector<double> pt, plog;
+    for (std::size_t i = 1; i + 1 < q.size(); ++i)
+        if (q[i] > q[i - 1] && q[i] >= q[i + 1] && q[i] > 0) {
+            const double a = 0.5 * (q[i - 1] - 2 * q[i] + q[i + 1]), b = 0.5 * (q[i + 1] - q[i - 1]);
+            const double shift = -b / (2 * a);
+            pt.push_back(t[i] + shift * 1e-3);
+            plog.push_back(std::log(q[i] + b * shift + a * shift * shift));
+        }
+    ASSERT_GE(pt.size(), 4u);
+    const double n = double(pt.size());
+    double st = 0, sl = 0, stt = 0, stl = 0;
+    for (std::size_t k = 0; k < pt.size(); ++k) {
+        st += pt[k];
+        sl += plog[k];
+        stt += pt[k] * pt[k];
+        stl += pt[k] * plog[k];
+    }
+    const double slope = (n * stl - st * sl) / (n * stt - st * st);
+    EXPECT_NEAR(-slope / sigma, 1.0, 2e-3) << "decay rate " << -slope << " 1/s, expected " << sigma;
+    // A planar joint's damping has no one coordinate to act on; a negative one is no damper.
+    expectOneLineWith(errorOf(twoLinks("continuous", "world", "a", "0 0 1\"/><dynamics damping=\"-1")),
+                      {"<dynamics> of joint 'j' attribute 'damping': expected a damping >= 0"});
 }
 
 // A slender rod (principal moments 0, I, I: on the triangle inequality's limit) is accepted, as
