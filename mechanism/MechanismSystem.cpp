@@ -33,6 +33,25 @@ std::string mm(double x_m) {
 // A reference that leaves a cylinder's stroke asks for what the end stops forbid: each actuator's
 // stroke reference, at the initial pose and every output interval of the run (at most 20000
 // points), within +-stroke/2, else InputError naming the actuator, when and how far.
+// Each mobility as a message names it, with the unit of its generalized force: {"joint
+// 'boom_joint'", "N*m"}; a floating joint's six as its angular then linear components (Simbody's
+// Free mobilizer).
+std::vector<std::pair<std::string, std::string>> mobilityNames(const UrdfMechanism& urdf, const State& s) {
+    std::vector<std::pair<std::string, std::string>> names(std::size_t(s.getNU()));
+    for (const UrdfJoint& j : urdf.joints()) {
+        if (j.type == UrdfJointType::Fixed) continue;
+        const int u0 = urdf.jointBody(j.name).getFirstUIndex(s);
+        const std::string joint = "joint '" + j.name + "'";
+        if (j.type == UrdfJointType::Floating) {
+            const char* parts[] = {"(moment x)", "(moment y)", "(moment z)", "(force x)", "(force y)", "(force z)"};
+            for (int k = 0; k < 6; ++k) names.at(std::size_t(u0 + k)) = {joint + " " + parts[k], k < 3 ? "N*m" : "N"};
+        } else {
+            names.at(std::size_t(u0)) = {joint, j.type == UrdfJointType::Prismatic ? "N" : "N*m"};
+        }
+    }
+    return names;
+}
+
 void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const CoordinateMotion& motion) {
     const double T = spec.simulation.duration_s;
     const std::size_t n = std::size_t(std::min(20000.0, std::ceil(T / spec.simulation.outputInterval_s))) + 1;
@@ -155,7 +174,8 @@ void MechanismSystem::setInitialPose() {
     system_.realize(initialPose_, Stage::Position);
     effectiveMasses_ = effectiveActuatorMasses(matter_, initialPose_, mounts_);
     try {
-        staticForces_ = staticActuatorForces(system_, initialPose_, mounts_, std::vector<double>(mounts_.size(), 0.0));
+        staticForces_ = staticActuatorForces(system_, initialPose_, mounts_, std::vector<double>(mounts_.size(), 0.0),
+                                             mobilityNames(urdf_, initialPose_));
     } catch (const std::runtime_error& e) {
         throw InputError(spec_.sourceFile + ": " + e.what());
     }

@@ -5,7 +5,9 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 #include <stdexcept>
 
 namespace hydrosim {
@@ -14,7 +16,8 @@ using namespace SimTK;
 
 std::vector<double> staticActuatorForces(const MultibodySystem& system, const State& s0,
                                          const std::vector<ActuatorMount>& mounts,
-                                         const std::vector<double>& appliedNow_N) {
+                                         const std::vector<double>& appliedNow_N,
+                                         const std::vector<std::pair<std::string, std::string>>& mobilities) {
     if (appliedNow_N.size() != mounts.size())
         throw std::invalid_argument("staticActuatorForces: one applied force per mount");
     const SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
@@ -35,14 +38,28 @@ std::vector<double> staticActuatorForces(const MultibodySystem& system, const St
     rhs += J.transpose() * now;
     const Eigen::MatrixXd Jt = J.transpose();
     const Eigen::VectorXd F = Jt.completeOrthogonalDecomposition().solve(rhs);
-    const double residual = (Jt * F - rhs).norm(), scale = std::max(rhs.norm(), 1e-12);
-    if (residual > 1e-9 * scale) {
+    const Eigen::VectorXd left = Jt * F - rhs;
+    // Relative to the load, and absolute for a load that is (nearly) none: an arm standing straight
+    // up carries almost nothing, and rounding is not an unbalanced load.
+    const double tolerance = std::max(1e-9 * rhs.norm(), 1e-9);
+    if (left.norm() > tolerance) {
+        std::string which;
         char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "the actuators cannot hold the mechanism at rest at its initial pose: the best forces leave "
-                      "%.3g of its %.3g load unbalanced (too few actuators, or none along the load)",
-                      residual, rhs.norm());
-        throw std::runtime_error(buf);
+        for (int k = 0; k < nu; ++k)
+            if (std::abs(left(k)) > tolerance) {
+                const bool named = std::size_t(k) < mobilities.size();
+                const std::string name = named ? mobilities[std::size_t(k)].first : "mobility " + std::to_string(k);
+                const std::string unit = named ? " " + mobilities[std::size_t(k)].second : "";
+                std::snprintf(buf, sizeof buf, "%s%.4g%s at %s", which.empty() ? "" : ", ", left(k), unit.c_str(),
+                              name.c_str());
+                which += buf;
+            }
+        throw std::runtime_error(
+            "the actuators cannot hold the mechanism at rest at its initial pose: the best forces "
+            "leave " +
+            which +
+            " unbalanced (add an <actuator> whose length changes with those coordinates, or "
+            "start from a pose where they carry no load)");
     }
     return std::vector<double>(F.data(), F.data() + m);
 }

@@ -11,6 +11,8 @@
 // pressures from F with HydraulicActuator::setStaticState (P1 A1 - P2 A2 = F, P1 + P2 = Ps + Pr).
 #include <hydrosim/mechanism/ActuatorJacobian.h>
 
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace hydrosim {
@@ -18,8 +20,11 @@ namespace hydrosim {
 // F [N] per mount at the state s. The system's forces at s are taken as they are, less what the
 // actuators themselves apply there, appliedNow_N per mount (zero for cylinders at equal pressure
 // and areas, at rest mid-stroke), so the actuators may be part of the system.
+// mobilities (one per mobility: its name and the unit of its generalized force, {"joint
+// 'boom_joint'", "N*m"}), if given, name those left unbalanced in the message.
 std::vector<double> staticActuatorForces(const SimTK::MultibodySystem& system, const SimTK::State& s,
                                          const std::vector<ActuatorMount>& mounts,
-                                         const std::vector<double>& appliedNow_N);
+                                         const std::vector<double>& appliedNow_N,
+                                         const std::vector<std::pair<std::string, std::string>>& mobilities = {});
 
 } // namespace hydrosim

@@ -772,6 +772,32 @@ TEST(MechanismScenarioErrors, AMidLengthThatPutsTheInitialPoseOutsideTheStroke) 
                                 got);
 }
 
+// Without the bucket's cylinder nothing holds the bucket: the message names its joint, the unit
+// and the torque gravity leaves there, m g times the centre of mass's horizontal offset (the 10 kg,
+// 0.3 m bucket of docs/design/mechanisms.md at 30 - 100 - 60 = -130 deg from Ground's x), and the
+// remedies.
+TEST(MechanismScenarioErrors, AJointNoActuatorHoldsIsNamedWithItsLoad) {
+    std::vector<std::string> lines = badBase();
+    lines.erase(lines.begin() + 21, lines.begin() + 27); // the bucket's <actuator>, lines 22-27
+    lines.erase(std::remove_if(lines.begin(), lines.end(),
+                               [](const std::string& l) {
+                                   return l.find("bucket_joint") != std::string::npos &&
+                                          l.find("type=") != std::string::npos;
+                               }),
+                lines.end());
+    const BadRun b = runBad("unheld", text(lines));
+    const double xCom = 0.15 * std::cos(-130 * M_PI / 180), torque = -10 * 9.81 * xCom; // about +9.46 N m
+    char value[32];
+    std::snprintf(value, sizeof value, "%.4g", torque);
+    const std::string m = messageOf(b);
+    EXPECT_EQ(m.rfind(b.file.string() + ": the actuators cannot hold the mechanism at rest at its initial pose", 0), 0u)
+        << m;
+    EXPECT_NE(m.find("leave " + std::string(value) + " N*m at joint 'bucket_joint' unbalanced ("), std::string::npos)
+        << m;
+    EXPECT_EQ(m.find("boom_joint"), std::string::npos) << "the held joints are not named: " << m;
+    EXPECT_NE(m.find("add an <actuator> whose length changes with those coordinates"), std::string::npos) << m;
+}
+
 TEST(MechanismScenarioErrors, ANegativeDesignMassIsOutOfRange) {
     const BadRun b = runBad("design_mass", with(10, "  <actuator name=\"boom\" design_mass=\"-1 kg\">"));
     EXPECT_EQ(messageOf(b), at(b, 10) + ": <actuator> attribute 'design_mass': expected a mass > 0 kg, got '-1 kg'");
