@@ -273,6 +273,17 @@ MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& 
     for (std::size_t i = 0; i < m.actuators.size(); ++i) {
         MechanismActuatorSpec& a = m.actuators[i];
         if (a.midLengthAtInitialPose) a.midLength_m = map->length(a.barrel, a.rod, m.initialPose);
+        // The pins at mid-stroke farther apart than half the stroke, else a retracted cylinder
+        // would be shorter than nothing.
+        const double half = a.plant.actuator.halfStroke_m();
+        if (!(a.midLength_m > half)) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%.4g mm apart %s, not more than half its stroke, %.4g mm",
+                          a.midLength_m * 1e3, a.midLengthAtInitialPose ? "at the initial pose" : "at mid-stroke",
+                          half * 1e3);
+            throw InputError(a.midLengthWhere + ": expected a mid-stroke length > half the stroke of actuator '" +
+                             a.name + "': its barrel pin and rod eye are " + buf);
+        }
     }
     return m;
 }

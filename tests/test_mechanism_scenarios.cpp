@@ -798,6 +798,16 @@ TEST(MechanismScenarioErrors, AJointNoActuatorHoldsIsNamedWithItsLoad) {
     EXPECT_NE(m.find("add an <actuator> whose length changes with those coordinates"), std::string::npos) << m;
 }
 
+// Pins closer at mid-stroke than half the stroke: bad input with file and line (it was exit 1,
+// from the force element's constructor).
+TEST(MechanismScenarioErrors, AMidLengthWithinHalfTheStrokeIsBadInput) {
+    const BadRun b = runBad("short", with(10, "  <actuator name=\"boom\" mid_length=\"0.08 m\">"));
+    EXPECT_EQ(messageOf(b), at(b, 10) +
+                                ": <actuator> attribute 'mid_length': expected a mid-stroke length > half the stroke "
+                                "of actuator 'boom': its barrel pin and rod eye are 80 mm apart at mid-stroke, not "
+                                "more than half its stroke, 100 mm");
+}
+
 TEST(MechanismScenarioErrors, ANegativeDesignMassIsOutOfRange) {
     const BadRun b = runBad("design_mass", with(10, "  <actuator name=\"boom\" design_mass=\"-1 kg\">"));
     EXPECT_EQ(messageOf(b), at(b, 10) + ": <actuator> attribute 'design_mass': expected a mass > 0 kg, got '-1 kg'");
