@@ -80,6 +80,11 @@ KinematicMap::KinematicMap(const UrdfMechanism& m) {
             k.p_PJ[i] = j.X_PJ.p()[i];
             k.axis[i] = j.axis[i];
         }
+        const SimTK::Rotation R_JF = mobilizerRotation(j);
+        for (int i = 0; i < 3; ++i) {
+            k.planeX[std::size_t(i)] = R_JF[i][0];
+            k.planeY[std::size_t(i)] = R_JF[i][1];
+        }
         k.firstCoordinate = coordinate;
         switch (j.type) {
             case UrdfJointType::Revolute:
@@ -94,10 +99,12 @@ KinematicMap::KinematicMap(const UrdfMechanism& m) {
                 angular_.insert(angular_.end(), {false, false, false, true, true, true});
                 coordinate += 6;
                 break;
-            case UrdfJointType::Fixed: break;
             case UrdfJointType::Planar:
-                throw std::invalid_argument("KinematicMap: joint '" + j.name +
-                                            "' is planar, which it does not support");
+                for (const char* c : {"x", "y", "angle"}) names_.push_back(j.name + "." + c);
+                angular_.insert(angular_.end(), {false, false, true});
+                coordinate += 3;
+                break;
+            case UrdfJointType::Fixed: break;
         }
         jointOfLink_[std::size_t(linkIndex(j.childLink))] = int(joints_.size());
         joints_.push_back(k);
@@ -133,8 +140,14 @@ template <class T> std::array<T, 3> KinematicMap::position(const Station& s, con
                 p = turnAbout(2, q[std::size_t(c + 5)], p);
                 for (int i = 0; i < 3; ++i) p[std::size_t(i)] = p[std::size_t(i)] + q[std::size_t(c + i)];
                 break;
-            case UrdfJointType::Fixed:
-            case UrdfJointType::Planar: break;
+            case UrdfJointType::Planar:
+                // X_JB = (R about the axis by the angle, x planeX + y planeY).
+                p = turn(j.axis, q[std::size_t(c + 2)], p);
+                for (int i = 0; i < 3; ++i)
+                    p[std::size_t(i)] = p[std::size_t(i)] + lift<T>(j.planeX[std::size_t(i)]) * q[std::size_t(c)] +
+                                        lift<T>(j.planeY[std::size_t(i)]) * q[std::size_t(c + 1)];
+                break;
+            case UrdfJointType::Fixed: break;
         }
         p = rotate(j.R_PJ, p);
         for (int i = 0; i < 3; ++i) p[std::size_t(i)] = p[std::size_t(i)] + lift<T>(j.p_PJ[std::size_t(i)]);

@@ -13,7 +13,9 @@
 // +axis), six per floating joint (the child frame's origin x, y, z [m] in the joint frame, then
 // its roll, pitch, yaw [rad], URDF's R = Rz(yaw) Ry(pitch) Rx(roll)), none for a fixed joint.
 // Unlike Simbody's Free mobilizer (a quaternion), a floating joint's pose is given as URDF
-// writes poses. Planar joints are not supported (std::invalid_argument).
+// writes poses. Three per planar joint: its translations <joint>.x, <joint>.y [m] along the plane's
+// directions (those of Simbody's Planar mobilizer: mobilizerRotation's x and y; the joint frame's
+// own x and y when the axis is its z), then its <joint>.angle [rad] about +axis.
 #include <hydrosim/mechanism/UrdfMechanism.h>
 
 #include <array>
@@ -64,6 +66,7 @@ private:
         int parentLink; // -1: Ground
         std::array<double, 9> R_PJ; // row-major
         std::array<double, 3> p_PJ, axis;
+        std::array<double, 3> planeX, planeY; // a planar joint's directions of translation, in J
         int firstCoordinate;
     };
     template <class T> std::array<T, 3> position(const Station& s, const std::vector<T>& q) const;

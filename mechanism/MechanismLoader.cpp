@@ -136,13 +136,7 @@ std::unique_ptr<KinematicMap> readMechanismUrdf(ElementReader& e, MechanismSpec&
     std::string text, why;
     if (!readInputFile(path, text, why)) fail(urdf, "a readable URDF file (" + path + ": " + why + ")");
     m.urdf = std::make_shared<const UrdfMechanism>(UrdfMechanism::parse(text, path));
-    try {
-        map = std::make_unique<KinematicMap>(*m.urdf);
-    } catch (const std::invalid_argument& x) {
-        fail(urdf, std::string("a URDF mechanism without planar joints, which references cannot yet address (") +
-                       x.what() + ")");
-    }
-    return map;
+    return std::make_unique<KinematicMap>(*m.urdf);
 }
 
 void readPayload(ElementReader& e, MechanismSpec& m) {

@@ -45,6 +45,10 @@ std::vector<std::pair<std::string, std::string>> mobilityNames(const UrdfMechani
         if (j.type == UrdfJointType::Floating) {
             const char* parts[] = {"(moment x)", "(moment y)", "(moment z)", "(force x)", "(force y)", "(force z)"};
             for (int k = 0; k < 6; ++k) names.at(std::size_t(u0 + k)) = {joint + " " + parts[k], k < 3 ? "N*m" : "N"};
+        } else if (j.type == UrdfJointType::Planar) {
+            names.at(std::size_t(u0)) = {joint + " (angle)", "N*m"};
+            names.at(std::size_t(u0 + 1)) = {joint + " (x)", "N"};
+            names.at(std::size_t(u0 + 2)) = {joint + " (y)", "N"};
         } else {
             names.at(std::size_t(u0)) = {joint, j.type == UrdfJointType::Prismatic ? "N" : "N*m"};
         }
@@ -165,9 +169,16 @@ void MechanismSystem::setInitialPose() {
                 c += 6;
                 break;
             }
+            case UrdfJointType::Planar: {
+                // Simbody's Planar q: the angle, then the translation (KinematicMap's x, y, angle).
+                const MobilizedBody& b = urdf_.jointBody(j.name);
+                b.setOneQ(initialPose_, 0, q0[c + 2]);
+                b.setOneQ(initialPose_, 1, q0[c]);
+                b.setOneQ(initialPose_, 2, q0[c + 1]);
+                c += 3;
+                break;
+            }
             case UrdfJointType::Fixed: break;
-            case UrdfJointType::Planar:
-                throw std::logic_error("MechanismSystem: planar joints are refused by the loader");
         }
     }
     for (const HydraulicActuator& a : actuators_) a.setRestState(initialPose_);
@@ -228,6 +239,8 @@ void MechanismSystem::makeJointColumns() {
         if (j.type == UrdfJointType::Floating)
             for (const char* axis : {"x", "y", "z", "roll", "pitch", "yaw"})
                 jointColumns_.push_back(j.name + "." + axis);
+        else if (j.type == UrdfJointType::Planar)
+            for (const char* c : {"x", "y", "angle"}) jointColumns_.push_back(j.name + "." + c);
         else if (j.type != UrdfJointType::Fixed) jointColumns_.push_back(j.name + ".q");
     }
 }
@@ -253,6 +266,11 @@ State MechanismSystem::makeInitialState() {
 void MechanismSystem::jointValues(const State& s, double* out) const {
     for (const UrdfJoint& j : urdf_.joints()) {
         if (j.type == UrdfJointType::Fixed) continue;
+        if (j.type == UrdfJointType::Planar) {
+            const MobilizedBody& b = urdf_.jointBody(j.name);
+            for (int k : {1, 2, 0}) *out++ = b.getOneQ(s, k);
+            continue;
+        }
         if (j.type != UrdfJointType::Floating) {
             *out++ = urdf_.getQ(s, j.name);
             continue;

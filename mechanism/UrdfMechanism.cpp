@@ -42,6 +42,19 @@ Rotation smallestRotation(const UnitVec3& from, const UnitVec3& to, const UnitVe
 
 } // namespace
 
+Rotation mobilizerRotation(const UrdfJoint& j) {
+    const UnitVec3 x(1, 0, 0), z(0, 0, 1);
+    switch (j.type) {
+        case UrdfJointType::Revolute:
+        case UrdfJointType::Continuous:
+        case UrdfJointType::Planar: return smallestRotation(z, j.axis, x);
+        case UrdfJointType::Prismatic: return smallestRotation(x, j.axis, z);
+        case UrdfJointType::Fixed:
+        case UrdfJointType::Floating: break;
+    }
+    return Rotation();
+}
+
 // ---- UrdfMechanism --------------------------------------------------------------------------
 
 UrdfMechanism UrdfMechanism::load(const std::string& file) {
@@ -98,7 +111,6 @@ void UrdfMechanism::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem*
     if (rootIsGround()) bodies[0] = matter.updGround();
     else // a fixed base: the root link's frame is Ground's
         bodies[0] = MobilizedBody::Weld(matter.updGround(), Transform(), bodyInfo(links_[0]), Transform());
-    const UnitVec3 x(1, 0, 0), z(0, 0, 1);
     for (const UrdfJoint& j : joints_) {
         MobilizedBody& parent = bodies[std::size_t(linkIndex(j.parentLink))];
         const std::size_t child = std::size_t(linkIndex(j.childLink));
@@ -106,17 +118,17 @@ void UrdfMechanism::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem*
         switch (j.type) {
             case UrdfJointType::Revolute:
             case UrdfJointType::Continuous: {
-                const Transform X_JF(smallestRotation(z, j.axis, x)); // Pin's z onto the axis
+                const Transform X_JF(mobilizerRotation(j)); // Pin's z onto the axis
                 bodies[child] = MobilizedBody::Pin(parent, j.X_PJ * X_JF, info, X_JF);
                 break;
             }
             case UrdfJointType::Prismatic: {
-                const Transform X_JF(smallestRotation(x, j.axis, z)); // Slider's x onto the axis
+                const Transform X_JF(mobilizerRotation(j)); // Slider's x onto the axis
                 bodies[child] = MobilizedBody::Slider(parent, j.X_PJ * X_JF, info, X_JF);
                 break;
             }
             case UrdfJointType::Planar: {
-                const Transform X_JF(smallestRotation(z, j.axis, x)); // Planar's normal z onto the axis
+                const Transform X_JF(mobilizerRotation(j)); // Planar's normal z onto the axis
                 bodies[child] = MobilizedBody::Planar(parent, j.X_PJ * X_JF, info, X_JF);
                 break;
             }

@@ -82,6 +82,11 @@ struct UrdfJoint {
     double damping = 0;
 };
 
+// R_JF, the frame F of a joint's Simbody mobilizer in the URDF joint frame J: the smallest
+// rotation taking the Pin's and the Planar's z, or the Slider's x, onto the joint's axis (the
+// identity for fixed and floating joints). A planar joint moves along F's x and y.
+SimTK::Rotation mobilizerRotation(const UrdfJoint& j);
+
 class UrdfMechanism {
 public:
     // Reads and validates a URDF file; InputError for any problem (also an unreadable file).

@@ -156,3 +156,66 @@ TEST(KinematicMap, AgreesWithSimbodysKinematics) {
         KinematicMap(UrdfMechanism::load(kMechanisms + "boom.urdf")).length({"nope", Vec3(0)}, {"boom", Vec3(0)}, {0.1}),
         std::invalid_argument);
 }
+
+// A planar joint with a tilted axis under a rotated, offset frame, and a pin below it: the map's
+// coordinates <joint>.x, .y, .angle against Simbody's Planar mobilizer (q = angle, x, y) at the
+// same pose, stations and the length's rate.
+TEST(KinematicMap, APlanarJointAgreesWithSimbodysPlanarMobilizer) {
+    const std::string urdf = R"(<robot name="sled">
+  <link name="world"/>
+  <link name="sled">
+    <inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>
+  <link name="arm">
+    <inertial><origin xyz="0.2 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+  <joint name="slide" type="planar">
+    <origin xyz="0.1 -0.2 0.3" rpy="0.2 -0.4 0.6"/>
+    <parent link="world"/>
+    <child link="sled"/>
+    <axis xyz="0.3 0.4 0.87"/>
+  </joint>
+  <joint name="hinge" type="revolute">
+    <origin xyz="0.05 0.02 0"/>
+    <parent link="sled"/>
+    <child link="arm"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="10"/>
+  </joint>
+</robot>
+)";
+    UrdfMechanism m = UrdfMechanism::parse(urdf, "inline/sled.urdf");
+    const KinematicMap map(m);
+    ASSERT_EQ(map.coordinateNames(), (std::vector<std::string>{"slide.x", "slide.y", "slide.angle", "hinge"}));
+    EXPECT_FALSE(map.isAngle(0));
+    EXPECT_TRUE(map.isAngle(2));
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    m.addTo(matter);
+    system.realizeTopology();
+    SimTK::State s = system.getDefaultState();
+    const CoordinateSample c = {
+        {0.07, -0.03, 25 * kDeg, -40 * kDeg}, {0.2, -0.1, 0.5, 0.3}, {0, 0, 0, 0}, {0, 0, 0, 0}};
+    const SimTK::MobilizedBody& sled = m.jointBody("slide");
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t i = std::size_t(k == 0 ? 2 : k - 1); // Simbody's q0 is the angle
+        sled.setOneQ(s, k, c.q[i]);
+        sled.setOneU(s, k, c.qdot[i]);
+    }
+    m.setQ(s, "hinge", c.q[3]);
+    m.setU(s, "hinge", c.qdot[3]);
+    system.realize(s, SimTK::Stage::Velocity);
+    const Station a{"world", Vec3(0.3, 0.1, -0.2)}, b{"arm", Vec3(0.35, -0.02, 0.01)},
+        onSled{"sled", Vec3(0.1, 0.2, 0)};
+    for (const Station& st : {b, onSled})
+        EXPECT_LT((map.stationInGround(st, c.q) - m.body(st.link).findStationLocationInGround(s, st.point)).norm(),
+                  1e-12)
+            << st.link;
+    const Vec3 pa = m.body("world").findStationLocationInGround(s, a.point),
+               pb = m.body("arm").findStationLocationInGround(s, b.point);
+    const LengthSample l = map.length(a, b, c);
+    EXPECT_NEAR(l.l_m, (pb - pa).norm(), 1e-12);
+    // The Planar mobilizer's u are the angle's rate and the translations' rates in F: the map's.
+    const Vec3 vb = m.body("arm").findStationVelocityInGround(s, b.point);
+    EXPECT_NEAR(l.ldot_m_per_s, SimTK::dot(vb, (pb - pa).normalize()), 1e-12);
+}

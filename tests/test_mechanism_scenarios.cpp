@@ -256,6 +256,72 @@ TEST(MechanismScenarios, BoomFirstRowIsAtTheHandStaticPressures) {
     EXPECT_NEAR(a["mid_length_m"].get<double>(), boom::length(boom::q0), 1e-12);
 }
 
+// A sled on a planar joint (its coordinates slide.x, slide.y, slide.angle) held by two cylinders
+// whose rod eyes meet at its centre of mass: the static start's forces against the two-force
+// balance F_l d_l + F_p d_p = (0, m g) solved here, the first row at the initial pose, and a
+// planar joint's angle, which no cylinder turns, staying where it started.
+TEST(MechanismScenarios, APlanarSledStartsAtItsStaticForcesAndKeepsItsAngle) {
+    const fs::path d = scratch("planar");
+    write(d / "sled.urdf", R"(<robot name="sled">
+  <link name="world"/>
+  <link name="sled">
+    <inertial><mass value="20"/><inertia ixx="0.2" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.2"/></inertial>
+  </link>
+  <joint name="slide" type="planar">
+    <parent link="world"/>
+    <child link="sled"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>
+)");
+    const std::string actuator = "    <plant file=\"" + kModels + "c50_30.xml\"/>\n" +
+                                 "    <controller type=\"PI\" Ts=\"0.5 ms\"><law kp=\"500 V/m\" ki=\"5000 V/(m*s)\"/>"
+                                 "</controller>\n";
+    write(d / "sled.xml",
+          "<scenario name=\"sled\">\n"
+          "  <mechanism urdf=\"sled.urdf\">\n"
+          "    <gravity x=\"0 m/s2\" y=\"-9.81 m/s2\" z=\"0 m/s2\"/>\n"
+          "    <initial_pose>\n"
+          "      <coordinate name=\"slide.x\" value=\"0.02 m\"/>\n"
+          "      <coordinate name=\"slide.y\" value=\"-0.01 m\"/>\n"
+          "      <coordinate name=\"slide.angle\" value=\"0.1 rad\"/>\n"
+          "    </initial_pose>\n"
+          "  </mechanism>\n"
+          "  <actuator name=\"lift\">\n" +
+              actuator +
+              "    <barrel link=\"world\" x=\"0 m\" y=\"-0.6 m\" z=\"0 m\"/>\n"
+              "    <rod link=\"sled\" x=\"0 m\" y=\"0 m\" z=\"0 m\"/>\n"
+              "  </actuator>\n"
+              "  <actuator name=\"push\">\n" +
+              actuator +
+              "    <barrel link=\"world\" x=\"-0.6 m\" y=\"0 m\" z=\"0 m\"/>\n"
+              "    <rod link=\"sled\" x=\"0 m\" y=\"0 m\" z=\"0 m\"/>\n"
+              "  </actuator>\n"
+              "  <reference>\n"
+              "    <coordinate name=\"slide.y\" type=\"atan_sine\" amplitude=\"5 mm\" "
+              "frequency=\"6.2832 rad/s\" ramp_time_constant=\"0.2 s\"/>\n"
+              "  </reference>\n"
+              "  <simulation duration=\"1 s\" integrator=\"rk3\" accuracy=\"1e-3\" "
+              "output_interval=\"1 ms\" seed=\"1\"/>\n"
+              "</scenario>\n");
+    const Result r = runHydrosim("run " + (d / "sled.xml").string() + " --out " + (d / "o").string(), d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Csv csv = readCsv(d / "o/timeseries.csv");
+    EXPECT_NEAR(csv.at(0, "slide.x"), 0.02, 1e-12);
+    EXPECT_NEAR(csv.at(0, "slide.y"), -0.01, 1e-12);
+    EXPECT_NEAR(csv.at(0, "slide.angle"), 0.1, 1e-12);
+    // Nothing turns the sled: both forces pass through its centre of mass, on the joint's axis.
+    EXPECT_NEAR(csv.at(csv.rows.size() - 1, "slide.angle"), 0.1, 1e-9);
+    // The balance at the centre (0.02, -0.01): d_l from (0, -0.6), d_p from (-0.6, 0).
+    const double lx = 0.02, ly = 0.59, px = 0.62, py = -0.01, nl = std::hypot(lx, ly), np = std::hypot(px, py);
+    const double a = lx / nl, b = px / np, c = ly / nl, e = py / np, mg = 20 * 9.81;
+    const double det = a * e - b * c, Fl = (0 * e - b * mg) / det, Fp = (a * mg - c * 0) / det;
+    const nlohmann::json j = readJson(d / "o/summary.json");
+    EXPECT_NEAR(j["actuators"]["lift"]["static_force_N"].get<double>(), Fl, 1e-9 * mg);
+    EXPECT_NEAR(j["actuators"]["push"]["static_force_N"].get<double>(), Fp, 1e-9 * mg);
+    EXPECT_NEAR(Fl, 196.3, 0.1); // nearly m g, the lift nearly vertical
+}
+
 // ---- 2. the boom's closed-valve frequency --------------------------------------------------------
 
 // With the PI gains at zero the valve stays centred (u = 0, xv = 0, no flow), and with friction
