@@ -171,6 +171,30 @@ void readInitialPose(ElementReader& e, const KinematicMap& map, MechanismSpec& m
     });
 }
 
+// <lock joint=>s: each a revolute, continuous or prismatic joint, once, held at its initial value
+// (so that a one-cylinder study of a many-joint file starts); m.urdf becomes the locked copy.
+void readLocks(ElementReader& e, const KinematicMap& map, MechanismSpec& m) {
+    UrdfMechanism locked = *m.urdf;
+    e.children("lock", [&](ElementReader& l) {
+        std::string name;
+        const Field joint = l.text("joint", name);
+        if (!joint.present) throw InputError(joint.where + ": " + joint.name() + " is required: the joint it holds");
+        std::vector<std::string> oneCoordinate;
+        for (const UrdfJoint& j : m.urdf->joints())
+            if (j.type == UrdfJointType::Revolute || j.type == UrdfJointType::Continuous ||
+                j.type == UrdfJointType::Prismatic)
+                oneCoordinate.push_back(j.name);
+        if (std::find(oneCoordinate.begin(), oneCoordinate.end(), name) == oneCoordinate.end())
+            fail(joint,
+                 "one of the mechanism's revolute, continuous or prismatic joints " + joinedNames(oneCoordinate));
+        if (std::find(m.lockedJoints.begin(), m.lockedJoints.end(), name) != m.lockedJoints.end())
+            fail(joint, "each joint once in a <lock>");
+        locked.lock(name, m.initialPose[std::size_t(map.coordinateIndex(name))]);
+        m.lockedJoints.push_back(name);
+    });
+    if (!m.lockedJoints.empty()) m.urdf = std::make_shared<const UrdfMechanism>(std::move(locked));
+}
+
 // <mechanism>: the URDF, gravity, the payload and the initial pose; the URDF's kinematic map.
 std::unique_ptr<KinematicMap> readMechanismElement(ElementReader& e, MechanismSpec& m) {
     std::unique_ptr<KinematicMap> map = readMechanismUrdf(e, m);
@@ -181,6 +205,7 @@ std::unique_ptr<KinematicMap> readMechanismElement(ElementReader& e, MechanismSp
     });
     readPayload(e, m);
     readInitialPose(e, *map, m);
+    readLocks(e, *map, m);
     return map;
 }
 
@@ -211,6 +236,9 @@ Field readReferences(ElementReader& r, const Coordinates& coordinates, Mechanism
             CoordinateReferenceSpec ref;
             const Field nameField = c.text("name", ref.coordinate);
             ref.index = coordinates.index(nameField, ref.coordinate);
+            if (std::find(m.lockedJoints.begin(), m.lockedJoints.end(), ref.coordinate) != m.lockedJoints.end())
+                fail(nameField, "a coordinate no <lock> holds ('" + ref.coordinate +
+                                    "' is locked at its initial value in <mechanism>)");
             for (const CoordinateReferenceSpec& other : m.references)
                 if (other.index == ref.index) fail(nameField, "each coordinate once in <reference>");
             const TrajectoryFields tf = readTrajectory(c, ref.offset, coordinates.dimension(ref.index));

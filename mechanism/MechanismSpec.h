@@ -59,6 +59,8 @@ struct MechanismSpec {
     std::vector<double> initialPose; // per KinematicMap coordinate, SI; unlisted ones 0
     std::vector<MechanismActuatorSpec> actuators;
     std::optional<PayloadSpec> payload; // none: the mechanism carries nothing but its links
+    // <lock joint=>: joints held at their initial values (urdf has them locked: Welds in Simbody).
+    std::vector<std::string> lockedJoints;
     std::vector<CoordinateReferenceSpec> references; // coordinates without one stay at q(0)
     std::string referenceWhere; // "FILE:LINE" of <reference> (or <scenario>), for messages
     SimulationSpec simulation;

@@ -39,7 +39,7 @@ std::string mm(double x_m) {
 std::vector<std::pair<std::string, std::string>> mobilityNames(const UrdfMechanism& urdf, const State& s) {
     std::vector<std::pair<std::string, std::string>> names(std::size_t(s.getNU()));
     for (const UrdfJoint& j : urdf.joints()) {
-        if (j.type == UrdfJointType::Fixed) continue;
+        if (j.type == UrdfJointType::Fixed || j.locked) continue;
         const int u0 = urdf.jointBody(j.name).getFirstUIndex(s);
         const std::string joint = "joint '" + j.name + "'";
         if (j.type == UrdfJointType::Floating) {
@@ -157,6 +157,10 @@ void MechanismSystem::setInitialPose() {
     const std::vector<double>& q0 = spec_.initialPose;
     std::size_t c = 0;
     for (const UrdfJoint& j : urdf_.joints()) {
+        if (j.locked) { // welded at its initial value
+            ++c;
+            continue;
+        }
         switch (j.type) {
             case UrdfJointType::Revolute:
             case UrdfJointType::Continuous:
@@ -266,6 +270,10 @@ State MechanismSystem::makeInitialState() {
 void MechanismSystem::jointValues(const State& s, double* out) const {
     for (const UrdfJoint& j : urdf_.joints()) {
         if (j.type == UrdfJointType::Fixed) continue;
+        if (j.locked) {
+            *out++ = *j.locked;
+            continue;
+        }
         if (j.type == UrdfJointType::Planar) {
             const MobilizedBody& b = urdf_.jointBody(j.name);
             for (int k : {1, 2, 0}) *out++ = b.getOneQ(s, k);

@@ -115,6 +115,14 @@ void UrdfMechanism::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem*
         MobilizedBody& parent = bodies[std::size_t(linkIndex(j.parentLink))];
         const std::size_t child = std::size_t(linkIndex(j.childLink));
         const Body info = bodyInfo(links_[child]);
+        if (j.locked) {
+            // The mobilizer's pose at the locked value, X_PF X_FM(q), welded: X_PB = X_PF X_FM X_BM^-1.
+            const Transform X_JF(mobilizerRotation(j));
+            const Transform X_FM = j.type == UrdfJointType::Prismatic ? Transform(Vec3(*j.locked, 0, 0))
+                                                                      : Transform(Rotation(*j.locked, ZAxis));
+            bodies[child] = MobilizedBody::Weld(parent, j.X_PJ * X_JF * X_FM, info, X_JF);
+            continue;
+        }
         switch (j.type) {
             case UrdfJointType::Revolute:
             case UrdfJointType::Continuous: {
@@ -167,6 +175,19 @@ const UrdfJoint& UrdfMechanism::oneCoordinateJoint(const std::string& name) cons
                          urdfJointTypeName(j.type) + " with " + std::to_string(j.numQ) +
                          " coordinates, not one: give all of them");
     return j;
+}
+
+void UrdfMechanism::lock(const std::string& name, double q) {
+    if (isAdded()) throw std::invalid_argument("UrdfMechanism::lock: " + fileName_ + " is already in a system");
+    for (UrdfJoint& j : joints_)
+        if (j.name == name) {
+            if (j.type != UrdfJointType::Revolute && j.type != UrdfJointType::Continuous &&
+                j.type != UrdfJointType::Prismatic)
+                throw std::invalid_argument("UrdfMechanism::lock: joint '" + name + "' has not one coordinate");
+            j.locked = q;
+            return;
+        }
+    throw std::invalid_argument("UrdfMechanism::lock: no joint '" + name + "'");
 }
 
 void UrdfMechanism::setQ(State& s, const std::string& j, double q) const {

@@ -50,6 +50,7 @@
 #include <hydrosim/forces/SimbodyAbi.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,8 @@ struct UrdfJoint {
     // <dynamics damping>: a linear damper on the one coordinate, N*m*s/rad (revolute, continuous)
     // or N*s/m (prismatic); 0 = none.
     double damping = 0;
+    // A scenario's <lock>: the joint held at this value [rad or m] (built as a Weld there).
+    std::optional<double> locked;
 };
 
 // R_JF, the frame F of a joint's Simbody mobilizer in the URDF joint frame J: the smallest
@@ -105,6 +108,11 @@ public:
     const UrdfLink& link(const std::string& name) const;
     const UrdfJoint& joint(const std::string& name) const;
     std::vector<std::string> jointNames() const; // tree order
+
+    // Holds a revolute, continuous or prismatic joint at q [rad or m]: addTo then builds it as a Weld
+    // in that pose, so it has no coordinate in Simbody's state (KinematicMap keeps it, constant).
+    // std::invalid_argument for another joint type, or after addTo.
+    void lock(const std::string& joint, double q);
 
     // Adds one MobilizedBody per link but a "world" root (which is Ground) to matter, once: to
     // build the same file into several systems, copy the UrdfMechanism before calling this.

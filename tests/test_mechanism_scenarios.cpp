@@ -874,6 +874,48 @@ TEST(MechanismScenarioErrors, AMidLengthWithinHalfTheStrokeIsBadInput) {
                                 "more than half its stroke, 100 mm");
 }
 
+// A lock holds a joint at its initial value: the excavator without its bucket cylinder, the
+// bucket locked, runs; the bucket's angle stays at -60 deg to the last digit, and the boom's and
+// the stick's static forces are the full excavator's (the bucket cylinder's length depends on the
+// bucket's angle alone, so its force enters no other coordinate's balance). A reference on a
+// locked joint, or a lock on a joint with no one coordinate, is bad input.
+TEST(MechanismScenarios, ALockedJointHoldsItsInitialValue) {
+    std::vector<std::string> lines = badBase();
+    lines.erase(lines.begin() + 21, lines.begin() + 27); // the bucket's <actuator>, lines 22-27
+    lines.erase(std::remove_if(lines.begin(), lines.end(),
+                               [](const std::string& l) {
+                                   return l.find("bucket_joint") != std::string::npos &&
+                                          l.find("type=") != std::string::npos;
+                               }),
+                lines.end());
+    lines.insert(lines.begin() + 8, "    <lock joint=\"bucket_joint\"/>"); // after </initial_pose>
+    const fs::path d = scratch("lock");
+    write(d / "locked.xml", text(lines));
+    write(d / "full.xml", text(badBase()));
+    const Result locked = runHydrosim("run " + (d / "locked.xml").string() + " --out " + (d / "l").string(), d);
+    ASSERT_EQ(locked.exitCode, 0) << locked.err;
+    const Result full = runHydrosim("run " + (d / "full.xml").string() + " --out " + (d / "f").string(), d);
+    ASSERT_EQ(full.exitCode, 0) << full.err;
+    const Csv csv = readCsv(d / "l/timeseries.csv");
+    for (std::size_t r = 0; r < csv.rows.size(); r += 500)
+        EXPECT_EQ(csv.at(r, "bucket_joint.q"), csv.at(0, "bucket_joint.q")) << "row " << r;
+    EXPECT_NEAR(csv.at(0, "bucket_joint.q"), -60 * M_PI / 180, 1e-9);
+    const nlohmann::json l = readJson(d / "l/summary.json"), f = readJson(d / "f/summary.json");
+    for (const char* a : {"boom", "stick"})
+        EXPECT_NEAR(l["actuators"][a]["static_force_N"].get<double>(),
+                    f["actuators"][a]["static_force_N"].get<double>(),
+                    1e-9 * std::abs(f["actuators"][a]["static_force_N"].get<double>()))
+            << a;
+
+    std::vector<std::string> referenced = lines;
+    referenced.insert(referenced.end() - 3,
+                      "    <coordinate name=\"bucket_joint\" type=\"constant\" amplitude=\"1 deg\"/>");
+    const BadRun b = runBad("lock_reference", text(referenced));
+    EXPECT_NE(messageOf(b).find("expected a coordinate no <lock> holds ('bucket_joint' is locked at its initial value"),
+              std::string::npos)
+        << messageOf(b);
+}
+
 TEST(MechanismScenarioErrors, ANegativeDesignMassIsOutOfRange) {
     const BadRun b = runBad("design_mass", with(10, "  <actuator name=\"boom\" design_mass=\"-1 kg\">"));
     EXPECT_EQ(messageOf(b), at(b, 10) + ": <actuator> attribute 'design_mass': expected a mass > 0 kg, got '-1 kg'");
