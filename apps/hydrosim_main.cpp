@@ -32,6 +32,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -299,6 +300,17 @@ int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsig
     return 0;
 }
 
+// --max-wall's range: CLI::Range lets NaN through (no comparison with it is true), which would
+// turn the limit off; this one refuses it.
+const CLI::Validator kWallRange(
+    [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (!(v >= 1e-3 && v <= 1e6)) return "Value " + text + " not in range [0.001 - 1e+06] (seconds)";
+        return "";
+    },
+    "SECONDS in [0.001 - 1e+06]");
+
 // Every command's options, as the command line sets them.
 struct Options {
     bool verbose = false;
@@ -317,7 +329,7 @@ CLI::App* addRun(CLI::App& app, Options& o) {
     run->add_option("--set", o.sets, "override a scenario field by its XML path, e.g. controller.Ts=2e-4")
         ->type_name("PATH=VALUE");
     run->add_option("--max-wall", o.maxWall_s, "stop the run (exit 3) after this many seconds of wall time")
-        ->check(CLI::Range(1e-3, 1e6))
+        ->check(kWallRange)
         ->type_name("SECONDS");
     return run;
 }
@@ -340,7 +352,7 @@ CLI::App* addCompare(CLI::App& app, Options& o) {
         ->check(CLI::Range(1u, 1000u));
     compare
         ->add_option("--max-wall", o.maxWall_s, "stop runs still going after this many seconds of wall time (exit 3)")
-        ->check(CLI::Range(1e-3, 1e6))
+        ->check(kWallRange)
         ->type_name("SECONDS");
     return compare;
 }

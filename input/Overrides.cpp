@@ -47,6 +47,15 @@ void applyOverride(XMLElement& start, XmlOrigin& origin, const std::vector<std::
         }
         const std::string& name = part;
         XMLElement* c = e->FirstChildElement(name.c_str());
+        if (c && c->NextSiblingElement(name.c_str())) {
+            // Several of them: taking the first would change one the user may not have meant.
+            std::string names;
+            int n = 0;
+            for (const XMLElement* x = c; x; x = x->NextSiblingElement(name.c_str()), ++n)
+                names += std::string(n ? ", " : "") + (x->Attribute("name") ? shownText(x->Attribute("name")) : "?");
+            throw InputError(setText + ": <" + e->Name() + "> has " + std::to_string(n) + " <" + name + "> elements (" +
+                             names + "): address one by its name, " + name + "[NAME]");
+        }
         if (!c) {
             c = e->InsertNewChildElement(name.c_str());
             origin.recordCreated(c, setText);
@@ -92,7 +101,8 @@ void applyOverrides(XMLElement& root, XmlOrigin& origin, const std::vector<Overr
         if (skipParts > elements.size())
             throw std::logic_error("applyOverrides: a path shorter than the parts to skip");
         elements.erase(elements.begin(), elements.begin() + std::ptrdiff_t(skipParts));
-        applyOverride(root, origin, elements, attribute, o.value, "--set " + o.path + "=" + o.value);
+        // Shown shortened: a path or value of kilobytes would make every message that blames it as long.
+        applyOverride(root, origin, elements, attribute, o.value, "--set " + shownText(o.path + "=" + o.value));
     }
 }
 

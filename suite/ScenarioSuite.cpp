@@ -9,10 +9,12 @@
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/input/XmlFile.h>
+#include <hydrosim/input/XmlSchema.h> // shownText
 
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace hydrosim {
@@ -31,6 +33,31 @@ bool hasExpect(const std::string& text, bool& isScenario) {
     const tinyxml2::XMLElement* root = dom.RootElement();
     isScenario = root && std::string(root->Name()) == "scenario";
     return isScenario && root->FirstChildElement("expect");
+}
+
+// A baseline's "indexes" checked before anything runs: not empty (a truncated file would check
+// nothing), each key an index of the summary, bare or after one of qualifiers and a dot, each
+// value a finite number >= 0 (every index is).
+void checkBaselineIndexes(const SuiteCase& c, const std::vector<std::string>& qualifiers) {
+    const std::string file = c.expect.baselineFile, from = " (referred to by <expect> at " + c.expect.where + ")";
+    const nlohmann::ordered_json& indexes = c.baseline.at("indexes");
+    if (!indexes.is_object() || indexes.empty())
+        throw InputError(file + ": \"indexes\": expected an object of at least one index" + from);
+    const std::vector<std::string>& names = expectableIndexes();
+    for (const auto& [key, value] : indexes.items()) {
+        const std::size_t dot = key.find('.');
+        const std::string owner = dot == std::string::npos ? "" : key.substr(0, dot);
+        const std::string index = dot == std::string::npos ? key : key.substr(dot + 1);
+        const bool known =
+            std::find(names.begin(), names.end(), index) != names.end() &&
+            (owner.empty() || std::find(qualifiers.begin(), qualifiers.end(), owner) != qualifiers.end());
+        if (!known)
+            throw InputError(file + ": \"indexes\": expected the name of an index of the run's summary, got \"" +
+                             shownText(key) + "\"" + from);
+        if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0)
+            throw InputError(file + ": \"indexes\".\"" + shownText(key) + "\": expected a number >= 0, got " +
+                             shownText(value.dump()) + from);
+    }
 }
 
 void addCase(const std::string& file, const std::string& text, bool updateBaselines, std::vector<SuiteCase>& out) {
@@ -59,6 +86,11 @@ void addCase(const std::string& file, const std::string& text, bool updateBaseli
                              ": expected a baseline JSON object with \"indexes\" (from hydrosim test "
                              "--update-baselines), referred to by <expect> at " +
                              c.expect.where);
+        std::vector<std::string> qualifiers{"worst"};
+        if (c.mechanism)
+            for (const MechanismActuatorSpec& a : c.mechanism->actuators) qualifiers.push_back(a.name);
+        else qualifiers.push_back(kBenchActuatorName);
+        checkBaselineIndexes(c, qualifiers);
     }
     out.push_back(std::move(c));
 }

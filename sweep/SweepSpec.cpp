@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/sweep/SweepSpec.h>
 
+#include <hydrosim/input/ScenarioElements.h> // isPlainName
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/input/XmlFile.h>
 #include <hydrosim/input/XmlSchema.h>
@@ -149,7 +150,8 @@ void readGrid(SweepParameter& p, const Field& fGrid, const std::string& grid) {
     } catch (const std::exception&) {
         n = 0;
     }
-    if (n < 2 || n > 100000) fail(fGrid, "a COUNT of at least 2 grid points");
+    if (n < 2) fail(fGrid, "a COUNT of at least 2 grid points");
+    if (n > 100000) fail(fGrid, "a COUNT of at most 100000 grid points (a sweep has at most 1000000 samples)");
     if (!(p.low < p.high)) fail(fGrid, "LOW < HIGH");
     p.gridCount = int(n);
 }
@@ -245,6 +247,11 @@ SweepSpec parseSweep(const std::string& xmlText, const std::string& file) {
     s.where = r.where();
     const Field name = r.text("name", s.name);
     if (!name.present || trim(s.name).empty()) fail(name, "the sweep's name (required)");
+    // Its default folder is out/sweep_<name>, kept between runs: a name must not lead out of out/.
+    if (!isPlainName(s.name))
+        fail(name,
+             "a plain name (letters, digits, '_', '-', '.', '+', at most 100, not starting with '.'), "
+             "since it names the folder out/sweep_<name>");
     const Field samples = r.integer("samples", s.samples, 1, 1000000);
     const Field seed = r.integer("seed", s.seed, 0, 9223372036854775807LL);
     r.choice("design",

@@ -271,4 +271,12 @@ TEST(Cli, MaxWallStopsALongRunWithExitCode3) {
     EXPECT_NE(r.err.find("of wall time (--max-wall 0.2 s)"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d / "o/timeseries.csv"));
     EXPECT_EQ(runHydrosim("run " + kNormal + " --max-wall -1", d).exitCode, 2);
+    // NaN compares false with every bound: it must not pass as "no limit", here nor in compare.
+    for (const char* command : {"run ", "compare normal --scenarios "}) {
+        const std::string target = std::string(command) == "run " ? kNormal : HYDROSIM_SOURCE_DIR "/scenarios";
+        const Result nan = runHydrosim(command + target + " --out " + (d / "n").string() + " --max-wall nan", d);
+        EXPECT_EQ(nan.exitCode, 2) << command << nan.err;
+        EXPECT_NE(nan.err.find("--max-wall"), std::string::npos) << nan.err;
+        EXPECT_FALSE(fs::exists(d / "n"));
+    }
 }

@@ -938,6 +938,22 @@ TEST(MechanismScenarioErrors, AnOverrideOfAMissingActuatorNamesIt) {
     EXPECT_EQ(messageOf(b), "--set actuator[nosuch].controller.law.kp=1: no <actuator name=\"nosuch\"> in <scenario>");
 }
 
+// An override that matches several elements is refused naming them (it changed the first alone);
+// and a long one is shown shortened in the message, not echoed whole.
+TEST(MechanismScenarioErrors, AnAmbiguousOverrideNamesTheCandidatesAndALongOneIsShortened) {
+    const BadRun b = runBad("ambiguous", text(badBase()), "--set 'actuator.controller.law.kp=600'");
+    EXPECT_EQ(messageOf(b),
+              "--set actuator.controller.law.kp=600: <scenario> has 3 <actuator> elements (boom, stick, "
+              "bucket): address one by its name, actuator[NAME]");
+    const BadRun r = runBad("ambiguous_ref", text(badBase()), "--set 'reference.coordinate.amplitude=1'");
+    EXPECT_NE(messageOf(r).find("<reference> has 2 <coordinate> elements (boom_joint, stick_joint)"), std::string::npos)
+        << messageOf(r);
+    const BadRun l =
+        runBad("long", text(badBase()), "--set 'actuator[boom].controller.law.kp=" + std::string(100000, '7') + "'");
+    EXPECT_LT(messageOf(l).size(), 600u) << messageOf(l).substr(0, 300);
+    EXPECT_NE(messageOf(l).find(" bytes)"), std::string::npos) << messageOf(l).substr(0, 300);
+}
+
 // actuator[<name>].plant.* reaches into an actuator's plant file as plant.* does into the bench's,
 // and an inline plant as before; the file itself is not changed.
 TEST(MechanismScenarios, PlantOverridesReachIntoAnActuatorsPlantFile) {

@@ -424,6 +424,24 @@ TEST(ScenarioSuite, BadExpectationsAreBadInputNamingFileLineAndAttributeBeforeAn
                            file.string() + ":8");
     }
 
+    // A baseline whose "indexes" would check nothing, or that a run could not be held to: refused
+    // before anything runs, naming the file and the key.
+    const std::vector<std::pair<std::string, std::string>> badIndexes = {
+        {"{}", "\"indexes\": expected an object of at least one index"},
+        {"{\"Me_mm\": \"0.1\"}", "\"indexes\".\"Me_mm\": expected a number >= 0, got \"0.1\""},
+        {"{\"Me_mm\": [1]}", "\"indexes\".\"Me_mm\": expected a number >= 0, got [1]"},
+        {"{\"Me_mx\": 1}", "\"indexes\": expected the name of an index of the run's summary, got \"Me_mx\""},
+        {"{\"boom.Me_mm\": 1}", "\"indexes\": expected the name of an index of the run's summary, got \"boom.Me_mm\""}};
+    for (const auto& [indexes, message] : badIndexes) {
+        SCOPED_TRACE(indexes);
+        const fs::path file = d / "badindexes.xml", json = d / "badindexes.json";
+        write(json, "{\"scenario\": \"bad\", \"indexes\": " + indexes + "}");
+        write(file, bench("bad",
+                          "<expect baseline=\"badindexes.json\">\n    <index name=\"Me_mm\" max=\"1\"/>\n  </expect>"));
+        expectBadInput(runHydrosim(test(good.string() + " " + file.string()), d),
+                       json.string() + ": " + message + " (referred to by <expect> at " + file.string() + ":8)");
+    }
+
     // A mechanism's index with a prefix that is neither worst nor one of its actuators.
     {
         copyBoomFiles(d / "m");

@@ -119,6 +119,16 @@ TEST(Sweep, ValidationErrorsNameFileLineAndField) {
         "s.xml:1: <sweep> attribute 'samples': expected absent or the grid's number of samples, 6, got '5'");
     EXPECT_EQ(errorOf(std::string(kHead) + "  <parameter path=\"a.b\" grid=\"1 N 2 N 3\"/>\n</sweep>"),
               "s.xml:3: <parameter> path 'a.b': grid= needs design=\"grid\"");
+    // A name that would put out/sweep_<name> outside out/ (the folder is kept, not replaced).
+    EXPECT_EQ(errorOf("<sweep name=\"x/../../../escaped\" samples=\"4\">\n  <compare trajectory=\"normal\"/>\n"
+                      "  <parameter path=\"a.b\" values=\"1, 2\"/>\n</sweep>"),
+              "s.xml:1: <sweep> attribute 'name': expected a plain name (letters, digits, '_', '-', '.', '+', at most "
+              "100, not starting with '.'), since it names the folder out/sweep_<name>, got 'x/../../../escaped'");
+    // A grid's COUNT above the cap says so (it said "at least 2").
+    EXPECT_EQ(errorOf("<sweep name=\"t\" design=\"grid\">\n  <compare trajectory=\"normal\"/>\n"
+                      "  <parameter path=\"c.d\" grid=\"1 N 2 N 200000\"/>\n</sweep>"),
+              "s.xml:3: <parameter> attribute 'grid': expected a COUNT of at most 100000 grid points (a sweep has at "
+              "most 1000000 samples), got '1 N 2 N 200000'");
 }
 
 TEST(Sweep, ARefusedOverrideIsExit2NamingTheParameterLineAndTheSample) {
