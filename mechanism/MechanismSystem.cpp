@@ -194,8 +194,29 @@ void MechanismSystem::setInitialPose() {
     } catch (const std::runtime_error& e) {
         throw InputError(spec_.sourceFile + ": " + e.what());
     }
+    checkStaticForces();
     // setRestState's pressure force P1 A1 - P2 A2 is 0 by construction (P1 A1 = P2 A2), so the
     // static forces above balance gravity alone.
+}
+
+void MechanismSystem::checkStaticForces() const {
+    // At rest (P1 + P2 = Ps + Pr, each within [Pr, Ps]) a cylinder pushes at most Ps A1 - Pr A2 and
+    // pulls at most Ps A2 - Pr A1. A pose that needs more cannot be held: the pins nearly in line
+    // with the joint (a moment arm near zero) ask for a force without bound.
+    for (std::size_t i = 0; i < spec_.actuators.size(); ++i) {
+        const MechanismActuatorSpec& a = spec_.actuators[i];
+        const ActuatorParameters& p = a.plant.actuator;
+        const double Ps = p.supplyPressure_Pa, Pr = p.returnPressure_Pa, A1 = p.area1_m2(), A2 = p.area2_m2();
+        const double push = Ps * A1 - Pr * A2, pull = Ps * A2 - Pr * A1, F = staticForces_[i];
+        if (F <= push && F >= -pull) continue;
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "would need %.4g N to hold the initial pose at rest, beyond what its cylinder gives at Ps "
+                      "(%.4g to %.4g N): its length hardly changes with the coordinates it holds there (a moment "
+                      "arm near zero), or the load is too heavy for it",
+                      F, -pull, push);
+        throw InputError(a.where + ": actuator '" + a.name + "' " + buf);
+    }
 }
 
 void MechanismSystem::makeLoadModel() {

@@ -86,6 +86,7 @@ private:
     void addPayloadMass(); // the payload's point mass into its link's mass properties
     void addActuators(); // one HydraulicActuator and its mount per <actuator>
     void setInitialPose(); // initialPose_, the effective masses and the static forces there
+    void checkStaticForces() const; // InputError for a static force beyond its cylinder's
     void makeLoadModel(); // the controllers' load model (if any is model-based) and design masses
     void addControllers(const std::vector<std::shared_ptr<SampleSink>>& sinks); // and the sampler
     void makeJointColumns();

@@ -916,6 +916,17 @@ TEST(MechanismScenarios, ALockedJointHoldsItsInitialValue) {
         << messageOf(b);
 }
 
+// A boom cylinder whose line passes 2 mm from the boom's pivot (its rod eye at 30 deg is at
+// (0.473, 0.181) m; the barrel on the far side of the pivot, just off that line): holding the arm
+// would take a force of hundreds of kN, beyond the C50/30's 31 kN at 16 MPa. Bad input, before the
+// run; it ran into exit 3 at 1e15 MPa.
+TEST(MechanismScenarioErrors, AMomentArmNearZeroIsAPoseTheCylinderCannotHold) {
+    const BadRun b = runBad("arm", with(12, "    <barrel link=\"world\" x=\"-0.5605 m\" y=\"-0.2122 m\" z=\"0 m\"/>"));
+    const std::string m = messageOf(b);
+    EXPECT_NE(m.find(":10: actuator 'boom' would need "), std::string::npos) << m;
+    EXPECT_NE(m.find("beyond what its cylinder gives at Ps (-2.011e+04 to 3.142e+04 N)"), std::string::npos) << m;
+}
+
 TEST(MechanismScenarioErrors, ANegativeDesignMassIsOutOfRange) {
     const BadRun b = runBad("design_mass", with(10, "  <actuator name=\"boom\" design_mass=\"-1 kg\">"));
     EXPECT_EQ(messageOf(b), at(b, 10) + ": <actuator> attribute 'design_mass': expected a mass > 0 kg, got '-1 kg'");
