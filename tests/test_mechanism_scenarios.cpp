@@ -684,6 +684,19 @@ std::string with(int n, const std::string& line) {
     return text(lines);
 }
 
+// The base without the bucket's <actuator> (lines 22-27) and the bucket's reference.
+std::vector<std::string> withoutTheBucketCylinder() {
+    std::vector<std::string> lines = badBase();
+    lines.erase(lines.begin() + 21, lines.begin() + 27);
+    lines.erase(std::remove_if(lines.begin(), lines.end(),
+                               [](const std::string& l) {
+                                   return l.find("bucket_joint") != std::string::npos &&
+                                          l.find("type=") != std::string::npos;
+                               }),
+                lines.end());
+    return lines;
+}
+
 struct BadRun {
     fs::path dir, file;
     Result result;
@@ -843,14 +856,7 @@ TEST(MechanismScenarioErrors, AMidLengthThatPutsTheInitialPoseOutsideTheStroke) 
 // 0.3 m bucket of docs/design/mechanisms.md at 30 - 100 - 60 = -130 deg from Ground's x), and the
 // remedies.
 TEST(MechanismScenarioErrors, AJointNoActuatorHoldsIsNamedWithItsLoad) {
-    std::vector<std::string> lines = badBase();
-    lines.erase(lines.begin() + 21, lines.begin() + 27); // the bucket's <actuator>, lines 22-27
-    lines.erase(std::remove_if(lines.begin(), lines.end(),
-                               [](const std::string& l) {
-                                   return l.find("bucket_joint") != std::string::npos &&
-                                          l.find("type=") != std::string::npos;
-                               }),
-                lines.end());
+    std::vector<std::string> lines = withoutTheBucketCylinder();
     const BadRun b = runBad("unheld", text(lines));
     const double xCom = 0.15 * std::cos(-130 * M_PI / 180), torque = -10 * 9.81 * xCom; // about +9.46 N m
     char value[32];
@@ -878,16 +884,9 @@ TEST(MechanismScenarioErrors, AMidLengthWithinHalfTheStrokeIsBadInput) {
 // bucket locked, runs; the bucket's angle stays at -60 deg to the last digit, and the boom's and
 // the stick's static forces are the full excavator's (the bucket cylinder's length depends on the
 // bucket's angle alone, so its force enters no other coordinate's balance). A reference on a
-// locked joint, or a lock on a joint with no one coordinate, is bad input.
+// locked joint is bad input.
 TEST(MechanismScenarios, ALockedJointHoldsItsInitialValue) {
-    std::vector<std::string> lines = badBase();
-    lines.erase(lines.begin() + 21, lines.begin() + 27); // the bucket's <actuator>, lines 22-27
-    lines.erase(std::remove_if(lines.begin(), lines.end(),
-                               [](const std::string& l) {
-                                   return l.find("bucket_joint") != std::string::npos &&
-                                          l.find("type=") != std::string::npos;
-                               }),
-                lines.end());
+    std::vector<std::string> lines = withoutTheBucketCylinder();
     lines.insert(lines.begin() + 8, "    <lock joint=\"bucket_joint\"/>"); // after </initial_pose>
     const fs::path d = scratch("lock");
     write(d / "locked.xml", text(lines));

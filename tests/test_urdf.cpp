@@ -193,26 +193,26 @@ TEST(Urdf, PendulumInRotatedFramesSwingsWithThePeriodOfItsPivotInertia) {
     EXPECT_NEAR(com[2], 0.3, 1e-12);
 }
 
+// A bob at (0, y, 0) of its link, hanging from a continuous pivot about Ground's z at the origin:
+// its mass, each principal moment, and what the joint element holds besides its axis.
+std::string hangingBob(const std::string& y, const std::string& mass, const std::string& moment,
+                       const std::string& joint) {
+    return "<robot name=\"bob\">\n  <link name=\"world\"/>\n  <link name=\"bob\">\n    <inertial>\n"
+           "      <origin xyz=\"0 " +
+           y + " 0\"/>\n      <mass value=\"" + mass +
+           "\"/>\n"
+           "      <inertia ixx=\"" +
+           moment + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + moment + "\" iyz=\"0\" izz=\"" + moment +
+           "\"/>\n    </inertial>\n  </link>\n  <joint name=\"pivot\" type=\"continuous\">\n"
+           "    <parent link=\"world\"/>\n    <child link=\"bob\"/>\n    <axis xyz=\"0 0 1\"/>\n    " +
+           joint + "\n  </joint>\n</robot>\n";
+}
+
 // A point mass (no inertia at all, the limit the triangle inequality allows) on a weightless arm:
 // the simple pendulum, T = 2 pi sqrt(l / g).
 TEST(Urdf, APointMassSwingsAsTheSimplePendulum) {
     const double l = 0.7, g = 9.81;
-    const std::string urdf = R"(<robot name="simple">
-  <link name="world"/>
-  <link name="bob">
-    <inertial>
-      <origin xyz="0 -0.7 0"/>
-      <mass value="1.5"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
-    </inertial>
-  </link>
-  <joint name="pivot" type="continuous">
-    <parent link="world"/>
-    <child link="bob"/>
-    <axis xyz="0 0 1"/>
-  </joint>
-</robot>
-)";
+    const std::string urdf = hangingBob("-0.7", "1.5", "0", "");
     Rig rig(UrdfMechanism::parse(urdf, "inline/simple.urdf"), SimTK::Vec3(0, -g, 0));
     const double amplitude = 0.02, T_expected = 2 * kPi * std::sqrt(l / g);
     rig.mechanism.setQ(rig.state, "pivot", amplitude);
@@ -641,23 +641,7 @@ TEST(UrdfErrors, EachNamesTheFileTheLineAndTheElement) {
 TEST(Urdf, JointDampingDecaysAPendulumAtItsClosedFormRate) {
     const double m = 2.5, d = 0.4, Icm = 0.1, c = 0.1, g = 9.81;
     const double I = Icm + m * d * d, sigma = c / (2 * I);
-    const std::string urdf = R"(<robot name="damped">
-  <link name="world"/>
-  <link name="bob">
-    <inertial>
-      <origin xyz="0 -0.4 0"/>
-      <mass value="2.5"/>
-      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>
-    </inertial>
-  </link>
-  <joint name="pivot" type="continuous">
-    <parent link="world"/>
-    <child link="bob"/>
-    <axis xyz="0 0 1"/>
-    <dynamics damping="0.1" friction="0"/>
-  </joint>
-</robot>
-)";
+    const std::string urdf = hangingBob("-0.4", "2.5", "0.1", "<dynamics damping=\"0.1\" friction=\"0\"/>");
     Rig rig(UrdfMechanism::parse(urdf, "inline/damped.urdf"), SimTK::Vec3(0, -g, 0));
     rig.mechanism.setQ(rig.state, "pivot", 0.02);
     // The peaks of q (a parabola through each sampled maximum and its neighbours), and a straight
