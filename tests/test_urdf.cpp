@@ -129,6 +129,23 @@ std::string inertial(const std::string& originAttributes = "xyz=\"0 0 0\"", doub
            inertia + "/></inertial>";
 }
 
+// The period of the pivot's swing from q = amplitude at rest, over duration: the mean spacing of
+// the downward zero crossings of q, linearly interpolated (q is nearly straight there); NaN
+// (failing any comparison) without five of them.
+double swingPeriod(Rig& rig, double amplitude, double duration) {
+    rig.mechanism.setQ(rig.state, "pivot", amplitude);
+    std::vector<double> crossings;
+    double tPrev = 0, qPrev = amplitude;
+    integrate(rig, duration, 1e-3, [&](const SimTK::State& s) {
+        const double q = rig.mechanism.getQ(s, "pivot");
+        if (qPrev > 0 && q <= 0) crossings.push_back(tPrev + (s.getTime() - tPrev) * qPrev / (qPrev - q));
+        tPrev = s.getTime();
+        qPrev = q;
+    });
+    if (crossings.size() < 5) return NAN;
+    return (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+}
+
 // ---- the pendulum ------------------------------------------------------------------------------
 
 TEST(Urdf, PendulumInRotatedFramesSwingsWithThePeriodOfItsPivotInertia) {
@@ -169,19 +186,7 @@ TEST(Urdf, PendulumInRotatedFramesSwingsWithThePeriodOfItsPivotInertia) {
     ASSERT_GT(std::abs(I_axis_cm - I_I[1][1]), 0.01 * I_axis_cm);
 
     Rig rig(UrdfMechanism::parse(urdf, "inline/pendulum.urdf"), SimTK::Vec3(0, -g, 0));
-    const double amplitude = 0.02;
-    rig.mechanism.setQ(rig.state, "pivot", amplitude);
-    // Downward zero crossings of q, linearly interpolated (q is nearly straight there).
-    std::vector<double> crossings;
-    double tPrev = 0, qPrev = amplitude;
-    integrate(rig, 5.5 * T_expected, 1e-3, [&](const SimTK::State& s) {
-        const double q = rig.mechanism.getQ(s, "pivot");
-        if (qPrev > 0 && q <= 0) crossings.push_back(tPrev + (s.getTime() - tPrev) * qPrev / (qPrev - q));
-        tPrev = s.getTime();
-        qPrev = q;
-    });
-    ASSERT_GE(crossings.size(), 5u);
-    const double T = (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+    const double amplitude = 0.02, T = swingPeriod(rig, amplitude, 5.5 * T_expected);
     // Finite amplitude lengthens the period by theta0^2/16 = 2.5e-5.
     EXPECT_NEAR(T / T_expected, 1 + amplitude * amplitude / 16, 2e-5) << "T " << T << " s, expected " << T_expected;
     // It swings in Ground's x-y plane about the pivot (0.1, 0.2, 0.3).
@@ -215,17 +220,7 @@ TEST(Urdf, APointMassSwingsAsTheSimplePendulum) {
     const std::string urdf = hangingBob("-0.7", "1.5", "0", "");
     Rig rig(UrdfMechanism::parse(urdf, "inline/simple.urdf"), SimTK::Vec3(0, -g, 0));
     const double amplitude = 0.02, T_expected = 2 * kPi * std::sqrt(l / g);
-    rig.mechanism.setQ(rig.state, "pivot", amplitude);
-    std::vector<double> crossings;
-    double tPrev = 0, qPrev = amplitude;
-    integrate(rig, 5.5 * T_expected, 1e-3, [&](const SimTK::State& s) {
-        const double q = rig.mechanism.getQ(s, "pivot");
-        if (qPrev > 0 && q <= 0) crossings.push_back(tPrev + (s.getTime() - tPrev) * qPrev / (qPrev - q));
-        tPrev = s.getTime();
-        qPrev = q;
-    });
-    ASSERT_GE(crossings.size(), 5u);
-    const double T = (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+    const double T = swingPeriod(rig, amplitude, 5.5 * T_expected);
     EXPECT_NEAR(T / T_expected, 1 + amplitude * amplitude / 16, 2e-5) << "T " << T << " s, expected " << T_expected;
 }
 
