@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/mechanism/MechanismSimulation.h>
 
+#include <hydrosim/run/MemoryLimit.h>
 #include <hydrosim/run/RunRecorder.h>
 
 #include <algorithm>
@@ -103,6 +104,12 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
     for (std::size_t i = 0; i < n; ++i) {
         const MechanismActuatorSpec& a = spec.actuators[i];
         ScenarioSpec& v = views[i];
+        if (i == 0) { // every actuator's recorder reserves as much: the window is the run's
+            v.controller = a.controller;
+            v.simulation = spec.simulation;
+            checkMemoryFits("the actuators' recorders of the index window", n,
+                            RunRecorder::reservedBytes(v, spec.period_s(), false), spec.sourceFile);
+        }
         v.name = spec.name;
         v.sourceFile = spec.sourceFile;
         v.plant = a.plant;

@@ -7,4 +7,5 @@ hydrosim_layer(run
     Simulation.cpp
     IntegratorFailure.cpp
     Metrics.cpp
+    MemoryLimit.cpp
   PUBLIC hydrosim::model hydrosim::input)

@@ -14,6 +14,21 @@ constexpr double kCavitationMargin_Pa = 1e5; // one atmosphere
 RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks)
     : RunRecorder(spec, spec.trajectory.period_s(), showProgress, std::move(rowSinks)) {}
 
+namespace {
+
+// The samples the index window keeps, and a few more (computeIndexes takes the window's first).
+std::size_t windowSamples(const ScenarioSpec& spec, double period) {
+    const double Ts = spec.controller.samplePeriod_s;
+    return std::size_t(std::min(spec.simulation.duration_s, period + 5 * Ts) / Ts) + 2;
+}
+
+} // namespace
+
+double RunRecorder::reservedBytes(const ScenarioSpec& spec, double period, bool keepsRows) {
+    const double rows = keepsRows ? spec.simulation.duration_s / spec.simulation.outputInterval_s + 2 : 0.0;
+    return double(windowSamples(spec, period)) * sizeof(ErrorSample) + rows * sizeof(SampleRecord);
+}
+
 RunRecorder::RunRecorder(const ScenarioSpec& spec, double period, bool showProgress, std::vector<RowSink*> rowSinks)
     : spec_(spec), progress_(showProgress),
       outputEvery_(std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.controller.samplePeriod_s))),
@@ -25,8 +40,7 @@ RunRecorder::RunRecorder(const ScenarioSpec& spec, double period, bool showProgr
     // The indexes need the last period before the last sample; a few samples more leave the
     // window's first sample to computeIndexes, and memory follows the period, not the duration.
     keepErrorsFrom_s_ = double(lastSample) * Ts - period - 4 * Ts;
-    const std::size_t n = std::size_t(std::min(spec.simulation.duration_s, period + 5 * Ts) / Ts) + 2;
-    errors_.reserve(n);
+    errors_.reserve(windowSamples(spec, period));
     if (rowSinks_.empty()) rows_.reserve(std::size_t(lastSample / outputEvery_) + 2);
 }
 

@@ -43,6 +43,9 @@ public:
     static constexpr int kMaxStepsBetweenSamples = 100000;
     // "the plant is too stiff for <integrator> at this accuracy (check ...)": how a budget failure ends.
     static std::string tooStiff(const ScenarioSpec& spec);
+    // What a recorder reserves up front for the index window of period [s] [bytes] (and its rows,
+    // without row sinks), for a run to check it fits before it starts (run/MemoryLimit.h).
+    static double reservedBytes(const ScenarioSpec& spec, double period_s, bool keepsRows);
     void endProgress() const;
 
     // The first sample outside the model's range: why, and when [s]; empty if none.

@@ -926,6 +926,46 @@ TEST(MechanismScenarioErrors, AMomentArmNearZeroIsAPoseTheCylinderCannotHold) {
     EXPECT_NE(m.find("beyond what its cylinder gives at Ps (-2.011e+04 to 3.142e+04 N)"), std::string::npos) << m;
 }
 
+// A run whose recorders alone would not fit what the process may allocate is refused before it
+// starts, naming the count, and leaves nothing: 20,000 boom cylinders keep 8007 samples of 32 B
+// each for the index window (5.1 GB) under a 4 GB address-space limit. It died in the allocator
+// (exit 134, nothing said, its staging folder left). AddressSanitizer's shadow memory cannot run
+// under such a limit at all.
+TEST(MechanismScenarioErrors, ARunTooLargeForTheMemoryLimitIsRefusedBeforeItStarts) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer does not run under ulimit -v";
+#endif
+    const fs::path d = scratch("memory");
+    std::string boom = slurp(kMechanisms + "boom_pi.xml");
+    const std::size_t a = boom.find("<actuator name=\"boom\""), b = boom.find("</actuator>", a) + 11;
+    const std::string one = boom.substr(a, b - a);
+    std::string many;
+    for (int i = 0; i < 20000; ++i) {
+        std::string x = one;
+        x.replace(x.find("name=\"boom\""), 11, "name=\"a" + std::to_string(i) + "\"");
+        many += x + "\n";
+    }
+    boom.replace(a, b - a, many);
+    const std::size_t e = boom.find("<expect"), ee = boom.find("</expect>");
+    boom.erase(e, ee + 9 - e);
+    for (const char* rel : {"urdf=\"boom.urdf\"", "file=\"../models/"}) {
+        const std::string r = rel;
+        const std::string abs = r.substr(0, r.find('"') + 1) + (r[0] == 'u' ? kMechanisms + "boom.urdf\"" : kModels);
+        for (std::size_t at; (at = boom.find(r)) != std::string::npos;) boom.replace(at, r.size(), abs);
+    }
+    write(d / "many.xml", boom);
+    const Result r =
+        runHydrosim("run " + (d / "many.xml").string() + " --out " + (d / "o").string(), d, "ulimit -v 4000000;");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("the run would reserve 5.12 GB for the actuators' recorders of the index window (20000 of "
+                         "256 kB each)"),
+              std::string::npos)
+        << r.err;
+    for (const auto& entry : fs::directory_iterator(d))
+        EXPECT_EQ(entry.path().filename().string().find(".o."), std::string::npos) << entry.path();
+    EXPECT_FALSE(fs::exists(d / "o"));
+}
+
 TEST(MechanismScenarioErrors, ANegativeDesignMassIsOutOfRange) {
     const BadRun b = runBad("design_mass", with(10, "  <actuator name=\"boom\" design_mass=\"-1 kg\">"));
     EXPECT_EQ(messageOf(b), at(b, 10) + ": <actuator> attribute 'design_mass': expected a mass > 0 kg, got '-1 kg'");
