@@ -181,9 +181,7 @@ void readLocks(ElementReader& e, const KinematicMap& map, MechanismSpec& m) {
         if (!joint.present) throw InputError(joint.where + ": " + joint.name() + " is required: the joint it holds");
         std::vector<std::string> oneCoordinate;
         for (const UrdfJoint& j : m.urdf->joints())
-            if (j.type == UrdfJointType::Revolute || j.type == UrdfJointType::Continuous ||
-                j.type == UrdfJointType::Prismatic)
-                oneCoordinate.push_back(j.name);
+            if (j.numQ == 1) oneCoordinate.push_back(j.name);
         if (std::find(oneCoordinate.begin(), oneCoordinate.end(), name) == oneCoordinate.end())
             fail(joint,
                  "one of the mechanism's revolute, continuous or prismatic joints " + joinedNames(oneCoordinate));

@@ -101,15 +101,17 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
     std::vector<std::shared_ptr<SampleSink>> sinks;
     std::vector<RunRecorder*> watched;
     std::vector<std::string> labels;
+    {
+        // Every actuator's recorder reserves as much (the window and the sample clock are the run's).
+        ScenarioSpec first;
+        first.controller = spec.actuators.front().controller;
+        first.simulation = spec.simulation;
+        checkMemoryFits("the actuators' recorders of the index window", n,
+                        RunRecorder::reservedBytes(first, spec.period_s(), false), spec.sourceFile);
+    }
     for (std::size_t i = 0; i < n; ++i) {
         const MechanismActuatorSpec& a = spec.actuators[i];
         ScenarioSpec& v = views[i];
-        if (i == 0) { // every actuator's recorder reserves as much: the window is the run's
-            v.controller = a.controller;
-            v.simulation = spec.simulation;
-            checkMemoryFits("the actuators' recorders of the index window", n,
-                            RunRecorder::reservedBytes(v, spec.period_s(), false), spec.sourceFile);
-        }
         v.name = spec.name;
         v.sourceFile = spec.sourceFile;
         v.plant = a.plant;

@@ -181,8 +181,7 @@ void UrdfMechanism::lock(const std::string& name, double q) {
     if (isAdded()) throw std::invalid_argument("UrdfMechanism::lock: " + fileName_ + " is already in a system");
     for (UrdfJoint& j : joints_)
         if (j.name == name) {
-            if (j.type != UrdfJointType::Revolute && j.type != UrdfJointType::Continuous &&
-                j.type != UrdfJointType::Prismatic)
+            if (j.numQ != 1)
                 throw std::invalid_argument("UrdfMechanism::lock: joint '" + name + "' has not one coordinate");
             j.locked = q;
             return;
