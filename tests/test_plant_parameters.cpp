@@ -90,10 +90,12 @@ TEST(PlantParameters, EveryQuantitysSetPathReachesItsMember) {
         EXPECT_EQ(row.quantity(after.plant), value) << row.path();
         // Nothing else moved: put the value back and the plants are the same field by field.
         row.quantity(after.plant) = row.quantity(before.plant);
-        for (const PlantParameter& other : plantParameters())
-            if (other.kind == ParameterKind::Quantity && other.quantity)
+        for (const PlantParameter& other : plantParameters()) {
+            if (other.kind == ParameterKind::Quantity && other.quantity) {
                 EXPECT_EQ(other.quantity(after.plant), other.quantity(before.plant))
                     << "--set plant." << row.path() << " also changed " << other.path();
+            }
+        }
         ++checked;
     }
     EXPECT_EQ(checked, 32) << "the table's quantities with a member (42 rows less 6 choices, flags and whole numbers, "
