@@ -2,7 +2,7 @@
 # The executables.
 find_package(CLI11 REQUIRED)
 
-add_executable(hydrosim hydrosim_main.cpp)
+add_executable(hydrosim hydrosim_main.cpp OutOfMemoryHandler.cpp WallClockWatchdog.cpp)
 target_link_libraries(hydrosim PRIVATE hydrosim::hydrosim CLI11::CLI11)
 # The default scenario folder of `hydrosim compare`.
 target_compile_definitions(hydrosim PRIVATE HYDROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -23,6 +23,8 @@ if(HYDROSIM_MIMALLOC)
     target_link_options(${exe} PRIVATE "LINKER:--no-as-needed")
     target_link_libraries(${exe} PRIVATE mimalloc)
   endforeach()
+  # Its error callback turns memory run out into exit 3 (OutOfMemoryHandler.h).
+  target_compile_definitions(hydrosim PRIVATE HYDROSIM_WITH_MIMALLOC=1)
 endif()
 
 # Executables land at the top of the build folder, where the README's commands run them.

@@ -28,10 +28,14 @@
 #include <hydrosim/mechanism/MechanismSimulation.h>
 #include <hydrosim/run/Simulation.h>
 
+#include "OutOfMemoryHandler.h"
+#include "WallClockWatchdog.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <system_error>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -43,6 +47,8 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitSimulationFailure = 3;
+// What --max-wall counts from: main's first line.
+std::chrono::steady_clock::time_point gProcessStart;
 
 std::vector<hydrosim::Override> parseOverrides(const std::vector<std::string>& sets) {
     std::vector<hydrosim::Override> overrides;
@@ -75,6 +81,7 @@ int runMechanismCommand(const std::string& scenarioFile, const std::string& text
     RunOptions options;
     options.showProgress = ::isatty(STDERR_FILENO);
     options.maxWall_s = maxWall_s;
+    options.wallStart = gProcessStart;
     std::printf("hydrosim: running %s (%s, %zu actuator%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(),
                 spec.actuators.size(), spec.actuators.size() == 1 ? "" : "s", spec.simulation.duration_s);
     std::fflush(stdout);
@@ -114,6 +121,7 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
     RunOptions options;
     options.showProgress = ::isatty(STDERR_FILENO);
     options.maxWall_s = maxWall_s;
+    options.wallStart = gProcessStart;
     options.rowSinks = {&csv, &plotData};
     std::printf("hydrosim: running %s (%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(),
                 spec.simulation.duration_s);
@@ -411,6 +419,16 @@ int runChosen(const Options& o, CLI::App& run, CLI::App& compare, CLI::App& test
     } catch (const hydrosim::PlotError& e) {
         std::fprintf(stderr, "hydrosim: error: %s (the data files are written, without it)\n", e.what());
         return 1;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "hydrosim: out of memory: an allocation failed (std::bad_alloc); no outputs written\n");
+        return kExitSimulationFailure;
+    } catch (const std::system_error& e) {
+        // A thread's stack that cannot be mapped (pthread_create's EAGAIN) is memory run out too.
+        const bool memory =
+            e.code() == std::errc::resource_unavailable_try_again || e.code() == std::errc::not_enough_memory;
+        std::fprintf(stderr, memory ? "hydrosim: out of memory: %s; no outputs written\n" : "hydrosim: error: %s\n",
+                     e.what());
+        return memory ? kExitSimulationFailure : 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
         return 1;
@@ -421,6 +439,8 @@ int runChosen(const Options& o, CLI::App& run, CLI::App& compare, CLI::App& test
 } // namespace
 
 int main(int argc, char** argv) {
+    gProcessStart = std::chrono::steady_clock::now();
+    hydrosim::installOutOfMemoryHandler();
     CLI::App app{"hydrosim: electro-hydraulic servo actuator simulations on Simbody"};
     app.require_subcommand(1);
     Options o;
@@ -433,5 +453,6 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return code == 0 ? 0 : kExitBadInput;
     }
+    const hydrosim::WallClockWatchdog watchdog(o.maxWall_s, gProcessStart);
     return runChosen(o, *run, *compare, *test, *sweep, *parameters);
 }

@@ -4,6 +4,8 @@
 #include <hydrosim/report/OutputFiles.h>
 
 #include <algorithm>
+#include <mutex>
+#include <set>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -64,7 +66,27 @@ std::string foreignEntry(const fs::path& dir, const OutputNames& own) {
     return "";
 }
 
+// The staging folders not yet committed or removed, for abandonOutputSets. Never destroyed: a
+// watchdog may reach them while static destructors run.
+std::mutex& liveMutex() {
+    static std::mutex* m = new std::mutex;
+    return *m;
+}
+std::set<fs::path>& liveStaging() {
+    static std::set<fs::path>* s = new std::set<fs::path>;
+    return *s;
+}
+
 } // namespace
+
+void abandonOutputSets() {
+    liveMutex().lock(); // kept: the process ends right after
+    for (const fs::path& p : liveStaging()) {
+        std::error_code ec;
+        // A writer thread may still be adding a file; a few tries empty the folder after it.
+        for (int i = 0; i < 5 && fs::exists(p, ec); ++i) fs::remove_all(p, ec);
+    }
+}
 
 OutputSet::OutputSet(const fs::path& dir, OutputNames own) : dir_(dir) {
     const std::string where = dir.string() + ": cannot write the outputs there: ";
@@ -101,31 +123,44 @@ OutputSet::OutputSet(const fs::path& dir, OutputNames own) : dir_(dir) {
     removeStaleSiblings(parent, name);
     staging_ = parent / ("." + name + ".tmp" + std::to_string(::getpid()));
     fs::remove_all(staging_, ec);
-    if (::mkdir(staging_.c_str(), 0755) != 0) throw OutputError(where + std::strerror(errno));
+    {
+        const std::lock_guard<std::mutex> lock(liveMutex());
+        if (::mkdir(staging_.c_str(), 0755) != 0) throw OutputError(where + std::strerror(errno));
+        liveStaging().insert(staging_);
+    }
     for (const std::string& f : own.folders) {
         if (fs::create_directory(staging_ / f, ec); !ec) continue;
         const std::string why = ec.message();
+        const std::lock_guard<std::mutex> lock(liveMutex());
         fs::remove_all(staging_, ec);
+        liveStaging().erase(staging_);
         throw OutputError(where + why);
     }
 }
 
 OutputSet::~OutputSet() {
     if (committed_ || staging_.empty()) return;
+    const std::lock_guard<std::mutex> lock(liveMutex());
     std::error_code ec;
     fs::remove_all(staging_, ec);
+    liveStaging().erase(staging_);
 }
 
 void OutputSet::commit() {
     const std::string what = "cannot put the outputs in " + dir_.string() + ": ";
+    // Under the lock, so that abandonOutputSets finds the set either staged or in place.
+    const std::lock_guard<std::mutex> lock(liveMutex());
+
     // Into place if there is no folder yet, or an empty one.
     if (::rename(staging_.c_str(), final_.c_str()) == 0) {
         committed_ = true;
+        liveStaging().erase(staging_);
         return;
     }
     if (errno != EEXIST && errno != ENOTEMPTY) throw OutputError(what + std::strerror(errno));
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) == 0) {
-        committed_ = true; // staging_ now holds the previous set
+        committed_ = true;
+        liveStaging().erase(staging_); // staging_ now holds the previous set
         std::error_code ec;
         fs::remove_all(staging_, ec);
         return;
@@ -141,6 +176,7 @@ void OutputSet::commit() {
         throw OutputError(what + std::strerror(e));
     }
     committed_ = true;
+    liveStaging().erase(staging_);
     std::error_code ec;
     fs::remove_all(old, ec);
 }

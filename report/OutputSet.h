@@ -43,4 +43,9 @@ private:
     bool committed_ = false;
 };
 
+// For a process about to end without unwinding (the wall-time watchdog, an allocation that
+// failed): removes the staging folder of every OutputSet not yet committed and keeps their lock,
+// so that none commits or starts after it. Call it only right before std::_Exit.
+void abandonOutputSets();
+
 } // namespace hydrosim

@@ -78,3 +78,37 @@ TEST(CompareMaxWall, StopsRunsStillGoingWithExitCode3) {
     EXPECT_EQ(runHydrosim("compare normal --max-wall 0 --out " + (d / "x").string(), d).exitCode, 2);
     EXPECT_FALSE(fs::exists(d / "x"));
 }
+
+// Memory running out anywhere is exit 3 with one line, and leaves no staging folder: under an
+// address-space limit just above what the executable needs to start, a run fails when a thread
+// maps its first block (mimalloc aborted there: exit 134, nothing said, the staging folder left).
+// Where exactly that limit lies depends on the machine's libraries (and on whether the handler's
+// own 64 MB reserve could be mapped), so the test climbs from 120 to 400 MB: every limit gives 0,
+// 1 (gnuplot, another process, could not draw; the data files are written) or 3, never a signal,
+// and at least one gives the message.
+TEST(OutOfMemory, IsExit3WithOneLineAndNothingLeft) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer does not run under ulimit -v";
+#endif
+    const fs::path d = hydrosim::testing::scratch("failures", "oom");
+    const std::string kSource = HYDROSIM_SOURCE_DIR;
+    int outOfMemory = 0;
+    for (int mb = 120; mb <= 400; mb += 20) {
+        const fs::path o = d / ("o" + std::to_string(mb));
+        const Result r =
+            runHydrosim("run " + kSource + "/scenarios/normal_pi.xml --set simulation.duration=2.1 --out " + o.string(),
+                        d, "ulimit -v " + std::to_string(mb * 1000) + ";");
+        ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1 || r.exitCode == 3)
+            << mb << " MB: exit " << r.exitCode << ": " << r.err;
+        if (r.exitCode == 3) {
+            ++outOfMemory;
+            EXPECT_NE(r.err.find("hydrosim: out of memory: "), std::string::npos) << r.err;
+            EXPECT_FALSE(fs::exists(o)) << mb;
+        } else {
+            EXPECT_TRUE(fs::exists(o / "summary.json")) << mb << ": " << r.err;
+        }
+        for (const auto& entry : fs::directory_iterator(d))
+            EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+    }
+    EXPECT_GT(outOfMemory, 0) << "no limit from 120 MB up ran out of memory";
+}

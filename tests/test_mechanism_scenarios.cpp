@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -926,6 +927,41 @@ TEST(MechanismScenarioErrors, AMomentArmNearZeroIsAPoseTheCylinderCannotHold) {
     EXPECT_NE(m.find("beyond what its cylinder gives at Ps (-2.011e+04 to 3.142e+04 N)"), std::string::npos) << m;
 }
 
+namespace {
+
+// boom_pi.xml with n copies of its one actuator (a0, a1, ...), its relative files made absolute,
+// without its <expect>: a mechanism too large to run in a test's time.
+fs::path manyBooms(const fs::path& d, int n) {
+    std::string boom = slurp(kMechanisms + "boom_pi.xml");
+    for (const char* rel : {"urdf=\"boom.urdf\"", "file=\"../models/"}) {
+        const std::string r = rel;
+        const std::string abs = r.substr(0, r.find('"') + 1) + (r[0] == 'u' ? kMechanisms + "boom.urdf\"" : kModels);
+        for (std::size_t at; (at = boom.find(r)) != std::string::npos;) boom.replace(at, r.size(), abs);
+    }
+    const std::size_t e = boom.find("<expect"), ee = boom.find("</expect>");
+    boom.erase(e, ee + 9 - e);
+    const std::size_t a = boom.find("<actuator name=\"boom\""), b = boom.find("</actuator>", a) + 11;
+    const std::string one = boom.substr(a, b - a);
+    std::string many;
+    for (int i = 0; i < n; ++i) {
+        std::string x = one;
+        x.replace(x.find("name=\"boom\""), 11, "name=\"a" + std::to_string(i) + "\"");
+        many += x + "\n";
+    }
+    boom.replace(a, b - a, many);
+    write(d / "many.xml", boom);
+    return d / "many.xml";
+}
+
+// No staging folder (.o.tmpPID) beside the output folder o, and no o.
+void expectNothingLeft(const fs::path& d) {
+    for (const auto& entry : fs::directory_iterator(d))
+        EXPECT_EQ(entry.path().filename().string().find(".o."), std::string::npos) << entry.path();
+    EXPECT_FALSE(fs::exists(d / "o"));
+}
+
+} // namespace
+
 // A run whose recorders alone would not fit what the process may allocate is refused before it
 // starts, naming the count, and leaves nothing: 20,000 boom cylinders keep 8007 samples of 32 B
 // each for the index window (5.1 GB) under a 4 GB address-space limit. It died in the allocator
@@ -936,34 +972,34 @@ TEST(MechanismScenarioErrors, ARunTooLargeForTheMemoryLimitIsRefusedBeforeItStar
     GTEST_SKIP() << "AddressSanitizer does not run under ulimit -v";
 #endif
     const fs::path d = scratch("memory");
-    std::string boom = slurp(kMechanisms + "boom_pi.xml");
-    const std::size_t a = boom.find("<actuator name=\"boom\""), b = boom.find("</actuator>", a) + 11;
-    const std::string one = boom.substr(a, b - a);
-    std::string many;
-    for (int i = 0; i < 20000; ++i) {
-        std::string x = one;
-        x.replace(x.find("name=\"boom\""), 11, "name=\"a" + std::to_string(i) + "\"");
-        many += x + "\n";
-    }
-    boom.replace(a, b - a, many);
-    const std::size_t e = boom.find("<expect"), ee = boom.find("</expect>");
-    boom.erase(e, ee + 9 - e);
-    for (const char* rel : {"urdf=\"boom.urdf\"", "file=\"../models/"}) {
-        const std::string r = rel;
-        const std::string abs = r.substr(0, r.find('"') + 1) + (r[0] == 'u' ? kMechanisms + "boom.urdf\"" : kModels);
-        for (std::size_t at; (at = boom.find(r)) != std::string::npos;) boom.replace(at, r.size(), abs);
-    }
-    write(d / "many.xml", boom);
-    const Result r =
-        runHydrosim("run " + (d / "many.xml").string() + " --out " + (d / "o").string(), d, "ulimit -v 4000000;");
+    const fs::path many = manyBooms(d, 20000);
+    const Result r = runHydrosim("run " + many.string() + " --out " + (d / "o").string(), d, "ulimit -v 4000000;");
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("the run would reserve 5.12 GB for the actuators' recorders of the index window (20000 of "
                          "256 kB each)"),
               std::string::npos)
         << r.err;
-    for (const auto& entry : fs::directory_iterator(d))
-        EXPECT_EQ(entry.path().filename().string().find(".o."), std::string::npos) << entry.path();
-    EXPECT_FALSE(fs::exists(d / "o"));
+    expectNothingLeft(d);
+}
+
+// --max-wall bounds the whole process, set-up included: 20,000 boom cylinders take longer than 2 s
+// to load and build (they ran on for 150 s with --max-wall 20, stuck in the set-up), and the
+// watchdog ends them at the limit and its grace (0.5 s): exit 3, one line, nothing left. The
+// bound is on this test's own clock around the whole command, so a slow machine's start-up (the
+// shell, the loader) counts against it as well: 3 s, as the issue asks.
+TEST(MechanismScenarioErrors, MaxWallEndsARunStuckInItsSetUp) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    GTEST_SKIP() << "a sanitizer's own slowness would stretch the set-up's first seconds";
+#endif
+    const fs::path d = scratch("max_wall_setup");
+    const fs::path many = manyBooms(d, 20000);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Result r = runHydrosim("run " + many.string() + " --out " + (d / "o").string() + " --max-wall 2", d);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_NE(r.err.find("of wall time (--max-wall 2 s)"), std::string::npos) << r.err;
+    EXPECT_LT(wall, 3.0);
+    expectNothingLeft(d);
 }
 
 TEST(MechanismScenarioErrors, ANegativeDesignMassIsOutOfRange) {
