@@ -35,11 +35,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <system_error>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <system_error>
 #include <thread>
 #include <unistd.h>
 

@@ -4,12 +4,12 @@
 #include <hydrosim/report/OutputFiles.h>
 
 #include <algorithm>
-#include <mutex>
-#include <set>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <mutex>
+#include <set>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
