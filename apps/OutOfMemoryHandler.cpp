@@ -11,7 +11,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-#if HYDROSIM_WITH_MIMALLOC
+#ifdef HYDROSIM_WITH_MIMALLOC
 #include <mimalloc.h>
 #endif
 
@@ -49,7 +49,7 @@ void outOfMemory() {
     std::_Exit(3);
 }
 
-#if HYDROSIM_WITH_MIMALLOC
+#ifdef HYDROSIM_WITH_MIMALLOC
 // mimalloc's C core finds no new handler (Debian's build binds std::get_new_handler to its own
 // weak stand-in) and aborts; its error callback comes first, ENOMEM for memory run out.
 void mimallocError(int err, void*) {
@@ -60,7 +60,7 @@ void mimallocError(int err, void*) {
 } // namespace
 
 void installOutOfMemoryHandler() {
-#if HYDROSIM_WITH_MIMALLOC
+#ifdef HYDROSIM_WITH_MIMALLOC
     mi_register_error(mimallocError, nullptr);
 #endif
     gReserve =
