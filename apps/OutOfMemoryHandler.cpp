@@ -3,6 +3,7 @@
 
 #include <hydrosim/report/OutputSet.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -35,7 +36,11 @@ double addressSpace_bytes() {
 }
 
 void outOfMemory() {
-    std::set_new_handler(nullptr); // a failure in here is the allocator's abort, not a loop
+    // Once: an allocation that fails in here (removing the folders) ends the process at once,
+    // rather than locking abandonOutputSets' mutex a second time on this thread.
+    static std::atomic<bool> entered{false};
+    if (entered.exchange(true)) std::_Exit(3);
+    std::set_new_handler(nullptr);
     const double size = addressSpace_bytes();
     if (gReserve != MAP_FAILED) ::munmap(gReserve, kReserve_bytes);
     gReserve = MAP_FAILED;
