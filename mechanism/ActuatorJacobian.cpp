@@ -8,10 +8,10 @@ namespace hydrosim {
 
 using namespace SimTK;
 
-Eigen::MatrixXd actuatorLengthJacobian(const SimbodyMatterSubsystem& matter, const State& s,
-                                       const std::vector<ActuatorMount>& mounts) {
+::Eigen::MatrixXd actuatorLengthJacobian(const SimbodyMatterSubsystem& matter, const State& s,
+                                         const std::vector<ActuatorMount>& mounts) {
     const int nu = s.getNU(), m = int(mounts.size());
-    Eigen::MatrixXd J(m, nu);
+    ::Eigen::MatrixXd J(m, nu);
     // Row i is n^T (J_rod - J_barrel) = the generalized force of a unit pull along n on the rod eye
     // and its reaction on the barrel pin: two O(n) transpose products, not two 3 x nu Jacobians.
     Vector rod(nu), barrel(nu);
@@ -31,10 +31,10 @@ Eigen::MatrixXd actuatorLengthJacobian(const SimbodyMatterSubsystem& matter, con
 
 std::vector<double> effectiveActuatorMasses(const SimbodyMatterSubsystem& matter, const State& s,
                                             const std::vector<ActuatorMount>& mounts) {
-    const Eigen::MatrixXd J = actuatorLengthJacobian(matter, s, mounts);
+    const ::Eigen::MatrixXd J = actuatorLengthJacobian(matter, s, mounts);
     std::vector<double> masses;
     Vector row(s.getNU()), MinvRow;
-    for (Eigen::Index i = 0; i < J.rows(); ++i) {
+    for (::Eigen::Index i = 0; i < J.rows(); ++i) {
         for (int k = 0; k < s.getNU(); ++k) row[k] = J(i, k);
         matter.multiplyByMInv(s, row, MinvRow);
         double mobility = 0; // J_i M^-1 J_i^T [1/kg]

@@ -71,12 +71,12 @@ void MechanismLoadModel::evaluate(std::vector<LoadSample>& out) {
     Vector f, fp(nu, 0.0);
     matter_.multiplyBySystemJacobianTranspose(state_, gravity_.getBodyForces(state_), f);
     if (payload_) matter_.multiplyByStationJacobianTranspose(state_, payload_->body, payload_->point, g_, fp);
-    Eigen::MatrixXd rhs(nu, 2);
+    ::Eigen::MatrixXd rhs(nu, 2);
     for (int k = 0; k < nu; ++k) {
         rhs(k, 0) = -f[k];
         rhs(k, 1) = -fp[k];
     }
-    const Eigen::MatrixXd F = jacobian_.transpose().solve(rhs);
+    const ::Eigen::MatrixXd F = jacobian_.transpose().solve(rhs);
     for (int i = 0; i < n; ++i) {
         out[std::size_t(i)].force_N = F(i, 0);
         out[std::size_t(i)].payloadRegressor_N_per_kg = F(i, 1);
@@ -106,7 +106,7 @@ const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<doub
     for (int step = 0;; ++step) {
         system_.realize(state_, Stage::Position);
         const std::vector<double> l = lengths();
-        Eigen::VectorXd r(n);
+        ::Eigen::VectorXd r(n);
         double worst = 0;
         for (int i = 0; i < n; ++i) {
             r(i) = strokes[std::size_t(i)] + mid_[std::size_t(i)] - l[std::size_t(i)];
@@ -123,7 +123,7 @@ const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<doub
             throw std::runtime_error(buf);
         }
         if (step >= kChordSteps) factorJacobian();
-        const Eigen::VectorXd step_u = jacobian_.solve(r);
+        const ::Eigen::VectorXd step_u = jacobian_.solve(r);
         for (int k = 0; k < du.size(); ++k) du[k] = step_u(k);
         matter_.multiplyByN(state_, false, du, dq);
         state_.updQ() += dq;

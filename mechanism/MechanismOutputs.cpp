@@ -152,7 +152,9 @@ std::vector<std::size_t> farthestFrames(const std::vector<PictureFrame>& frames)
                      [](const auto& a, const auto& b) { return a.first > b.first; });
     const std::size_t apart = std::max<std::size_t>(1, frames.size() / 8);
     std::vector<std::size_t> picked;
-    for (const auto& [d, i] : byDistance) {
+    for (const auto& entry : byDistance) {
+        const double d = entry.first;
+        const std::size_t i = entry.second; // a variable, not a binding: C++17 lambdas cannot capture those
         if (picked.size() == 4 || !(d > 0)) break;
         if (std::all_of(picked.begin(), picked.end(), [&](std::size_t p) { return (p > i ? p - i : i - p) >= apart; }))
             picked.push_back(i);

@@ -30,15 +30,15 @@ std::vector<double> staticActuatorForces(const MultibodySystem& system, const St
     matter.multiplyBySystemJacobianTranspose(s, system.getRigidBodyForces(s, Stage::Dynamics), f);
     f += system.getMobilityForces(s, Stage::Dynamics);
 
-    const Eigen::MatrixXd J = actuatorLengthJacobian(matter, s, mounts);
+    const ::Eigen::MatrixXd J = actuatorLengthJacobian(matter, s, mounts);
     // What holds the pose besides the actuators' present forces: J^T F = -(f - J^T F_now).
-    Eigen::VectorXd now(m), rhs(nu);
+    ::Eigen::VectorXd now(m), rhs(nu);
     for (int i = 0; i < m; ++i) now(i) = appliedNow_N[std::size_t(i)];
     for (int k = 0; k < nu; ++k) rhs(k) = -f[k];
     rhs += J.transpose() * now;
-    const Eigen::MatrixXd Jt = J.transpose();
-    const Eigen::VectorXd F = Jt.completeOrthogonalDecomposition().solve(rhs);
-    const Eigen::VectorXd left = Jt * F - rhs;
+    const ::Eigen::MatrixXd Jt = J.transpose();
+    const ::Eigen::VectorXd F = Jt.completeOrthogonalDecomposition().solve(rhs);
+    const ::Eigen::VectorXd left = Jt * F - rhs;
     // Relative to the load, and absolute for a load that is (nearly) none: an arm standing straight
     // up carries almost nothing, and rounding is not an unbalanced load.
     const double tolerance = std::max(1e-9 * rhs.norm(), 1e-9);

@@ -58,12 +58,14 @@ add_test(NAME Subproject.BuildsOnlyWhatItLinksAndLeavesTheParentAlone
 set_tests_properties(Subproject.BuildsOnlyWhatItLinksAndLeavesTheParentAlone PROPERTIES TIMEOUT 600)
 
 # The loaders under libFuzzer for a bounded time (tests/fuzz), when clang is there (the bootstrap
-# installs it): a separate clang build with ASan and UBSan, seeded from scenarios/.
+# installs it): a separate clang build with ASan and UBSan against the same Simbody, its two targets
+# (the bench's loaders, the mechanism loaders) half a minute each, seeded from scenarios/.
 find_program(HYDROSIM_CLANGXX NAMES clang++ clang++-14 DOC "clang++ for the fuzz test")
 if(HYDROSIM_CLANGXX)
   add_test(NAME Fuzz.LoadersSurviveOneMinuteOfLibFuzzer
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
-                   -DSECONDS=60 -DCLANGXX=${HYDROSIM_CLANGXX} -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+                   -DSECONDS=60 -DCLANGXX=${HYDROSIM_CLANGXX}
+                   -DSIMBODY_ROOT=${HYDROSIM_SIMBODY_ROOT} -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
   set_tests_properties(Fuzz.LoadersSurviveOneMinuteOfLibFuzzer PROPERTIES TIMEOUT 900)
 endif()
 

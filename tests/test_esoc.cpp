@@ -31,7 +31,7 @@ using hydrosim::testing::makeComposed;
 
 namespace {
 
-using Vec4 = Eigen::Matrix<double, 4, 1>;
+using Vec4 = ::Eigen::Matrix<double, 4, 1>;
 
 // The continuous observer of docs/design/controllers.md written out again here, independently of
 // ExtendedStateObserver: xh' = A0 xh + phi(xh) + G u + H (y - xh1), with g(u, xh3) frozen at gFrozen
@@ -160,7 +160,7 @@ TEST(ExtendedStateObserver, OnTheDefaultModelTheHydraulicCouplingLeavesASlowErro
     eso.initialize(xh0, y0);
 
     // The error ODE xt' = F xt written from the formulas above, integrated by RK4.
-    Eigen::Matrix4d F;
+    ::Eigen::Matrix4d F;
     const double h1 = 4 * w0, h2 = 6 * w0 * w0, h3 = 4 * w0 * w0 * w0, h4 = w0 * w0 * w0 * w0;
     F << -h1, 1, 0, 0, -h2, -a, 1, 0, -h3, -m.c1(), -m.c2(), 1, -h4, 0, 0, 0;
     Vec4 xt = truth(0) - xh0;
@@ -177,7 +177,7 @@ TEST(ExtendedStateObserver, OnTheDefaultModelTheHydraulicCouplingLeavesASlowErro
     }
 
     // The slow pole: computed, estimated from the characteristic polynomial, and seen in the run.
-    const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(F).eigenvalues();
+    const ::Eigen::Vector4cd ev = ::Eigen::EigenSolver<::Eigen::Matrix4d>(F).eigenvalues();
     double slow = -1e9;
     for (int i = 0; i < 4; ++i)
         if (std::abs(ev(i).imag()) < 1e-9) slow = std::max(slow, ev(i).real());
