@@ -12,6 +12,7 @@ hydrosim_layer(mechanism
     StaticForces.cpp
     CoordinateMotion.cpp
     StrokeReference.cpp
+    BenchMechanism.cpp
     MechanismLoader.cpp
     MechanismSystem.cpp
     MechanismSimulation.cpp

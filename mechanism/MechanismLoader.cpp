@@ -20,8 +20,14 @@ using D = Dimension;
 
 double MechanismSpec::period_s() const {
     double period = 0;
+    bool any = !references.empty();
     for (const CoordinateReferenceSpec& r : references) period = std::max(period, r.offset.period_s());
-    if (!references.empty()) return period;
+    for (const MechanismActuatorSpec& a : actuators)
+        if (a.strokeOffset) {
+            period = std::max(period, a.strokeOffset->period_s());
+            any = true;
+        }
+    if (any) return period;
     TrajectorySpec hold;
     hold.type = TrajectoryType::Constant;
     return hold.period_s();
@@ -224,10 +230,11 @@ std::vector<ActuatorFields> readActuators(ElementReader& r, MechanismSpec& m,
     return fields;
 }
 
-// <reference>: each coordinate's offset trajectory; the first one's frequency field.
-Field readReferences(ElementReader& r, const Coordinates& coordinates, MechanismSpec& m) {
+// <reference>: each coordinate's offset trajectory and each <stroke>'s actuator's; the first
+// one's frequency field.
+std::optional<Field> readReferences(ElementReader& r, const Coordinates& coordinates, MechanismSpec& m) {
     m.referenceWhere = r.where();
-    Field firstFrequency;
+    std::optional<Field> firstFrequency;
     r.child("reference", [&](ElementReader& e) {
         m.referenceWhere = e.where();
         e.children("coordinate", [&](ElementReader& c) {
@@ -240,17 +247,43 @@ Field readReferences(ElementReader& r, const Coordinates& coordinates, Mechanism
             for (const CoordinateReferenceSpec& other : m.references)
                 if (other.index == ref.index) fail(nameField, "each coordinate once in <reference>");
             const TrajectoryFields tf = readTrajectory(c, ref.offset, coordinates.dimension(ref.index));
-            if (m.references.empty()) firstFrequency = tf.frequency;
+            if (!firstFrequency) firstFrequency = tf.frequency;
             m.references.push_back(std::move(ref));
         });
+        e.children("stroke", [&](ElementReader& c) {
+            std::string name;
+            const Field nameField = c.text("actuator", name);
+            if (!nameField.present)
+                fail(nameField, "the name of the <actuator> whose stroke this is (attribute 'actuator' is required)");
+            MechanismActuatorSpec* a = nullptr;
+            std::vector<std::string> names;
+            for (MechanismActuatorSpec& candidate : m.actuators) {
+                names.push_back(candidate.name);
+                if (candidate.name == name) a = &candidate;
+            }
+            if (!a) fail(nameField, "one of the actuators " + joinedNames(names));
+            if (a->strokeOffset) fail(nameField, "each actuator once in <reference>");
+            TrajectorySpec offset;
+            const TrajectoryFields tf = readTrajectory(c, offset, D::Length);
+            if (!firstFrequency) firstFrequency = tf.frequency;
+            a->strokeOffset = offset;
+            a->strokeWhere = c.where();
+        });
     });
+    // A coordinate reference that no actuator follows would be a motion asked for and ignored.
+    if (!m.references.empty() &&
+        std::all_of(m.actuators.begin(), m.actuators.end(), [](const auto& a) { return bool(a.strokeOffset); }))
+        throw InputError(m.referenceWhere +
+                         ": <reference>: expected <coordinate> references only where an actuator "
+                         "follows them, got a <stroke> for every actuator: each tracks its own "
+                         "stroke, and no actuator follows the <coordinate>s");
     return firstFrequency;
 }
 
 // The controllers' one sample clock, each one's sampling against the simulation, and a duration
 // of at least the reference's longest period.
 void checkTiming(const MechanismSpec& m, const SimulationFields& sim, const std::vector<ActuatorFields>& fields,
-                 const Field& firstFrequency) {
+                 const std::optional<Field>& firstFrequency) {
     // One sample clock for all (run/MechanismSystem.h): a real machine's controller board has one.
     for (std::size_t i = 1; i < m.actuators.size(); ++i)
         if (m.actuators[i].controller.samplePeriod_s != m.actuators[0].controller.samplePeriod_s)
@@ -265,8 +298,7 @@ void checkTiming(const MechanismSpec& m, const SimulationFields& sim, const std:
     }
     const double period = m.period_s();
     if (!(m.simulation.duration_s >= period * (1 - 1e-5)))
-        failContradiction(sim.duration,
-                          m.references.empty() ? std::vector<Field>{} : std::vector<Field>{firstFrequency},
+        failContradiction(sim.duration, firstFrequency ? std::vector<Field>{*firstFrequency} : std::vector<Field>{},
                           "at least the reference's longest period " + formatQuantity(period, D::Time) +
                               " (the indexes are taken over the last one)");
 }
@@ -280,7 +312,7 @@ MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& 
     const Coordinates coordinates{*map};
 
     const std::vector<ActuatorFields> fields = readActuators(r, m, plantOverrides);
-    const Field firstFrequency = readReferences(r, coordinates, m);
+    const std::optional<Field> firstFrequency = readReferences(r, coordinates, m);
 
     SimulationFields sim;
     r.requiredChild("simulation", [&](ElementReader& e) { sim = readSimulation(e, m.simulation); });

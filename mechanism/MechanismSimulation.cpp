@@ -94,6 +94,8 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
                                 const std::vector<MechanismObserver*>& observers) {
     const auto wall0 = std::chrono::steady_clock::now();
     const std::size_t n = spec.actuators.size();
+    if (n != 1 && !options.rowSinks.empty())
+        throw std::invalid_argument("runMechanism: RunOptions::rowSinks are for a one-actuator mechanism's rows");
     // Each actuator as the bench's recorder sees it: its cylinder, controller, sensor and the run.
     std::vector<ScenarioSpec> views(n);
     std::vector<LatestRow> latest(n);
@@ -118,8 +120,10 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
         v.controller = a.controller;
         v.sensor = a.sensor;
         v.simulation = spec.simulation;
-        recorders.push_back(std::make_shared<RunRecorder>(v, spec.period_s(), options.showProgress && i == 0,
-                                                          std::vector<RowSink*>{&latest[i]}));
+        std::vector<RowSink*> rowSinks{&latest[i]};
+        rowSinks.insert(rowSinks.end(), options.rowSinks.begin(), options.rowSinks.end());
+        recorders.push_back(
+            std::make_shared<RunRecorder>(v, spec.period_s(), options.showProgress && i == 0, rowSinks));
         sinks.push_back(recorders.back());
         watched.push_back(recorders.back().get());
         labels.push_back("actuator '" + a.name + "': ");

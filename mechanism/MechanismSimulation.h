@@ -51,6 +51,7 @@ struct MechanismRunResult {
 
 // Throws SimulationFailure ("actuator 'boom': P1 = ... at t = ..."), InputError for a reference
 // that leaves a stroke or a pose no actuator set can hold.
+// options.rowSinks (for a one-actuator mechanism only) receive its actuator's rows as the bench's do.
 MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& options = {},
                                 const std::vector<MechanismObserver*>& observers = {});
 

@@ -4,7 +4,8 @@
 // the format is in docs/mechanisms.md): a URDF mechanism under gravity at an initial pose,
 // hydraulic actuators mounted between its links, each with its own controller and sensor, and a
 // reference motion in the mechanism's coordinates (KinematicMap's: joint angles, or a floating
-// joint's x, y, z, roll, pitch, yaw), given as offsets from the initial pose.
+// joint's x, y, z, roll, pitch, yaw) or in an actuator's stroke, given as offsets from the
+// initial pose.
 #include <hydrosim/mechanism/KinematicMap.h>
 #include <hydrosim/mechanism/UrdfMechanism.h>
 #include <hydrosim/input/ScenarioSpec.h>
@@ -34,6 +35,14 @@ struct MechanismActuatorSpec {
     // The design model's mass for model-based controllers [kg]; 0: the actuator's effective mass
     // at the initial pose, (J M^-1 J^T)^-1 for its row J of the length Jacobian.
     double designMass_kg = 0;
+    // <reference><stroke actuator=NAME>: the stroke this actuator tracks, s_ref(t) = s(0) +
+    // offset(t) [m] with s(0) its stroke at the initial pose, in place of the one the coordinates'
+    // reference gives it through the linkage. Empty: that one.
+    std::optional<TrajectorySpec> strokeOffset;
+    std::string strokeWhere; // "FILE:LINE" of its <stroke>, for messages
+    // The bench's convention (benchAsMechanism): strokeOffset is s_ref itself, from mid-stroke,
+    // not an offset from the initial stroke.
+    bool strokeFromMidStroke = false;
 };
 
 struct CoordinateReferenceSpec {
@@ -66,8 +75,8 @@ struct MechanismSpec {
     SimulationSpec simulation;
     ExpectSpec expect; // what `hydrosim test` checks; absent = nothing
 
-    // The tracking indexes' window [s]: the longest period of the references (a constant's is
-    // the last second, TrajectorySpec::period_s).
+    // The tracking indexes' window [s]: the longest period of the references, the coordinates'
+    // and the actuators' strokes' (a constant's is the last second, TrajectorySpec::period_s).
     double period_s() const;
 };
 

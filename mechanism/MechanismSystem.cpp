@@ -30,9 +30,6 @@ std::string mm(double x_m) {
     return buf;
 }
 
-// A reference that leaves a cylinder's stroke asks for what the end stops forbid: each actuator's
-// stroke reference, at the initial pose and every output interval of the run (at most 20000
-// points), within +-stroke/2, else InputError naming the actuator, when and how far.
 // Each mobility as a message names it, with the unit of its generalized force: {"joint
 // 'boom_joint'", "N*m"}; a floating joint's six as its angular then linear components (Simbody's
 // Free mobilizer).
@@ -56,14 +53,51 @@ std::vector<std::pair<std::string, std::string>> mobilityNames(const UrdfMechani
     return names;
 }
 
-void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const CoordinateMotion& motion) {
+// An actuator's <stroke> reference: its stroke at the initial pose plus the offset.
+class ShiftedReference : public ReferenceTrajectory {
+public:
+    ShiftedReference(double s0_m, std::unique_ptr<ReferenceTrajectory> offset)
+        : s0_m_(s0_m), offset_(std::move(offset)) {}
+    ReferenceSample sample(double t_s) const override {
+        ReferenceSample r = offset_->sample(t_s);
+        r.x_m += s0_m_;
+        return r;
+    }
+
+private:
+    double s0_m_;
+    std::unique_ptr<ReferenceTrajectory> offset_;
+};
+
+// Each actuator's own stroke reference, null for one that follows the coordinates' reference.
+std::vector<std::shared_ptr<const ReferenceTrajectory>> strokeReferencesOf(const MechanismSpec& spec,
+                                                                           const KinematicMap& map) {
+    std::vector<std::shared_ptr<const ReferenceTrajectory>> out;
+    for (const MechanismActuatorSpec& a : spec.actuators) {
+        if (!a.strokeOffset) out.push_back(nullptr);
+        else if (a.strokeFromMidStroke) out.push_back(makeReference(*a.strokeOffset));
+        else
+            out.push_back(std::make_shared<const ShiftedReference>(
+                map.length(a.barrel, a.rod, spec.initialPose) - a.midLength_m, makeReference(*a.strokeOffset)));
+    }
+    return out;
+}
+
+// A reference that leaves a cylinder's stroke asks for what the end stops forbid: each actuator's
+// stroke reference (its own, or the coordinates' through the linkage), at the initial pose and
+// every output interval of the run (at most 20000 points), within +-stroke/2, else InputError
+// naming the actuator, when and how far.
+void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const CoordinateMotion& motion,
+                  const std::vector<std::shared_ptr<const ReferenceTrajectory>>& own) {
     const double T = spec.simulation.duration_s;
     const std::size_t n = std::size_t(std::min(20000.0, std::ceil(T / spec.simulation.outputInterval_s))) + 1;
     for (std::size_t k = 0; k < n; ++k) {
         const double t = T * double(k) / double(n - 1);
         const std::vector<double> q = motion.at(t).q;
-        for (const MechanismActuatorSpec& a : spec.actuators) {
-            const double s = map.length(a.barrel, a.rod, q) - a.midLength_m, half = a.plant.actuator.halfStroke_m();
+        for (std::size_t i = 0; i < spec.actuators.size(); ++i) {
+            const MechanismActuatorSpec& a = spec.actuators[i];
+            const double s = own[i] ? own[i]->sample(t).x_m : map.length(a.barrel, a.rod, q) - a.midLength_m;
+            const double half = a.plant.actuator.halfStroke_m();
             if (std::abs(s) < half) continue;
             if (k == 0)
                 throw InputError(a.midLengthWhere +
@@ -71,6 +105,9 @@ void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const Coor
                                  mm(half) + " of actuator '" + a.name + "', got s = " + mm(s) + " there");
             char when[64];
             std::snprintf(when, sizeof when, "t = %.4g s", t);
+            if (own[i])
+                throw InputError(a.strokeWhere + ": <stroke>: expected a stroke reference within the stroke +-" +
+                                 mm(half) + " of actuator '" + a.name + "', got s = " + mm(s) + " at " + when);
             throw InputError(spec.referenceWhere + ": <reference>: expected a motion that keeps actuator '" + a.name +
                              "' (" + a.where + ") within its stroke +-" + mm(half) + ", got s = " + mm(s) + " at " +
                              when);
@@ -118,7 +155,8 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
       matter_(system_), forces_(system_) {
     if (sinks.size() != spec_.actuators.size())
         throw std::invalid_argument("MechanismSystem: one sink (or null) per actuator");
-    checkStrokes(spec_, *map_, *motion_);
+    strokeReferences_ = strokeReferencesOf(spec_, *map_);
+    checkStrokes(spec_, *map_, *motion_, strokeReferences_);
     urdf_.addTo(matter_, &forces_);
     if (spec_.payload) addPayloadMass();
     Force::Gravity(forces_, matter_, spec_.gravity);
@@ -143,7 +181,8 @@ void MechanismSystem::addPayloadMass() {
 void MechanismSystem::addActuators() {
     for (const MechanismActuatorSpec& a : spec_.actuators) {
         const MobilizedBody &barrel = urdf_.body(a.barrel.link), &rod = urdf_.body(a.rod.link);
-        actuators_.emplace_back(forces_, barrel, a.barrel.point, rod, a.rod.point, a.midLength_m, a.plant.actuator);
+        actuators_.emplace_back(forces_, barrel, a.barrel.point, rod, a.rod.point, a.midLength_m, a.plant.actuator,
+                                makeExternalLoad(a.plant.externalLoad));
         mounts_.push_back(
             {{barrel.getMobilizedBodyIndex(), a.barrel.point}, {rod.getMobilizedBodyIndex(), a.rod.point}});
     }
@@ -225,7 +264,10 @@ void MechanismSystem::makeLoadModel() {
     bool modelBased = false;
     for (const MechanismActuatorSpec& a : spec_.actuators) modelBased = modelBased || !a.controller.composition.isPI();
     designMasses_ = effectiveMasses_;
-    if (modelBased) {
+    // Without gravity and payload the load p(q) and the payload's regressor are zero at every pose:
+    // nothing to find the pose for at each sample.
+    const bool loaded = spec_.gravity.normSqr() > 0 || spec_.payload;
+    if (modelBased && loaded) {
         std::vector<std::pair<Station, Station>> stations;
         std::vector<double> mids;
         for (const MechanismActuatorSpec& a : spec_.actuators) {
@@ -251,7 +293,9 @@ void MechanismSystem::addControllers(const std::vector<std::shared_ptr<SampleSin
                                                : HydraulicDesignModel(a.designPlant.actuator, designMass_kg(i));
         controllers_.push_back(std::shared_ptr<Controller>(makeController(a.controller, model)));
         sensors_.push_back(std::make_shared<Sensor>(a.sensor, spec_.simulation.seed + i));
-        auto reference = std::make_shared<const StrokeReference>(map_, motion_, a.barrel, a.rod, a.midLength_m);
+        std::shared_ptr<const ReferenceTrajectory> reference = strokeReferences_[i];
+        if (!reference)
+            reference = std::make_shared<const StrokeReference>(map_, motion_, a.barrel, a.rod, a.midLength_m);
         handlers_.push_back(std::make_unique<ControllerEventHandler>(
             system_, actuators_[i], reference, controllers_[i], sensors_[i], a.controller.samplePeriod_s, sinks[i]));
     }
@@ -281,6 +325,12 @@ State MechanismSystem::makeInitialState() {
     system_.realizeModel(s);
     s.updQ() = initialPose_.getQ();
     s.updU() = 0;
+    // A slider's velocity error is controlled against 1 mm/s, as the bench's is, rather than
+    // Simbody's default 1 m/s, far above a cylinder's speeds.
+    Vector& weights = s.updUWeights(matter_.getMySubsystemIndex());
+    for (const UrdfJoint& j : urdf_.joints())
+        if (j.type == UrdfJointType::Prismatic && !j.locked)
+            weights[urdf_.firstUIndex(s, j.name)] = 1.0 / kSliderVelocityScale_m_per_s;
     for (std::size_t i = 0; i < actuators_.size(); ++i) actuators_[i].setStaticState(s, staticForces_[i]);
     for (auto& c : controllers_) c->reset();
     for (auto& sensor : sensors_) sensor->reset();

@@ -3,8 +3,8 @@
 // A mechanism scenario's runnable Simbody system (docs/design/mechanisms.md): the URDF's bodies
 // (mechanism/UrdfMechanism) under gravity, one HydraulicActuator per <actuator> between its
 // barrel pin and rod eye, and one controller per actuator (model/ControllerEventHandler)
-// tracking its stroke reference, the kinematic map of the reference motion
-// (mechanism/StrokeReference). The controllers share one sample clock (the loader requires one
+// tracking its stroke reference: the kinematic map of the reference motion
+// (mechanism/StrokeReference), or the actuator's own <stroke> reference. The controllers share one sample clock (the loader requires one
 // Ts): one periodic event handler samples them all, in the file's order, each as its own
 // ControllerEventHandler would, then calls the onSample callback. Separate handlers would fire
 // at times that differ by rounding (k Ts against k' Ts'), so nothing could rely on their order. The model-based controllers' design model takes the actuator's
@@ -64,6 +64,10 @@ public:
     using SampleCallback = std::function<bool(const SimTK::State&, long sample)>;
     void onSample(SampleCallback f) { onSample_ = std::move(f); }
 
+    // Velocity scale of a prismatic joint for the integrator's error weights [m/s], the bench's
+    // (BenchSystem::kVelocityScale_m_per_s).
+    static constexpr double kSliderVelocityScale_m_per_s = 1e-3;
+
     // The initial state (docs/design/mechanisms.md "Static initial pressures"): at rest at the initial pose,
     // each cylinder at its static pressures (HydraulicActuator::setStaticState), valves centred,
     // controllers and sensors reset; realized to Stage::Model.
@@ -95,6 +99,8 @@ private:
     UrdfMechanism urdf_;
     std::shared_ptr<const KinematicMap> map_;
     std::shared_ptr<const CoordinateMotion> motion_;
+    // Per actuator: its own <stroke> reference, null where it follows the coordinates' (StrokeReference).
+    std::vector<std::shared_ptr<const ReferenceTrajectory>> strokeReferences_;
     SimTK::MultibodySystem system_;
     SimTK::SimbodyMatterSubsystem matter_;
     SimTK::GeneralForceSubsystem forces_;

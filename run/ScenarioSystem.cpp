@@ -40,9 +40,7 @@ std::unique_ptr<ReferenceTrajectory> makeReference(const TrajectorySpec& spec) {
     throw std::logic_error("makeReference: unknown trajectory type");
 }
 
-namespace {
-
-HydraulicActuator::ExternalLoad makeLoad(const ExternalLoadSpec& l) {
+HydraulicActuator::ExternalLoad makeExternalLoad(const ExternalLoadSpec& l) {
     switch (l.type) {
         case ExternalLoadType::None: return {};
         case ExternalLoadType::Constant: return [F = l.force_N](double) { return F; };
@@ -52,12 +50,14 @@ HydraulicActuator::ExternalLoad makeLoad(const ExternalLoadSpec& l) {
     return {};
 }
 
+namespace {
+
 BenchParameters benchOf(const PlantSpec& plant) {
     BenchParameters b;
     b.mass_kg = plant.mass_kg;
     b.initialStroke_m = plant.initialStroke_m;
     b.actuator = plant.actuator;
-    b.externalLoad = makeLoad(plant.externalLoad);
+    b.externalLoad = makeExternalLoad(plant.externalLoad);
     return b;
 }
 

@@ -18,6 +18,8 @@ std::unique_ptr<Controller> makeController(const ScenarioSpec& spec);
 std::unique_ptr<Controller> makeController(const ControllerSpec& c, const HydraulicDesignModel& model);
 HydraulicDesignModel designModelOf(const PlantSpec& plant);
 std::unique_ptr<ReferenceTrajectory> makeReference(const TrajectorySpec& spec);
+// The force Fe(t) [N] along the rod of a plant's <external_load>; empty for none.
+HydraulicActuator::ExternalLoad makeExternalLoad(const ExternalLoadSpec& load);
 
 // A scenario's bench (model/BenchSystem) with the controller, reference, sensor and plant its
 // file describes.
