@@ -3,7 +3,6 @@
 
 #include <hydrosim/model/BenchSystem.h>
 
-#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -11,23 +10,25 @@ namespace hydrosim {
 
 namespace {
 
-// %.17g: the mass read back is the scenario's, to the bit.
-std::string exact(double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", x);
-    return buf;
-}
-
-// The slider of BenchSystem: its inertia only has to be valid (the load only translates), M times
-// the unit inertia as there.
-std::string sliderUrdf(double mass_kg) {
-    const std::string m = exact(mass_kg);
-    return "<robot name=\"bench\">\n  <link name=\"world\"/>\n  <link name=\"load\">\n    <inertial><mass value=\"" +
-           m + "\"/><inertia ixx=\"" + m + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + m + "\" iyz=\"0\" izz=\"" + m +
-           "\"/></inertial>\n  </link>\n  <joint name=\"rod\" type=\"prismatic\">\n    <origin xyz=\"" +
-           exact(BenchSystem::kMidLength_m) +
-           " 0 0\"/>\n    <parent link=\"world\"/><child link=\"load\"/>\n    <axis xyz=\"1 0 0\"/>\n"
-           "    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n  </joint>\n</robot>\n";
+// BenchSystem's slider as URDF would give it: a massless "world" root (Ground) and the load on a
+// prismatic joint along x whose frame is kMidLength_m out. Its inertia only has to be valid (the
+// load only translates): M times the unit inertia, as BenchSystem's.
+UrdfMechanism slider(double mass_kg, const std::string& file) {
+    UrdfLink world, load;
+    world.name = "world";
+    world.massless = true;
+    load.name = "load";
+    load.parentJoint = "rod";
+    load.massProperties = SimTK::MassProperties(mass_kg, SimTK::Vec3(0), SimTK::Inertia(mass_kg));
+    UrdfJoint rod;
+    rod.name = "rod";
+    rod.type = UrdfJointType::Prismatic;
+    rod.parentLink = "world";
+    rod.childLink = "load";
+    rod.X_PJ = SimTK::Transform(SimTK::Vec3(BenchSystem::kMidLength_m, 0, 0));
+    rod.axis = SimTK::UnitVec3(1, 0, 0);
+    rod.numQ = rod.numU = 1;
+    return UrdfMechanism::fromParts("bench", file + " (its bench as a slider)", {world, load}, {rod});
 }
 
 } // namespace
@@ -36,8 +37,7 @@ MechanismSpec benchAsMechanism(const ScenarioSpec& bench) {
     MechanismSpec m;
     m.name = bench.name;
     m.sourceFile = bench.sourceFile;
-    m.urdf = std::make_shared<const UrdfMechanism>(
-        UrdfMechanism::parse(sliderUrdf(bench.plant.mass_kg), bench.sourceFile + " (its bench as a slider)"));
+    m.urdf = std::make_shared<const UrdfMechanism>(slider(bench.plant.mass_kg, bench.sourceFile));
     m.initialPose = {bench.plant.initialStroke_m};
     MechanismActuatorSpec a;
     a.name = kBenchActuatorName;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// The bench of a scenario file (docs/design/plant.md) as a mechanism with one slider: a URDF link of
-// the load mass M on a prismatic joint along Ground's x whose frame is BenchSystem::kMidLength_m
+// The bench of a scenario file (docs/design/plant.md) as a mechanism with one slider, made in code
+// (no URDF file, so no urdfdom): a link of the load mass M on a prismatic joint along Ground's x whose frame is BenchSystem::kMidLength_m
 // out, the plant's cylinder (named kBenchActuatorName) from Ground's origin to the link's, mid-stroke at that length, its
 // trajectory the actuator's stroke reference from mid-stroke, no gravity, the plant's external
 // load, and the design model's mass the plant file's. Built by MechanismSystem, it integrates

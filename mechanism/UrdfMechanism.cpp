@@ -65,12 +65,19 @@ UrdfMechanism UrdfMechanism::load(const std::string& file) {
 
 UrdfMechanism UrdfMechanism::parse(const std::string& xmlText, const std::string& fileName) {
     urdf_reader::UrdfContents contents = urdf_reader::read(xmlText, fileName);
-    UrdfMechanism m;
-    m.name_ = std::move(contents.name);
-    m.fileName_ = fileName;
+    UrdfMechanism m =
+        fromParts(std::move(contents.name), fileName, std::move(contents.links), std::move(contents.joints));
     m.robotLine_ = contents.robotLine;
-    m.links_ = std::move(contents.links);
-    m.joints_ = std::move(contents.joints);
+    return m;
+}
+
+UrdfMechanism UrdfMechanism::fromParts(std::string name, std::string fileName, std::vector<UrdfLink> links,
+                                       std::vector<UrdfJoint> joints) {
+    UrdfMechanism m;
+    m.name_ = std::move(name);
+    m.fileName_ = std::move(fileName);
+    m.links_ = std::move(links);
+    m.joints_ = std::move(joints);
     for (std::size_t i = 0; i < m.links_.size(); ++i) m.linkIndex_[m.links_[i].name] = int(i);
     for (std::size_t i = 0; i < m.joints_.size(); ++i) m.jointIndex_[m.joints_[i].name] = int(i);
     return m;

@@ -96,6 +96,10 @@ public:
     static UrdfMechanism load(const std::string& file);
     // As load, on text already read; fileNameForMessages names it in messages.
     static UrdfMechanism parse(const std::string& xmlText, const std::string& fileNameForMessages);
+    // A mechanism made in code (the bench's slider, mechanism/BenchMechanism): links in tree order,
+    // root first, and joints in tree order, as parse would give them; not checked.
+    static UrdfMechanism fromParts(std::string name, std::string fileNameForMessages, std::vector<UrdfLink> links,
+                                   std::vector<UrdfJoint> joints);
 
     const std::string& name() const { return name_; } // <robot name>
     const std::string& fileName() const { return fileName_; }
