@@ -80,7 +80,41 @@ struct ActuatorFields {
 // that file's document, as plant.* is on the bench.
 using PlantFileOverrides = std::map<std::string, std::vector<Override>>;
 
-MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, ActuatorFields& af,
+// <actuator joint=>: the cylinder along a prismatic joint, its stroke the joint's coordinate less
+// q_mid (mid_length: the coordinate at mid-stroke, by default its initial value). Mounted as
+// stations on the joint's line: the rod eye at the child link's origin, which moves along the axis,
+// and the barrel pin L back along the axis from the joint frame in the parent link, so that the
+// length is L + q. L = max(0.5 m, |q_mid| + stroke) keeps the length positive over the stroke (any
+// L does: the force is along the joint either way); the bench's slider is the 0.5 m case.
+void mountOnJoint(const Field& jointField, const std::string& name, const UrdfMechanism& urdf, const KinematicMap& map,
+                  const std::vector<double>& initialPose, const std::string& mid, const Field& midField,
+                  MechanismActuatorSpec& a) {
+    std::vector<std::string> prismatic;
+    for (const UrdfJoint& j : urdf.joints())
+        if (j.type == UrdfJointType::Prismatic && !j.locked) prismatic.push_back(j.name);
+    if (std::find(prismatic.begin(), prismatic.end(), name) == prismatic.end())
+        fail(jointField, prismatic.empty()
+                             ? std::string("a prismatic joint, not locked: the mechanism has none")
+                             : "one of the mechanism's prismatic joints not locked " + joinedNames(prismatic));
+    const UrdfJoint& j = urdf.joint(name);
+    double qMid = initialPose.at(std::size_t(map.coordinateIndex(name)));
+    if (mid != "initial_pose") {
+        try {
+            qMid = parseQuantity(mid, D::Length);
+        } catch (const QuantityError& q) {
+            fail(midField, std::string("'initial_pose' or the joint's coordinate at mid-stroke, ") + q.what());
+        }
+    }
+    const double L = std::max(0.5, std::abs(qMid) + 2 * a.plant.actuator.halfStroke_m());
+    a.barrel = {j.parentLink, j.X_PJ.p() - L * (j.X_PJ.R() * SimTK::Vec3(j.axis))};
+    a.rod = {j.childLink, SimTK::Vec3(0)};
+    a.midLengthAtInitialPose = false;
+    a.midLength_m = L + qMid;
+    a.joint = name;
+}
+
+MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, const KinematicMap& map,
+                                   const std::vector<double>& initialPose, ActuatorFields& af,
                                    const PlantFileOverrides& plantOverrides) {
     MechanismActuatorSpec a;
     a.where = e.where();
@@ -89,9 +123,10 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
     if (!isColumnPrefix(a.name))
         fail(af.name, "a plain name: letters, digits and _ + - only (it prefixes the actuator's columns, e.g. '" +
                           std::string("boom.s'), at most 100, not starting with '.'"));
-    std::string mid = "initial_pose";
+    std::string mid = "initial_pose", joint;
     af.midLength = e.text("mid_length", mid);
-    if (mid != "initial_pose") {
+    const Field jointField = e.text("joint", joint);
+    if (mid != "initial_pose" && !jointField.present) {
         try {
             a.midLength_m = parseQuantity(mid, D::Length);
         } catch (const QuantityError& q) {
@@ -114,18 +149,27 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
     if (a.plant.externalLoad.type != ExternalLoadType::None)
         fail(pf.externalLoadType, "'none' in a mechanism, whose loads are its bodies and gravity");
     if (a.plant.initialStroke_m != 0) fail(pf.initialStroke, "0 m in a mechanism, whose initial pose sets each stroke");
+    if (jointField.present) {
+        for (const char* station : {"barrel", "rod"})
+            if (const XMLElement* x = e.element().FirstChildElement(station))
+                throw InputError(e.origin().locate(*x) + ": <" + station + "> in an <actuator joint='" + joint +
+                                 "'>: expected either joint= or <barrel> and <rod>, not both");
+        mountOnJoint(jointField, joint, urdf, map, initialPose, mid, af.midLength, a);
+    }
     std::string barrelWhere;
-    e.requiredChild("barrel", [&](ElementReader& s) {
-        a.barrel = readStation(s, urdf);
-        barrelWhere = s.where();
-    });
-    e.requiredChild("rod", [&](ElementReader& s) {
-        a.rod = readStation(s, urdf);
-        if (a.rod.link == a.barrel.link)
-            throw InputError(s.where() + ": <rod> attribute 'link': expected a link other than the barrel's '" +
-                             a.barrel.link + "' (at " + barrelWhere +
-                             "): an actuator between two points of one body never changes its length");
-    });
+    if (!jointField.present)
+        e.requiredChild("barrel", [&](ElementReader& s) {
+            a.barrel = readStation(s, urdf);
+            barrelWhere = s.where();
+        });
+    if (!jointField.present)
+        e.requiredChild("rod", [&](ElementReader& s) {
+            a.rod = readStation(s, urdf);
+            if (a.rod.link == a.barrel.link)
+                throw InputError(s.where() + ": <rod> attribute 'link': expected a link other than the barrel's '" +
+                                 a.barrel.link + "' (at " + barrelWhere +
+                                 "): an actuator between two points of one body never changes its length");
+        });
     e.requiredChild("controller", [&](ElementReader& c) { af.ts = readController(c, a.controller); });
     af.delay = e.absentField("sensor", "delay_samples", "0");
     e.child("sensor", [&](ElementReader& s) { af.delay = readSensor(s, a.sensor); });
@@ -214,12 +258,12 @@ std::unique_ptr<KinematicMap> readMechanismElement(ElementReader& e, MechanismSp
 }
 
 // The <actuator>s, at least one, each named once; their fields, for later messages.
-std::vector<ActuatorFields> readActuators(ElementReader& r, MechanismSpec& m,
+std::vector<ActuatorFields> readActuators(ElementReader& r, const KinematicMap& map, MechanismSpec& m,
                                           const PlantFileOverrides& plantOverrides) {
     std::vector<ActuatorFields> fields;
     const int count = r.children("actuator", [&](ElementReader& e) {
         ActuatorFields af;
-        MechanismActuatorSpec a = readActuator(e, *m.urdf, af, plantOverrides);
+        MechanismActuatorSpec a = readActuator(e, *m.urdf, map, m.initialPose, af, plantOverrides);
         for (const MechanismActuatorSpec& other : m.actuators)
             if (other.name == a.name)
                 fail(af.name, "a name no other <actuator> has ('" + a.name + "' is at " + other.where + ")");
@@ -311,7 +355,7 @@ MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& 
     r.requiredChild("mechanism", [&](ElementReader& e) { map = readMechanismElement(e, m); });
     const Coordinates coordinates{*map};
 
-    const std::vector<ActuatorFields> fields = readActuators(r, m, plantOverrides);
+    const std::vector<ActuatorFields> fields = readActuators(r, *map, m, plantOverrides);
     const std::optional<Field> firstFrequency = readReferences(r, coordinates, m);
 
     SimulationFields sim;
