@@ -27,7 +27,7 @@
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/input/ScenarioSpec.h>
 
-#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/run/ScenarioParts.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <hydrosim/report/OutputFiles.h>
@@ -35,10 +35,10 @@
 #if HYDROSIM_HAS_MECHANISM
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/MechanismOutputs.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
-#include <hydrosim/mechanism/MechanismSystem.h>
-#include <hydrosim/mechanism/StaticForces.h>
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/run/StaticForces.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include <hydrosim/suite/Expectations.h>
 #include <hydrosim/suite/JUnitReport.h>

@@ -16,7 +16,7 @@
 // tracking error.
 //
 // --builders: each tuned bench scenario (scenarios/{normal,slow}_*.xml) built by model/BenchSystem
-// (run/Simulation's runScenario) and as a one-slider mechanism (mechanism/BenchMechanism through
+// (run/Simulation's runScenario) and as a one-slider mechanism (run/BenchMechanism through
 // runMechanism), in alternation: the median wall time of N runs of the simulation alone, the
 // mechanism's over the bench's, and whether the two gave the same Me to the bit.
 //
@@ -26,9 +26,9 @@
 // over the last period, with their difference from a reference run (exact LuGre, Runge-Kutta-
 // Merson at accuracy 1e-8) so that integration error is read next to tracking error.
 #include <hydrosim/physics/ActuatorParameters.h>
-#include <hydrosim/mechanism/BenchMechanism.h>
+#include <hydrosim/run/BenchMechanism.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/run/Simulation.h>
 

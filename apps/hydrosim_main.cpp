@@ -25,7 +25,7 @@
 #include <hydrosim/suite/JUnitReport.h>
 #include <hydrosim/suite/ScenarioSuite.h>
 #include <hydrosim/sweep/Sweep.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/Simulation.h>
 
 #include "OutOfMemoryHandler.h"

@@ -12,7 +12,7 @@
 //   errors.png (.gp)    per actuator, each controller's peak |e| per pixel column on a log axis in
 //                       um, so that a 10 um error reads beside a 0.4 mm one
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/report/Comparison.h>
 #include <hydrosim/report/OutputSet.h>
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/mechanism/MechanismLoader.h>
 
+#include <hydrosim/mechanism/UrdfFile.h>
 #include <hydrosim/input/ScenarioElements.h>
 #include <hydrosim/input/Units.h>
 #include <hydrosim/input/XmlFile.h>
@@ -185,7 +186,7 @@ std::unique_ptr<KinematicMap> readMechanismUrdf(ElementReader& e, MechanismSpec&
     const std::string path = resolveBeside(m.sourceFile, file);
     std::string text, why;
     if (!readInputFile(path, text, why)) fail(urdf, "a readable URDF file (" + path + ": " + why + ")");
-    m.urdf = std::make_shared<const UrdfMechanism>(UrdfMechanism::parse(text, path));
+    m.urdf = std::make_shared<const UrdfMechanism>(parseUrdf(text, path));
     return std::make_unique<KinematicMap>(*m.urdf);
 }
 

@@ -5,7 +5,7 @@
 // every error an InputError "FILE:LINE: <element> attribute 'name': expected ..., got ...") and
 // those against the URDF it names: links, coordinates, and the strokes the reference asks for.
 // The format is in docs/mechanisms.md.
-#include <hydrosim/mechanism/MechanismSpec.h>
+#include <hydrosim/run/MechanismSpec.h>
 #include <hydrosim/input/ScenarioLoader.h>
 
 #include <string>

@@ -14,7 +14,7 @@
 //                    MechanismFrameRecorder takes as the run goes
 #include <hydrosim/report/CsvWriter.h>
 #include <hydrosim/report/MechanismPictures.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSimulation.h>
 
 #include <nlohmann/json.hpp>
 

@@ -24,18 +24,6 @@ using tinyxml2::XMLElement;
 namespace hydrosim {
 namespace urdf_reader {
 
-std::string inQuotes(const std::string& text) { return "'" + shownText(text) + "'"; }
-
-// "a, b, c" for messages, at most 20 names.
-std::string nameList(const std::vector<std::string>& names) {
-    if (names.empty()) return "none";
-    std::string out;
-    const std::size_t shown = std::min<std::size_t>(names.size(), 20);
-    for (std::size_t i = 0; i < shown; ++i) out += (i ? ", " : "") + shownText(names[i]);
-    if (names.size() > shown) out += " and " + std::to_string(names.size() - shown) + " more";
-    return out;
-}
-
 namespace {
 
 constexpr const char* kWorld = "world";

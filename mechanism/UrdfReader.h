@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Reading and validating a URDF file for UrdfMechanism (internal: urdfdom and tinyxml2 stay in
-// UrdfReader.cpp): its links and joints in tree order, and the helpers of its messages.
-#include <hydrosim/mechanism/UrdfMechanism.h>
+// UrdfReader.cpp): its links and joints in tree order. mechanism/UrdfFile.h is the public side.
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include <string>
 #include <vector>
@@ -20,11 +20,6 @@ struct UrdfContents {
 
 // Reads and validates the URDF text; InputError for any problem, naming fileNameForMessages.
 UrdfContents read(const std::string& xmlText, const std::string& fileNameForMessages);
-
-// 'text', as messages quote text from a file.
-std::string inQuotes(const std::string& text);
-// "a, b, c" for messages, at most 20 names.
-std::string nameList(const std::vector<std::string>& names);
 
 } // namespace urdf_reader
 } // namespace hydrosim

@@ -4,7 +4,8 @@
 // load are one body of mass M on a Slider along the cylinder axis (stroke s = q), the hydraulic
 // actuator acts between them, and a controller samples it on its sample-and-hold event handler.
 // Built from plain parameters and controller objects, so a test or a user program can put any
-// controller on the bench; run/ScenarioSystem builds one from a scenario file.
+// controller on the bench. A scenario file's bench is built otherwise, as the mechanism with one
+// slider (run/BenchMechanism), whose numbers are this class's to the bit (tests/test_bench_mechanism.cpp).
 #include <hydrosim/control/Controller.h>
 #include <hydrosim/control/Sensor.h>
 #include <hydrosim/forces/HydraulicActuator.h>

@@ -1,11 +1,23 @@
 # SPDX-License-Identifier: Apache-2.0
-# Running a scenario: its Simbody system, the simulation with its checks, the indexes.
+# Running a scenario: its Simbody system (one builder for the bench and the mechanisms: a
+# mechanism's bodies from its URDF's links and joints, its cylinders, controllers and their load
+# model; the bench as the mechanism with one slider), the simulation with its checks, the indexes.
 hydrosim_layer(run
   SOURCES
-    ScenarioSystem.cpp
+    ScenarioParts.cpp
     RunRecorder.cpp
     Simulation.cpp
     IntegratorFailure.cpp
     Metrics.cpp
     MemoryLimit.cpp
+    UrdfMechanism.cpp
+    KinematicMap.cpp
+    ActuatorJacobian.cpp
+    StaticForces.cpp
+    CoordinateMotion.cpp
+    StrokeReference.cpp
+    MechanismSystem.cpp
+    MechanismSimulation.cpp
+    MechanismLoadModel.cpp
+    BenchMechanism.cpp
   PUBLIC hydrosim::model hydrosim::input)

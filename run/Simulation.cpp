@@ -3,7 +3,6 @@
 
 #include <hydrosim/run/IntegratorFailure.h>
 #include <hydrosim/run/RunRecorder.h>
-#include <hydrosim/run/ScenarioSystem.h>
 
 #include <chrono>
 #include <cmath>
@@ -106,28 +105,6 @@ Integration integrate(SimTK::MultibodySystem& system, const SimTK::State& initia
     out.stats.realizations = integ->getNumRealizations();
     out.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return out;
-}
-
-RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
-    const auto wall0 = std::chrono::steady_clock::now();
-    const auto recorderPtr = std::make_shared<RunRecorder>(spec, options.showProgress, options.rowSinks);
-    RunRecorder& recorder = *recorderPtr;
-    ScenarioSystem scenario(spec, recorderPtr);
-    const Integration run =
-        integrate(scenario.system(), scenario.makeInitialState(), spec.simulation, {&recorder}, {""}, options, wall0);
-    RunResult r;
-    r.spec = spec;
-    r.simTime_s = run.simTime_s;
-    r.indexes = computeIndexes(recorder.errors(), spec.trajectory.period_s());
-    r.uMaxRun_V = recorder.uMax_V();
-    r.rows = std::move(recorder.rows());
-    r.signalNames = std::move(recorder.signalNames());
-    if (options.rowSinks.empty()) r.signalValues = std::move(recorder.signalValues());
-    r.finalSignals.resize(r.signalNames.size());
-    scenario.bench().controller().signalValues(r.finalSignals.data());
-    r.stats = run.stats;
-    r.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return r;
 }
 
 } // namespace hydrosim

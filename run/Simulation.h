@@ -61,6 +61,8 @@ struct RunResult {
     RunStatistics stats;
 };
 
+// A bench scenario's run: its bench as the mechanism with one slider (run/BenchMechanism) on the
+// mechanisms' system and run (run/MechanismSimulation.cpp), with the bench's rows and messages.
 RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options = {});
 
 class RunRecorder;

@@ -3,7 +3,7 @@
 
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/MechanismOutputs.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/run/ParallelRuns.h>
 #include <hydrosim/run/Simulation.h>

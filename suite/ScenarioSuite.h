@@ -5,7 +5,7 @@
 // missing or malformed baseline: InputError), then run in parallel, each run's summary checked
 // against its expectations (suite/Expectations). Results come in the order of the files (sorted
 // within a folder), whatever the number of jobs, so the report is the same for any --jobs.
-#include <hydrosim/mechanism/MechanismSpec.h>
+#include <hydrosim/run/MechanismSpec.h>
 #include <hydrosim/input/ScenarioSpec.h>
 #include <hydrosim/suite/Expectations.h>
 

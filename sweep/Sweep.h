@@ -11,7 +11,7 @@
 //   boxplot_Me.png, boxplot_mu.png, scatter_<k>.png with their .gp scripts
 // Unlike `run` and `compare`, DIR is not replaced as a whole (report/OutputSet.h): it keeps the
 // finished samples, which is what makes a sweep resumable; each file in it is replaced whole.
-#include <hydrosim/mechanism/MechanismSpec.h>
+#include <hydrosim/run/MechanismSpec.h>
 #include <hydrosim/input/ScenarioSpec.h>
 #include <hydrosim/sweep/SweepSpec.h>
 

@@ -1,20 +1,25 @@
 // SPDX-License-Identifier: Apache-2.0
-// The bench as a one-slider mechanism (mechanism/BenchMechanism) against the bench itself
-// (model/BenchSystem through run/Simulation's runScenario): every shipped bench scenario, over
-// its first seconds, gives the same timeseries.csv byte for byte through either builder, and the
-// same indexes, so that one system builder can run both.
+// The bench's runs (run/Simulation's runScenario: the bench as a one-slider mechanism,
+// run/BenchMechanism, on run/MechanismSystem) against the bench as model/BenchSystem builds it
+// from the same parts, integrated here as the bench's runs were before they moved onto the one
+// system builder: every shipped bench scenario, over its first seconds, and the bench's other
+// conventions (an external load, an initial stroke, a trajectory into the end stops) give the same
+// timeseries.csv byte for byte and the same indexes.
 #include "CliHarness.h"
 
 #include <hydrosim/input/ScenarioLoader.h>
-#include <hydrosim/mechanism/BenchMechanism.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/model/BenchSystem.h>
 #include <hydrosim/report/TimeseriesWriter.h>
+#include <hydrosim/run/RunRecorder.h>
+#include <hydrosim/run/ScenarioParts.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,40 +40,78 @@ std::vector<std::string> benchScenarios() {
     return out;
 }
 
+// The scenario on model/BenchSystem, its rows into file; the indexes.
+TrackingIndexes onBenchSystem(const ScenarioSpec& spec, const fs::path& file) {
+    TimeseriesWriter csv(file);
+    const auto recorder = std::make_shared<RunRecorder>(spec, false, std::vector<RowSink*>{&csv});
+    BenchParameters p;
+    p.mass_kg = spec.plant.mass_kg;
+    p.initialStroke_m = spec.plant.initialStroke_m;
+    p.actuator = spec.plant.actuator;
+    p.externalLoad = makeExternalLoad(spec.plant.externalLoad);
+    BenchSystem bench(p, makeReference(spec.trajectory), makeController(spec),
+                      std::make_shared<Sensor>(spec.sensor, spec.simulation.seed), spec.controller.samplePeriod_s,
+                      recorder);
+    integrate(bench.system(), bench.makeInitialState(), spec.simulation, {recorder.get()}, {""}, {},
+              std::chrono::steady_clock::now());
+    csv.close();
+    return computeIndexes(recorder->errors(), spec.trajectory.period_s());
+}
+
+// The scenario as hydrosim runs it, its rows into file.
+RunResult asRun(const ScenarioSpec& spec, const fs::path& file) {
+    TimeseriesWriter csv(file);
+    RunOptions o;
+    o.rowSinks.push_back(&csv); // not = {&csv}: g++ 12 warns (-Wnonnull) on that
+    RunResult r = runScenario(spec, o);
+    csv.close();
+    return r;
+}
+
+void expectTheSame(const ScenarioSpec& spec, const fs::path& dir, const std::string& label) {
+    const fs::path a = dir / (label + "_bench_system.csv"), b = dir / (label + "_run.csv");
+    const TrackingIndexes bench = onBenchSystem(spec, a);
+    const RunResult run = asRun(spec, b);
+    const std::string bytes = hydrosim::testing::slurp(a.string());
+    EXPECT_GT(std::count(bytes.begin(), bytes.end(), '\n'), 1000) << label; // a row per ms, from 2 s on
+    EXPECT_EQ(bytes, hydrosim::testing::slurp(b.string())) << label;
+    EXPECT_EQ(bench.Me_m, run.indexes.Me_m) << label;
+    EXPECT_EQ(bench.mu_m, run.indexes.mu_m) << label;
+}
+
 } // namespace
 
-TEST(BenchMechanism, EveryBenchScenarioGivesTheBenchsTimeseriesByteForByte) {
+TEST(BenchMechanism, EveryBenchScenarioGivesTheBenchSystemsTimeseriesByteForByte) {
     const std::vector<std::string> files = benchScenarios();
     ASSERT_EQ(files.size(), 18u);
     const fs::path d = hydrosim::testing::scratch("bench_mechanism", "all");
-    for (const std::string& f : files) {
-        // Over one period of the slow trajectory at most: what the two could differ in (the
-        // system's build, its initial state, the reference, the error weights, the sampler) acts
-        // from the first step on.
-        ScenarioSpec spec = loadScenario(kScenarios + f);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        // Over one period of the trajectory at most: what the two could differ in (the system's
+        // build, its initial state, the reference, the error weights, the sampler) acts from the
+        // first step on.
+        ScenarioSpec spec = loadScenario(kScenarios + files[i]);
         spec.simulation.duration_s = std::min(spec.simulation.duration_s, spec.trajectory.period_s());
-        const fs::path a = d / (fs::path(f).stem().string() + "_" + std::to_string(&f - files.data()) + "_bench.csv");
-        const fs::path b = fs::path(a).replace_extension("").string() + "_mechanism.csv";
-        RunResult bench;
-        {
-            TimeseriesWriter csv(a);
-            RunOptions o;
-            o.rowSinks.push_back(&csv); // not = {&csv}: g++ 12 warns (-Wnonnull) on that
-            bench = runScenario(spec, o);
-            csv.close();
-        }
-        MechanismRunResult mechanism;
-        {
-            TimeseriesWriter csv(b);
-            RunOptions o;
-            o.rowSinks.push_back(&csv); // not = {&csv}: g++ 12 warns (-Wnonnull) on that
-            mechanism = runMechanism(benchAsMechanism(spec), o);
-            csv.close();
-        }
-        const std::string bytes = hydrosim::testing::slurp(a.string());
-        EXPECT_GT(std::count(bytes.begin(), bytes.end(), '\n'), 1000) << f; // a row per ms, from 2 s on
-        EXPECT_EQ(bytes, hydrosim::testing::slurp(b.string())) << f;
-        EXPECT_EQ(bench.indexes.Me_m, mechanism.actuators.at(0).indexes.Me_m) << f;
-        EXPECT_EQ(bench.uMaxRun_V, mechanism.actuators.at(0).uMaxRun_V) << f;
+        expectTheSame(spec, d, fs::path(files[i]).stem().string() + "_" + std::to_string(i));
+    }
+}
+
+// What no shipped scenario has: a constant and a sine external load (the bench starts at rest
+// pressures under them), an initial stroke off mid-stroke (its trajectory still from mid-stroke),
+// and a trajectory into the end stops (+-44 mm), which the loader refuses but a program may give
+// runScenario, and the bench models.
+TEST(BenchMechanism, TheBenchsOtherConventionsGiveTheBenchSystemsTimeseriesByteForByte) {
+    const fs::path d = hydrosim::testing::scratch("bench_mechanism", "conventions");
+    const std::vector<std::vector<std::string>> cases = {
+        {"plant.external_load.type=constant", "plant.external_load.force=2 kN"},
+        {"plant.external_load.type=sine", "plant.external_load.force=1 kN", "plant.external_load.frequency=6 rad/s"},
+        {"plant.mechanics.initial_stroke=5 mm"},
+        {},
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        std::vector<Override> sets = {parseOverride("simulation.duration=3 s")}; // the 50 mm reach 46 mm at 2.5 s
+        for (const std::string& s : cases[i]) sets.push_back(parseOverride(s));
+        ScenarioSpec spec = loadScenario(kScenarios + "normal_pi.xml", sets);
+        if (cases[i].empty()) spec.trajectory.amplitude_m = 0.050;
+        expectTheSame(spec, d, "case" + std::to_string(i));
     }
 }

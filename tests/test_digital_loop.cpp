@@ -5,7 +5,8 @@
 #include <hydrosim/control/Sensor.h>
 #include <hydrosim/model/AtanSineTrajectory.h>
 #include <hydrosim/run/Metrics.h>
-#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/run/BenchMechanism.h>
+#include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>
@@ -54,12 +55,12 @@ TEST(DigitalLoop, CommandChangesOnlyAtSampleInstantsAndHoldsTheControllersValue)
     const double Ts = spec.controller.samplePeriod_s;
     const auto sinkPtr = std::make_shared<Collect>();
     Collect& sink = *sinkPtr;
-    ScenarioSystem sc(spec, sinkPtr);
+    MechanismSystem sc(benchAsMechanism(spec), {sinkPtr});
     // The probe period Ts/7 puts 6 probes strictly inside every sample interval.
     std::vector<std::pair<double, double>> probes;
     SimTK::MultibodySystem& sys = sc.system();
     // Adding a reporter needs a fresh topology; rebuild it after adding.
-    sys.addEventReporter(new CommandProbe(sys, sc.actuator(), Ts / 7, probes));
+    sys.addEventReporter(new CommandProbe(sys, sc.actuator(0), Ts / 7, probes));
     sys.realizeTopology();
     SimTK::State s = sc.makeInitialState();
     SimTK::RungeKuttaMersonIntegrator integ(sys);
@@ -94,7 +95,7 @@ TEST(DigitalLoop, PICommandIsKpEPlusKiSumOfETs) {
     spec.controller.composition.law = PIGains{1500.0, 500.0};
     const auto sinkPtr = std::make_shared<Collect>();
     Collect& sink = *sinkPtr;
-    ScenarioSystem sc(spec, sinkPtr);
+    MechanismSystem sc(benchAsMechanism(spec), {sinkPtr});
     SimTK::State s = sc.makeInitialState();
     SimTK::RungeKuttaMersonIntegrator integ(sc.system());
     SimTK::TimeStepper ts(sc.system(), integ);

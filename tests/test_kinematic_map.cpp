@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The kinematic map from mechanism coordinates to actuator lengths and their time derivatives
-// (mechanism/KinematicMap): against the closed form for the boom, against central differences
+// (run/KinematicMap): against the closed form for the boom, against central differences
 // for the hexapod, and against Simbody's own kinematics for the excavator and the hexapod.
-#include <hydrosim/mechanism/KinematicMap.h>
+#include <hydrosim/mechanism/UrdfFile.h>
+#include <hydrosim/run/KinematicMap.h>
 
 #include <gtest/gtest.h>
 
@@ -35,7 +36,7 @@ Station top(int i) {
 // Ground and the rod eye e on the boom; l's derivatives follow from those of l^2 = f:
 // l' = f'/(2l), l'' = (f'' - 2 l'^2)/(2l), l''' = (f''' - 6 l' l'')/(2l).
 TEST(KinematicMap, BoomLengthAndDerivativesMatchTheClosedForm) {
-    const UrdfMechanism boom = UrdfMechanism::load(kMechanisms + "boom.urdf");
+    const UrdfMechanism boom = loadUrdf(kMechanisms + "boom.urdf");
     const KinematicMap map(boom);
     ASSERT_EQ(map.coordinateNames(), std::vector<std::string>{"boom_joint"});
     const Vec3 b(0.15, -0.30, 0), e(0.50, -0.08, 0);
@@ -64,7 +65,7 @@ TEST(KinematicMap, BoomLengthAndDerivativesMatchTheClosedForm) {
 // with h = 1 ms, whose truncation errors are about h^2/6 l''' ~ 1e-7 m/s, h^2/12 l'''' ~ 1e-7
 // m/s2 and h^2/4 l''''' ~ 3e-6 m/s3, and whose rounding is 1e-16 l/h^k: bounds 1e-6, 1e-5, 1e-4.
 TEST(KinematicMap, HexapodLegRatesMatchCentralDifferences) {
-    const UrdfMechanism hexapod = UrdfMechanism::load(kMechanisms + "hexapod.urdf");
+    const UrdfMechanism hexapod = loadUrdf(kMechanisms + "hexapod.urdf");
     const KinematicMap map(hexapod);
     ASSERT_EQ(map.coordinateCount(), 6u);
     EXPECT_EQ(map.coordinateNames()[5], "platform_joint.yaw");
@@ -106,7 +107,7 @@ TEST(KinematicMap, HexapodLegRatesMatchCentralDifferences) {
 // (a chain of three pins) and the hexapod (a Free mobilizer set from the rpy pose).
 TEST(KinematicMap, AgreesWithSimbodysKinematics) {
     for (const char* file : {"excavator.urdf", "hexapod.urdf"}) {
-        UrdfMechanism m = UrdfMechanism::load(kMechanisms + file);
+        UrdfMechanism m = loadUrdf(kMechanisms + file);
         const KinematicMap map(m);
         SimTK::MultibodySystem system;
         SimTK::SimbodyMatterSubsystem matter(system);
@@ -152,9 +153,8 @@ TEST(KinematicMap, AgreesWithSimbodysKinematics) {
             }
         }
     }
-    EXPECT_THROW(
-        KinematicMap(UrdfMechanism::load(kMechanisms + "boom.urdf")).length({"nope", Vec3(0)}, {"boom", Vec3(0)}, {0.1}),
-        std::invalid_argument);
+    EXPECT_THROW(KinematicMap(loadUrdf(kMechanisms + "boom.urdf")).length({"nope", Vec3(0)}, {"boom", Vec3(0)}, {0.1}),
+                 std::invalid_argument);
 }
 
 // A planar joint with a tilted axis under a rotated, offset frame, and a pin below it: the map's
@@ -184,7 +184,7 @@ TEST(KinematicMap, APlanarJointAgreesWithSimbodysPlanarMobilizer) {
   </joint>
 </robot>
 )";
-    UrdfMechanism m = UrdfMechanism::parse(urdf, "inline/sled.urdf");
+    UrdfMechanism m = parseUrdf(urdf, "inline/sled.urdf");
     const KinematicMap map(m);
     ASSERT_EQ(map.coordinateNames(), (std::vector<std::string>{"slide.x", "slide.y", "slide.angle", "hinge"}));
     EXPECT_FALSE(map.isAngle(0));

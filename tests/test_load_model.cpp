@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The controllers' model of a mechanism (mechanism/MechanismLoadModel, docs/design/mechanism-control.md),
+// The controllers' model of a mechanism (run/MechanismLoadModel, docs/design/mechanism-control.md),
 // against numbers computed independently of it:
-//   - p(q) against the static start's forces (mechanism/StaticForces, which solves J^T F = -f from
+//   - p(q) against the static start's forces (run/StaticForces, which solves J^T F = -f from
 //     every force Simbody applies) and the boom's moment balance written here, at several poses;
 //   - the pose found from strokes against the pose that made them (lengths from KinematicMap);
 //   - the payload regressor against a difference of the static forces of a plant with and
@@ -10,11 +10,12 @@
 //   - the feedforward alone holds the excavator at its initial pose: started at the pressures of
 //     p(q0), valves closed, it stays put, while from equal pressures it sags onto its hydraulic
 //     springs by about F/k_h.
+#include <hydrosim/mechanism/UrdfFile.h>
 #include <hydrosim/forces/HydraulicActuator.h>
-#include <hydrosim/mechanism/KinematicMap.h>
-#include <hydrosim/mechanism/MechanismLoadModel.h>
-#include <hydrosim/mechanism/StaticForces.h>
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/KinematicMap.h>
+#include <hydrosim/run/MechanismLoadModel.h>
+#include <hydrosim/run/StaticForces.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include "C5030.h"
 
@@ -48,7 +49,7 @@ struct Plant {
     SimTK::State state;
     Plant(const std::string& file, const Vec3& gravity, const std::vector<double>& q, const Station* mass = nullptr,
           double mass_kg = 0)
-        : urdf(UrdfMechanism::load(kMechanisms + file)) {
+        : urdf(loadUrdf(kMechanisms + file)) {
         urdf.addTo(matter);
         if (mass) {
             SimTK::MobilizedBody& b = urdf.updBody(mass->link);
@@ -92,7 +93,7 @@ std::vector<double> midLengths(const UrdfMechanism& urdf, const std::vector<std:
 TEST(LoadModel, BoomLoadIsItsMomentBalance) {
     const std::vector<std::pair<Station, Station>> cyl = {
         {{"world", Vec3(0.15, -0.30, 0)}, {"boom", Vec3(0.50, -0.08, 0)}}};
-    const UrdfMechanism urdf = UrdfMechanism::load(kMechanisms + "boom.urdf");
+    const UrdfMechanism urdf = loadUrdf(kMechanisms + "boom.urdf");
     MechanismLoadModel model(urdf, Vec3(0, -g, 0), cyl, midLengths(urdf, cyl, {30 * kDeg}), std::nullopt);
     for (double deg : {20.0, 30.0, 40.0}) {
         const double q = deg * kDeg;
@@ -108,7 +109,7 @@ TEST(LoadModel, BoomLoadIsItsMomentBalance) {
 
 // p(q) is the static start's force at the initial pose and at three others.
 TEST(LoadModel, ExcavatorLoadIsTheStaticStartsForce) {
-    const UrdfMechanism urdf = UrdfMechanism::load(kMechanisms + "excavator.urdf");
+    const UrdfMechanism urdf = loadUrdf(kMechanisms + "excavator.urdf");
     MechanismLoadModel model(urdf, Vec3(0, -g, 0), kExcavator, midLengths(urdf, kExcavator, kExcavatorPose),
                              std::nullopt);
     const std::vector<std::vector<double>> poses = {kExcavatorPose,
@@ -127,7 +128,7 @@ TEST(LoadModel, ExcavatorLoadIsTheStaticStartsForce) {
 // From the strokes of a pose (and the initial pose as the start), the model finds that pose and
 // the load there; from a second sample, the load's rate over it.
 TEST(LoadModel, PoseFromStrokes) {
-    const UrdfMechanism urdf = UrdfMechanism::load(kMechanisms + "excavator.urdf");
+    const UrdfMechanism urdf = loadUrdf(kMechanisms + "excavator.urdf");
     const std::vector<double> mid = midLengths(urdf, kExcavator, kExcavatorPose);
     MechanismLoadModel model(urdf, Vec3(0, -g, 0), kExcavator, mid, std::nullopt);
     const Plant start("excavator.urdf", Vec3(0, -g, 0), kExcavatorPose);
@@ -154,7 +155,7 @@ TEST(LoadModel, PoseFromStrokes) {
 
 // gamma = dF/dm_p: the static forces with 25 kg at the bucket's point less those without, over 25 kg.
 TEST(LoadModel, PayloadRegressorIsTheStaticForcePerKilogram) {
-    const UrdfMechanism urdf = UrdfMechanism::load(kMechanisms + "excavator.urdf");
+    const UrdfMechanism urdf = loadUrdf(kMechanisms + "excavator.urdf");
     const Station payload{"bucket", Vec3(0.2, -0.05, 0)};
     MechanismLoadModel model(urdf, Vec3(0, -g, 0), kExcavator, midLengths(urdf, kExcavator, kExcavatorPose), payload);
     for (const std::vector<double>& q : {kExcavatorPose, std::vector<double>{40 * kDeg, -90 * kDeg, -50 * kDeg}}) {
@@ -216,7 +217,7 @@ double closedValveDrift(const std::vector<double>& F) {
 // 1584 N: from equal areas' pressures the arm sags some F/k_h = 0.3 mm at the boom's eye (more at
 // the bucket's tip, and it rings); from the feedforward's pressures it stays within 1e-3 of that.
 TEST(LoadModel, FeedforwardAloneHoldsTheExcavatorAtItsInitialPose) {
-    const UrdfMechanism urdf = UrdfMechanism::load(kMechanisms + "excavator.urdf");
+    const UrdfMechanism urdf = loadUrdf(kMechanisms + "excavator.urdf");
     MechanismLoadModel model(urdf, Vec3(0, -g, 0), kExcavator, midLengths(urdf, kExcavator, kExcavatorPose),
                              std::nullopt);
     const Plant plant("excavator.urdf", Vec3(0, -g, 0), kExcavatorPose);

@@ -14,8 +14,8 @@
 
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/MechanismOutputs.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
-#include <hydrosim/mechanism/MechanismSystem.h>
+#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSystem.h>
 
 #include <gtest/gtest.h>
 

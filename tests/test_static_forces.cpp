@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// The actuator forces that hold a mechanism at rest (mechanism/StaticForces), against statics
+// The actuator forces that hold a mechanism at rest (run/StaticForces), against statics
 // computed in the test without Simbody: the boom's moment balance, the excavator's virtual work,
 // the hexapod's six-leg wrench balance at home and at a tilted pose.
-#include <hydrosim/mechanism/StaticForces.h>
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/mechanism/UrdfFile.h>
+#include <hydrosim/run/StaticForces.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include <gtest/gtest.h>
 
@@ -25,7 +26,7 @@ struct Built {
     SimTK::SimbodyMatterSubsystem matter{system};
     SimTK::GeneralForceSubsystem forces{system};
     SimTK::State state;
-    explicit Built(const std::string& file, const Vec3& gravity) : urdf(UrdfMechanism::load(kMechanisms + file)) {
+    explicit Built(const std::string& file, const Vec3& gravity) : urdf(loadUrdf(kMechanisms + file)) {
         urdf.addTo(matter);
         SimTK::Force::Gravity(forces, matter, gravity);
         system.realizeTopology();

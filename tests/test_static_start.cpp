@@ -4,9 +4,10 @@
 // where it is; started at P1 = P2 instead it drops onto its hydraulic springs. Internal leakage is
 // off here: with it, each leg's pressure difference would leak away (the valve has no null
 // leakage to balance it) and the platform would creep down (docs/plant.md).
+#include <hydrosim/mechanism/UrdfFile.h>
 #include <hydrosim/forces/HydraulicActuator.h>
-#include <hydrosim/mechanism/StaticForces.h>
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/StaticForces.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include "HexapodGeometry.h"
 
@@ -32,7 +33,7 @@ double drift(bool staticStart);
 
 // The hexapod on six closed legs at its static pressures, platform at home.
 struct Hexapod {
-    UrdfMechanism urdf = UrdfMechanism::load(std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/mechanisms/hexapod.urdf");
+    UrdfMechanism urdf = loadUrdf(std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/mechanisms/hexapod.urdf");
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter{system};
     SimTK::GeneralForceSubsystem forces{system};

@@ -16,8 +16,8 @@
 #include <hydrosim/input/InputError.h>
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismSimulation.h>
-#include <hydrosim/mechanism/MechanismSystem.h>
+#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Simulation.h>
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// URDF mechanisms (mechanism/UrdfMechanism), each test against numbers computed here by hand,
+// URDF mechanisms (run/UrdfMechanism), each test against numbers computed here by hand,
 // not with the class's own frame arithmetic:
 //   - a pendulum whose axis is given in a rotated joint frame and whose centre of mass and inertia
 //     frame are offset and rotated: its small-amplitude period is 2 pi sqrt(I_pivot/(m g d));
@@ -9,7 +9,8 @@
 //   - the reference files of docs/design/mechanisms.md: pin and centre-of-mass positions at the initial
 //     angles, masses and inertias;
 //   - bad files: every error is one line naming the file, the line and the element.
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/mechanism/UrdfFile.h>
+#include <hydrosim/run/UrdfMechanism.h>
 #include <hydrosim/input/ScenarioLoader.h>
 
 #include <gtest/gtest.h>
@@ -185,7 +186,7 @@ TEST(Urdf, PendulumInRotatedFramesSwingsWithThePeriodOfItsPivotInertia) {
     // than its tolerance.
     ASSERT_GT(std::abs(I_axis_cm - I_I[1][1]), 0.01 * I_axis_cm);
 
-    Rig rig(UrdfMechanism::parse(urdf, "inline/pendulum.urdf"), SimTK::Vec3(0, -g, 0));
+    Rig rig(parseUrdf(urdf, "inline/pendulum.urdf"), SimTK::Vec3(0, -g, 0));
     const double amplitude = 0.02, T = swingPeriod(rig, amplitude, 5.5 * T_expected);
     // Finite amplitude lengthens the period by theta0^2/16 = 2.5e-5.
     EXPECT_NEAR(T / T_expected, 1 + amplitude * amplitude / 16, 2e-5) << "T " << T << " s, expected " << T_expected;
@@ -218,7 +219,7 @@ std::string hangingBob(const std::string& y, const std::string& mass, const std:
 TEST(Urdf, APointMassSwingsAsTheSimplePendulum) {
     const double l = 0.7, g = 9.81;
     const std::string urdf = hangingBob("-0.7", "1.5", "0", "");
-    Rig rig(UrdfMechanism::parse(urdf, "inline/simple.urdf"), SimTK::Vec3(0, -g, 0));
+    Rig rig(parseUrdf(urdf, "inline/simple.urdf"), SimTK::Vec3(0, -g, 0));
     const double amplitude = 0.02, T_expected = 2 * kPi * std::sqrt(l / g);
     const double T = swingPeriod(rig, amplitude, 5.5 * T_expected);
     EXPECT_NEAR(T / T_expected, 1 + amplitude * amplitude / 16, 2e-5) << "T " << T << " s, expected " << T_expected;
@@ -267,7 +268,7 @@ TEST(Urdf, ChainOfRevolutePrismaticAndFixedJointsPlacesEveryLinkFrameAsUrdfDefin
                 {"0 0 1", "1 0 0", {0, 0, 1}, {1, 0, 0}}, // the mobilizers' own axes
                 {"0.2 -0.5 0.8", "0 3 0", {0.2, -0.5, 0.8}, {0, 3, 0}}};
     for (const auto& a : axes) {
-        Rig rig(UrdfMechanism::parse(chain(a.text1, a.text2), "inline/chain.urdf"), SimTK::Vec3(0));
+        Rig rig(parseUrdf(chain(a.text1, a.text2), "inline/chain.urdf"), SimTK::Vec3(0));
         ASSERT_EQ(rig.mechanism.jointNames(), (std::vector<std::string>{"j1", "j2", "j3"}));
         EXPECT_TRUE(rig.mechanism.link("l3").massless);
         const V3 k1 = normalised(a.axis1), k2 = normalised(a.axis2);
@@ -300,7 +301,7 @@ TEST(Urdf, RootLinkOtherThanWorldIsWeldedToGroundAndWorldIsGround) {
   </joint>
 </robot>
 )";
-    Rig rig(UrdfMechanism::parse(fixedBase, "inline/arm.urdf"), SimTK::Vec3(0, 0, -9.81));
+    Rig rig(parseUrdf(fixedBase, "inline/arm.urdf"), SimTK::Vec3(0, 0, -9.81));
     EXPECT_FALSE(rig.mechanism.rootIsGround());
     EXPECT_EQ(rig.mechanism.rootLink(), "base");
     EXPECT_NE(rig.mechanism.body("base").getMobilizedBodyIndex(), SimTK::GroundIndex);
@@ -312,12 +313,12 @@ TEST(Urdf, RootLinkOtherThanWorldIsWeldedToGroundAndWorldIsGround) {
     std::string masslessBase = fixedBase;
     masslessBase.replace(masslessBase.find("<link name=\"base\">"),
                          std::string("<link name=\"base\">").size() + inertial().size(), "<link name=\"base\">");
-    Rig frameBase(UrdfMechanism::parse(masslessBase, "inline/arm.urdf"), SimTK::Vec3(0, 0, -9.81));
+    Rig frameBase(parseUrdf(masslessBase, "inline/arm.urdf"), SimTK::Vec3(0, 0, -9.81));
     EXPECT_TRUE(frameBase.mechanism.link("base").massless);
     frameBase.system.realize(frameBase.state, SimTK::Stage::Acceleration);
     EXPECT_TRUE(std::isfinite(frameBase.mechanism.body("arm").getBodyAngularAcceleration(frameBase.state).norm()));
 
-    Rig grounded(UrdfMechanism::parse(chain("0 0 1", "1 0 0"), "inline/chain.urdf"), SimTK::Vec3(0));
+    Rig grounded(parseUrdf(chain("0 0 1", "1 0 0"), "inline/chain.urdf"), SimTK::Vec3(0));
     EXPECT_TRUE(grounded.mechanism.rootIsGround());
     EXPECT_EQ(grounded.mechanism.body("world").getMobilizedBodyIndex(), SimTK::GroundIndex);
     EXPECT_EQ(grounded.matter.getNumBodies(), 4); // Ground, l1, l2, l3
@@ -344,7 +345,7 @@ TEST(Urdf, FloatingJointFallsFreelyWithoutTurning) {
 </robot>
 )";
     const double g = 9.81;
-    Rig rig(UrdfMechanism::parse(urdf, "inline/drop.urdf"), SimTK::Vec3(0, 0, -g));
+    Rig rig(parseUrdf(urdf, "inline/drop.urdf"), SimTK::Vec3(0, 0, -g));
     const UrdfJoint& j = rig.mechanism.joint("free");
     EXPECT_EQ(j.numQ, 7);
     EXPECT_EQ(j.numU, 6);
@@ -399,7 +400,7 @@ TEST(Urdf, PlanarJointKeepsTheMotionInThePlaneNormalToItsAxis) {
   </joint>
 </robot>
 )";
-    Rig rig(UrdfMechanism::parse(urdf, "inline/slab.urdf"), SimTK::Vec3(0, -9.81, 0));
+    Rig rig(parseUrdf(urdf, "inline/slab.urdf"), SimTK::Vec3(0, -9.81, 0));
     EXPECT_EQ(rig.mechanism.joint("glide").numQ, 3);
     const V3 n = mul(rpy(0.3, 0.4, 0.5), normalised({1, 1, 1})); // the plane's normal in Ground
     // Gravity has a component in the plane, and one across it that the joint must hold.
@@ -438,7 +439,7 @@ TEST(Urdf, PlanarJointKeepsTheMotionInThePlaneNormalToItsAxis) {
   </joint>
 </robot>
 )";
-    Rig f(UrdfMechanism::parse(flat, "inline/flat.urdf"), SimTK::Vec3(0));
+    Rig f(parseUrdf(flat, "inline/flat.urdf"), SimTK::Vec3(0));
     SimTK::Vector q(3);
     q[0] = 0.6, q[1] = 0.3, q[2] = -0.4;
     f.mechanism.setQ(f.state, "glide", q);
@@ -468,7 +469,7 @@ void expectNear(const SimTK::Vec3& got, const V3& want, double tol, const std::s
 }
 
 TEST(Urdf, ReferenceBoomHasMechanismsMdGeometryAndMass) {
-    const UrdfMechanism boom = UrdfMechanism::load(kReferenceDir + "boom.urdf");
+    const UrdfMechanism boom = loadUrdf(kReferenceDir + "boom.urdf");
     ASSERT_EQ(boom.jointNames(), std::vector<std::string>{"boom_joint"});
     EXPECT_EQ(boom.joint("boom_joint").numQ, 1);
     expectMass(boom, "boom", 40, {0.5, 0, 0}, {NAN, 3.3333, 3.3333});
@@ -493,7 +494,7 @@ TEST(Urdf, ReferenceBoomHasMechanismsMdGeometryAndMass) {
 }
 
 TEST(Urdf, ReferenceExcavatorAtItsInitialAnglesPlacesPinsAndCentresOfMassAsHandKinematics) {
-    const UrdfMechanism arm = UrdfMechanism::load(kReferenceDir + "excavator.urdf");
+    const UrdfMechanism arm = loadUrdf(kReferenceDir + "excavator.urdf");
     ASSERT_EQ(arm.jointNames(), (std::vector<std::string>{"boom_joint", "stick_joint", "bucket_joint"}));
     const struct {
         const char* link;
@@ -532,7 +533,7 @@ TEST(Urdf, ReferenceExcavatorAtItsInitialAnglesPlacesPinsAndCentresOfMassAsHandK
 }
 
 TEST(Urdf, ReferenceHexapodIsAFreePlatformWithMechanismsMdMass) {
-    const UrdfMechanism hexapod = UrdfMechanism::load(kReferenceDir + "hexapod.urdf");
+    const UrdfMechanism hexapod = loadUrdf(kReferenceDir + "hexapod.urdf");
     ASSERT_EQ(hexapod.jointNames(), std::vector<std::string>{"platform_joint"});
     EXPECT_EQ(hexapod.joint("platform_joint").type, UrdfJointType::Floating);
     expectMass(hexapod, "platform", 300, {0, 0, 0}, {12, 12, 24});
@@ -548,7 +549,7 @@ TEST(Urdf, ReferenceHexapodIsAFreePlatformWithMechanismsMdMass) {
 
 std::string errorOf(const std::string& urdf, const std::string& file = "inline/bad.urdf") {
     try {
-        UrdfMechanism::parse(urdf, file);
+        parseUrdf(urdf, file);
     } catch (const InputError& e) {
         return e.what();
     }
@@ -637,7 +638,7 @@ TEST(Urdf, JointDampingDecaysAPendulumAtItsClosedFormRate) {
     const double m = 2.5, d = 0.4, Icm = 0.1, c = 0.1, g = 9.81;
     const double I = Icm + m * d * d, sigma = c / (2 * I);
     const std::string urdf = hangingBob("-0.4", "2.5", "0.1", "<dynamics damping=\"0.1\" friction=\"0\"/>");
-    Rig rig(UrdfMechanism::parse(urdf, "inline/damped.urdf"), SimTK::Vec3(0, -g, 0));
+    Rig rig(parseUrdf(urdf, "inline/damped.urdf"), SimTK::Vec3(0, -g, 0));
     rig.mechanism.setQ(rig.state, "pivot", 0.02);
     // The peaks of q (a parabola through each sampled maximum and its neighbours), and a straight
     // line through their logarithms: its slope is -sigma.
@@ -754,7 +755,7 @@ TEST(UrdfErrors, WhatUrdfdomRefusesIsBlamedOnItsElementWithoutPrintingAnything) 
 }
 
 TEST(UrdfErrors, UnknownNamesSayWhichThereAre) {
-    const UrdfMechanism m = UrdfMechanism::parse(twoLinks(), "inline/ok.urdf");
+    const UrdfMechanism m = parseUrdf(twoLinks(), "inline/ok.urdf");
     const auto messageOf = [](const std::function<void()>& f) -> std::string {
         try {
             f();
@@ -773,9 +774,9 @@ TEST(UrdfErrors, UnknownNamesSayWhichThereAre) {
     expectOneLineWith(messageOf([&] { rig.mechanism.setQ(rig.state, "k", 0.1); }),
                       {"inline/ok.urdf:1: <robot name='r'> has no joint 'k'; its joints are j"});
     // A file that is not there, and one that is not URDF.
-    expectOneLineWith(messageOf([] { UrdfMechanism::load("/nonexistent/x.urdf"); }),
+    expectOneLineWith(messageOf([] { loadUrdf("/nonexistent/x.urdf"); }),
                       {"/nonexistent/x.urdf: cannot read the URDF file"});
-    expectOneLineWith(messageOf([] { UrdfMechanism::parse("<plant/>", "inline/p.urdf"); }),
+    expectOneLineWith(messageOf([] { parseUrdf("<plant/>", "inline/p.urdf"); }),
                       {"inline/p.urdf:1: expected the root element <robot>"});
 }
 

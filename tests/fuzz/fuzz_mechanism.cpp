@@ -8,10 +8,11 @@
 // below), the rest is the text. Bad input must end in InputError or QuantityError (exit 2); any
 // other exception (a Simbody one included), a crash, a leak or undefined behaviour is a finding.
 // Built and run by tests/fuzz/run_fuzz.cmake; docs/tests.md "Fuzzing".
+#include <hydrosim/mechanism/UrdfFile.h>
 #include <hydrosim/input/Units.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismSystem.h>
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -74,7 +75,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 build(hydrosim::parseMechanismScenario(text, kMechanismDir + "/fuzz-input.xml"));
                 break;
             case 1: { // '1': a URDF file, built into a Simbody system with its joint dampers
-                hydrosim::UrdfMechanism urdf = hydrosim::UrdfMechanism::parse(text, kMechanismDir + "/fuzz-input.urdf");
+                hydrosim::UrdfMechanism urdf = hydrosim::parseUrdf(text, kMechanismDir + "/fuzz-input.urdf");
                 SimTK::MultibodySystem system;
                 SimTK::SimbodyMatterSubsystem matter(system);
                 SimTK::GeneralForceSubsystem forces(system);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/StrokeReference.h>
+#include <hydrosim/run/StrokeReference.h>
 
 namespace hydrosim {
 

@@ -9,7 +9,7 @@
 // cannot push against the load's direction, there is none: std::runtime_error saying how far off
 // the best F is. The friction at rest is zero (docs/design/mechanisms.md); the cylinders then get their
 // pressures from F with HydraulicActuator::setStaticState (P1 A1 - P2 A2 = F, P1 + P2 = Ps + Pr).
-#include <hydrosim/mechanism/ActuatorJacobian.h>
+#include <hydrosim/run/ActuatorJacobian.h>
 
 #include <string>
 #include <utility>

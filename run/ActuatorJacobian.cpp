@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/ActuatorJacobian.h>
+#include <hydrosim/run/ActuatorJacobian.h>
 
 #include <cmath>
 #include <stdexcept>

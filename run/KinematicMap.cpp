@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/KinematicMap.h>
+#include <hydrosim/run/KinematicMap.h>
 
 #include <algorithm>
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/CoordinateMotion.h>
+#include <hydrosim/run/CoordinateMotion.h>
 
 #include <stdexcept>
 

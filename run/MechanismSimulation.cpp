@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSimulation.h>
 
+#include <hydrosim/run/BenchMechanism.h>
 #include <hydrosim/run/MemoryLimit.h>
 #include <hydrosim/run/RunRecorder.h>
 
@@ -90,12 +91,26 @@ std::vector<std::string> mechanismColumns(const MechanismSystem& m) {
     return columns;
 }
 
-MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& options,
-                                const std::vector<MechanismObserver*>& observers) {
+namespace {
+
+// What a run leaves: its result, each actuator's recorder and the first controller's last signals.
+struct Finished {
+    MechanismRunResult result;
+    std::vector<std::shared_ptr<RunRecorder>> recorders;
+    std::vector<double> finalSignals;
+};
+
+// bench: the scenario a bench mechanism (benchAsMechanism) was made from. Its one recorder then
+// sees it whole and keeps its rows unless options.rowSinks take them, as the bench's always has,
+// and its failures are not labelled with the actuator's name.
+Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::vector<MechanismObserver*>& observers,
+               const ScenarioSpec* bench) {
     const auto wall0 = std::chrono::steady_clock::now();
     const std::size_t n = spec.actuators.size();
     if (n != 1 && !options.rowSinks.empty())
         throw std::invalid_argument("runMechanism: RunOptions::rowSinks are for a one-actuator mechanism's rows");
+    if (bench && (n != 1 || !observers.empty()))
+        throw std::invalid_argument("runScenario: one actuator and no observers for the bench");
     // Each actuator as the bench's recorder sees it: its cylinder, controller, sensor and the run.
     std::vector<ScenarioSpec> views(n);
     std::vector<LatestRow> latest(n);
@@ -103,7 +118,7 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
     std::vector<std::shared_ptr<SampleSink>> sinks;
     std::vector<RunRecorder*> watched;
     std::vector<std::string> labels;
-    {
+    if (!bench) {
         // Every actuator's recorder reserves as much (the window and the sample clock are the run's).
         ScenarioSpec first;
         first.controller = spec.actuators.front().controller;
@@ -111,7 +126,13 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
         checkMemoryFits("the actuators' recorders of the index window", n,
                         RunRecorder::reservedBytes(first, spec.period_s(), false), spec.sourceFile);
     }
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; bench && i < n; ++i) {
+        recorders.push_back(std::make_shared<RunRecorder>(*bench, options.showProgress, options.rowSinks));
+        sinks.push_back(recorders.back());
+        watched.push_back(recorders.back().get());
+        labels.push_back("");
+    }
+    for (std::size_t i = 0; !bench && i < n; ++i) {
         const MechanismActuatorSpec& a = spec.actuators[i];
         ScenarioSpec& v = views[i];
         v.name = spec.name;
@@ -134,7 +155,7 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
     const long outputEvery =
         std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.actuators.front().controller.samplePeriod_s));
     auto output = std::make_shared<OutputRows>(mechanism, outputEvery, latest, observers, columns.size());
-    mechanism.onSample([output](const State& s, long sample) { return (*output)(s, sample); });
+    if (!bench) mechanism.onSample([output](const State& s, long sample) { return (*output)(s, sample); });
     const State initial = mechanism.makeInitialState();
     Integration run;
     try {
@@ -145,7 +166,8 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
         throw;
     }
 
-    MechanismRunResult r;
+    Finished f;
+    MechanismRunResult& r = f.result;
     r.spec = spec;
     for (std::size_t i = 0; i < n; ++i) {
         ActuatorRunResult a;
@@ -164,6 +186,33 @@ MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& opt
     r.simTime_s = run.simTime_s;
     r.stats = run.stats;
     r.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    f.finalSignals.resize(mechanism.controller(0).signalNames().size());
+    mechanism.controller(0).signalValues(f.finalSignals.data());
+    f.recorders = std::move(recorders);
+    return f;
+}
+
+} // namespace
+
+MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& options,
+                                const std::vector<MechanismObserver*>& observers) {
+    return runOn(spec, options, observers, nullptr).result;
+}
+
+RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
+    Finished f = runOn(benchAsMechanism(spec), options, {}, &spec);
+    RunRecorder& recorder = *f.recorders.front();
+    const ActuatorRunResult& a = f.result.actuators.front();
+    RunResult r;
+    r.spec = spec;
+    r.simTime_s = f.result.simTime_s;
+    r.indexes = a.indexes;
+    r.uMaxRun_V = a.uMaxRun_V;
+    r.rows = std::move(recorder.rows());
+    r.signalNames = std::move(recorder.signalNames());
+    if (options.rowSinks.empty()) r.signalValues = std::move(recorder.signalValues());
+    r.finalSignals = std::move(f.finalSignals);
+    r.stats = f.result.stats;
     return r;
 }
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A mechanism scenario's runnable Simbody system (docs/design/mechanisms.md): the URDF's bodies
-// (mechanism/UrdfMechanism) under gravity, one HydraulicActuator per <actuator> between its
+// (run/UrdfMechanism) under gravity, one HydraulicActuator per <actuator> between its
 // barrel pin and rod eye, and one controller per actuator (model/ControllerEventHandler)
 // tracking its stroke reference: the kinematic map of the reference motion
-// (mechanism/StrokeReference), or the actuator's own <stroke> reference. The controllers share one sample clock (the loader requires one
+// (run/StrokeReference), or the actuator's own <stroke> reference. The controllers share one sample clock (the loader requires one
 // Ts): one periodic event handler samples them all, in the file's order, each as its own
 // ControllerEventHandler would, then calls the onSample callback. Separate handlers would fire
 // at times that differ by rounding (k Ts against k' Ts'), so nothing could rely on their order. The model-based controllers' design model takes the actuator's
@@ -14,11 +14,11 @@
 // noises are independent and the run reproducible.
 #include <hydrosim/control/Controller.h>
 #include <hydrosim/forces/HydraulicActuator.h>
-#include <hydrosim/mechanism/ActuatorJacobian.h>
-#include <hydrosim/mechanism/CoordinateMotion.h>
-#include <hydrosim/mechanism/KinematicMap.h>
-#include <hydrosim/mechanism/MechanismLoadModel.h>
-#include <hydrosim/mechanism/MechanismSpec.h>
+#include <hydrosim/run/ActuatorJacobian.h>
+#include <hydrosim/run/CoordinateMotion.h>
+#include <hydrosim/run/KinematicMap.h>
+#include <hydrosim/run/MechanismLoadModel.h>
+#include <hydrosim/run/MechanismSpec.h>
 #include <hydrosim/model/ControllerEventHandler.h>
 
 #include <hydrosim/forces/SimbodyAbi.h>

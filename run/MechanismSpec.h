@@ -6,8 +6,8 @@
 // reference motion in the mechanism's coordinates (KinematicMap's: joint angles, or a floating
 // joint's x, y, z, roll, pitch, yaw) or in an actuator's stroke, given as offsets from the
 // initial pose.
-#include <hydrosim/mechanism/KinematicMap.h>
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/KinematicMap.h>
+#include <hydrosim/run/UrdfMechanism.h>
 #include <hydrosim/input/ScenarioSpec.h>
 
 #include <memory>
@@ -77,6 +77,10 @@ struct MechanismSpec {
     std::string referenceWhere; // "FILE:LINE" of <reference> (or <scenario>), for messages
     SimulationSpec simulation;
     ExpectSpec expect; // what `hydrosim test` checks; absent = nothing
+    // Made by benchAsMechanism: the bench's conventions hold. Its trajectory may run into the end
+    // stops, which the bench models, so it is not checked against the stroke; it starts at rest
+    // pressures (P1 A1 = P2 A2), not at the static ones, whatever its external load.
+    bool bench = false;
 
     // The tracking indexes' window [s]: the longest period of the references, the coordinates'
     // and the actuators' strokes' (a constant's is the last second, TrajectorySpec::period_s).

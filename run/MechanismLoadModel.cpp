@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/MechanismLoadModel.h>
+#include <hydrosim/run/MechanismLoadModel.h>
 
 #include <Eigen/Dense>
 

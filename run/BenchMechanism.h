@@ -8,7 +8,7 @@
 // the bench's equations in the bench's order, so that one system builder can run both
 // (tests/test_bench_mechanism.cpp compares every output row with model/BenchSystem's).
 #include <hydrosim/input/ScenarioSpec.h>
-#include <hydrosim/mechanism/MechanismSpec.h>
+#include <hydrosim/run/MechanismSpec.h>
 
 namespace hydrosim {
 

@@ -3,7 +3,7 @@
 // A mechanism's reference motion in its own coordinates (KinematicMap's), docs/design/mechanisms.md
 // "References": q(t) = q(0) + offset(t) per coordinate that has a reference, q(0) for the others,
 // with the first three time derivatives (the offsets' own, ReferenceTrajectory::sample).
-#include <hydrosim/mechanism/KinematicMap.h>
+#include <hydrosim/run/KinematicMap.h>
 #include <hydrosim/model/ReferenceTrajectory.h>
 
 #include <memory>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/MechanismSystem.h>
+#include <hydrosim/run/MechanismSystem.h>
 
-#include <hydrosim/mechanism/StaticForces.h>
-#include <hydrosim/mechanism/StrokeReference.h>
-#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/run/StaticForces.h>
+#include <hydrosim/run/StrokeReference.h>
+#include <hydrosim/run/ScenarioParts.h>
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/input/ScenarioLoader.h>
 
@@ -156,7 +156,7 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
     if (sinks.size() != spec_.actuators.size())
         throw std::invalid_argument("MechanismSystem: one sink (or null) per actuator");
     strokeReferences_ = strokeReferencesOf(spec_, *map_);
-    checkStrokes(spec_, *map_, *motion_, strokeReferences_);
+    if (!spec_.bench) checkStrokes(spec_, *map_, *motion_, strokeReferences_);
     urdf_.addTo(matter_, &forces_);
     if (spec_.payload) addPayloadMass();
     Force::Gravity(forces_, matter_, spec_.gravity);
@@ -227,6 +227,11 @@ void MechanismSystem::setInitialPose() {
     for (const HydraulicActuator& a : actuators_) a.setRestState(initialPose_);
     system_.realize(initialPose_, Stage::Position);
     effectiveMasses_ = effectiveActuatorMasses(matter_, initialPose_, mounts_);
+    if (spec_.bench) {
+        // The bench starts at rest pressures, P1 A1 = P2 A2, whatever its external load: docs/design/plant.md.
+        staticForces_.assign(mounts_.size(), 0.0);
+        return;
+    }
     try {
         staticForces_ = staticActuatorForces(system_, initialPose_, mounts_, std::vector<double>(mounts_.size(), 0.0),
                                              mobilityNames(urdf_, initialPose_));

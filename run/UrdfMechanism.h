@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A mechanism described by a URDF file (ROS's Unified Robot Description Format, version 1.0),
-// read with urdfdom and built as Simbody MobilizedBodies in a SimbodyMatterSubsystem.
+// read with urdfdom (mechanism/UrdfFile.h) and built as Simbody MobilizedBodies in a
+// SimbodyMatterSubsystem.
 //
 // Units: URDF's, which are SI: lengths m, angles rad, masses kg, inertias kg m^2; q and u of a
 // joint are rad and rad/s for rotations, m and m/s for translations.
@@ -59,6 +60,13 @@ namespace hydrosim {
 enum class UrdfJointType { Revolute, Continuous, Prismatic, Fixed, Floating, Planar };
 
 // URDF's name of a joint type: "revolute", ...
+namespace urdf_reader {
+// 'text', as messages quote text from a file.
+std::string inQuotes(const std::string& text);
+// "a, b, c" for messages, at most 20 names.
+std::string nameList(const std::vector<std::string>& names);
+} // namespace urdf_reader
+
 const char* urdfJointTypeName(UrdfJointType type);
 
 struct UrdfLink {
@@ -92,14 +100,11 @@ SimTK::Rotation mobilizerRotation(const UrdfJoint& j);
 
 class UrdfMechanism {
 public:
-    // Reads and validates a URDF file; InputError for any problem (also an unreadable file).
-    static UrdfMechanism load(const std::string& file);
-    // As load, on text already read; fileNameForMessages names it in messages.
-    static UrdfMechanism parse(const std::string& xmlText, const std::string& fileNameForMessages);
-    // A mechanism made in code (the bench's slider, mechanism/BenchMechanism): links in tree order,
-    // root first, and joints in tree order, as parse would give them; not checked.
+    // From its links in tree order, root first, and its joints in tree order, as a URDF file gives
+    // them (mechanism/UrdfFile.h reads and checks one: loadUrdf, parseUrdf), or made in code (the
+    // bench's slider, run/BenchMechanism), unchecked. robotLine: of the <robot> element, for messages.
     static UrdfMechanism fromParts(std::string name, std::string fileNameForMessages, std::vector<UrdfLink> links,
-                                   std::vector<UrdfJoint> joints);
+                                   std::vector<UrdfJoint> joints, int robotLine = 0);
 
     const std::string& name() const { return name_; } // <robot name>
     const std::string& fileName() const { return fileName_; }

@@ -16,7 +16,7 @@
 // writes poses. Three per planar joint: its translations <joint>.x, <joint>.y [m] along the plane's
 // directions (those of Simbody's Planar mobilizer: mobilizerRotation's x and y; the joint frame's
 // own x and y when the axis is its z), then its <joint>.angle [rad] about +axis.
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include <array>
 #include <map>

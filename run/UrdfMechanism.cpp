@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
-#include <hydrosim/mechanism/UrdfReader.h>
 #include <hydrosim/input/ScenarioLoader.h> // InputError
-#include <hydrosim/input/XmlFile.h>
+#include <hydrosim/input/XmlSchema.h> // shownText
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +11,23 @@
 using namespace SimTK;
 
 namespace hydrosim {
+
+namespace urdf_reader {
+
+// 'text', as messages quote text from a file.
+std::string inQuotes(const std::string& text) { return "'" + shownText(text) + "'"; }
+
+// "a, b, c" for messages, at most 20 names.
+std::string nameList(const std::vector<std::string>& names) {
+    if (names.empty()) return "none";
+    std::string out;
+    const std::size_t shown = std::min<std::size_t>(names.size(), 20);
+    for (std::size_t i = 0; i < shown; ++i) out += (i ? ", " : "") + shownText(names[i]);
+    if (names.size() > shown) out += " and " + std::to_string(names.size() - shown) + " more";
+    return out;
+}
+
+} // namespace urdf_reader
 
 using urdf_reader::inQuotes;
 using urdf_reader::nameList;
@@ -57,25 +73,12 @@ Rotation mobilizerRotation(const UrdfJoint& j) {
 
 // ---- UrdfMechanism --------------------------------------------------------------------------
 
-UrdfMechanism UrdfMechanism::load(const std::string& file) {
-    std::string text, why;
-    if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the URDF file: " + why);
-    return parse(text, file);
-}
-
-UrdfMechanism UrdfMechanism::parse(const std::string& xmlText, const std::string& fileName) {
-    urdf_reader::UrdfContents contents = urdf_reader::read(xmlText, fileName);
-    UrdfMechanism m =
-        fromParts(std::move(contents.name), fileName, std::move(contents.links), std::move(contents.joints));
-    m.robotLine_ = contents.robotLine;
-    return m;
-}
-
 UrdfMechanism UrdfMechanism::fromParts(std::string name, std::string fileName, std::vector<UrdfLink> links,
-                                       std::vector<UrdfJoint> joints) {
+                                       std::vector<UrdfJoint> joints, int robotLine) {
     UrdfMechanism m;
     m.name_ = std::move(name);
     m.fileName_ = std::move(fileName);
+    m.robotLine_ = robotLine;
     m.links_ = std::move(links);
     m.joints_ = std::move(joints);
     for (std::size_t i = 0; i < m.links_.size(); ++i) m.linkIndex_[m.links_[i].name] = int(i);

@@ -4,8 +4,8 @@
 // "References"): s_ref(t) = l(q(t)) - l_mid with l the distance between its barrel pin and rod
 // eye (KinematicMap), and its first three time derivatives, exact up to rounding (nested forward
 // AutoDiff along the motion's Taylor polynomial), which the adaptive controllers need.
-#include <hydrosim/mechanism/CoordinateMotion.h>
-#include <hydrosim/mechanism/KinematicMap.h>
+#include <hydrosim/run/CoordinateMotion.h>
+#include <hydrosim/run/KinematicMap.h>
 #include <hydrosim/model/ReferenceTrajectory.h>
 
 #include <memory>

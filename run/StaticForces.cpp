@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/StaticForces.h>
+#include <hydrosim/run/StaticForces.h>
 
-#include <hydrosim/mechanism/ActuatorJacobian.h>
+#include <hydrosim/run/ActuatorJacobian.h>
 
 #include <Eigen/Dense>
 

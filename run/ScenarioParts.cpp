@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/run/ScenarioSystem.h>
+#include <hydrosim/run/ScenarioParts.h>
 
 #include <hydrosim/control/ControllerFactory.h>
 #include <hydrosim/model/AtanSineTrajectory.h>
@@ -49,23 +49,5 @@ HydraulicActuator::ExternalLoad makeExternalLoad(const ExternalLoadSpec& l) {
     }
     return {};
 }
-
-namespace {
-
-BenchParameters benchOf(const PlantSpec& plant) {
-    BenchParameters b;
-    b.mass_kg = plant.mass_kg;
-    b.initialStroke_m = plant.initialStroke_m;
-    b.actuator = plant.actuator;
-    b.externalLoad = makeExternalLoad(plant.externalLoad);
-    return b;
-}
-
-} // namespace
-
-ScenarioSystem::ScenarioSystem(const ScenarioSpec& spec, std::shared_ptr<SampleSink> sink)
-    : spec_(spec), bench_(benchOf(spec.plant), makeReference(spec.trajectory), makeController(spec),
-                          std::make_shared<Sensor>(spec.sensor, spec.simulation.seed), spec.controller.samplePeriod_s,
-                          std::move(sink)) {}
 
 } // namespace hydrosim

@@ -5,7 +5,7 @@
 // step budget, the wall time), the indexes per actuator over the reference's last period, and one
 // output row per output interval handed to observers as the run goes, with the state, so that
 // they can write timeseries.csv or draw the mechanism.
-#include <hydrosim/mechanism/MechanismSystem.h>
+#include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/run/Simulation.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <hydrosim/mechanism/BenchMechanism.h>
+#include <hydrosim/run/BenchMechanism.h>
 
 #include <hydrosim/model/BenchSystem.h>
 
@@ -59,6 +59,7 @@ MechanismSpec benchAsMechanism(const ScenarioSpec& bench) {
     m.referenceWhere = bench.sourceFile;
     m.simulation = bench.simulation;
     m.expect = bench.expect;
+    m.bench = true;
     return m;
 }
 

@@ -13,9 +13,9 @@
 // are the plant's (the same URDF in the same order), so a plant state's q is a valid start.
 // Rates: dp/dt and dgamma/dt over the last sample (a backward difference; 0 at the first).
 #include <hydrosim/control/Controller.h>
-#include <hydrosim/mechanism/ActuatorJacobian.h>
-#include <hydrosim/mechanism/KinematicMap.h>
-#include <hydrosim/mechanism/UrdfMechanism.h>
+#include <hydrosim/run/ActuatorJacobian.h>
+#include <hydrosim/run/KinematicMap.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include <hydrosim/forces/SimbodyAbi.h>
 
