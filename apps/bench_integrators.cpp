@@ -4,7 +4,6 @@
 //
 //   hydrosim-bench [--scenario FILE] [--duration S] [--skip-reference] [--default-only]
 //   hydrosim-bench --mechanisms [--runs N]
-//   hydrosim-bench --builders [--runs N]
 //
 // --mechanisms: two rows per reference mechanism, its PI and its OFALuGre file
 // (scenarios/mechanisms/<mechanism>_{pi,ofalugre}.xml, run in alternation so that both see the
@@ -15,18 +14,12 @@
 // reference run (Runge-Kutta-Merson at accuracy 1e-8), the integration error next to the
 // tracking error.
 //
-// --builders: each tuned bench scenario (scenarios/{normal,slow}_*.xml) built by model/BenchSystem
-// (run/Simulation's runScenario) and as a one-slider mechanism (run/BenchMechanism through
-// runMechanism), in alternation: the median wall time of N runs of the simulation alone, the
-// mechanism's over the bench's, and whether the two gave the same Me to the bit.
-//
 // Each row runs the scenario with one integrator, accuracy and bristle treatment (the first: the
 // scenario's own; --default-only: that one alone), and prints
 // wall time, real-time factor, steps, realizations per controller sample and the tracking indexes
 // over the last period, with their difference from a reference run (exact LuGre, Runge-Kutta-
 // Merson at accuracy 1e-8) so that integration error is read next to tracking error.
 #include <hydrosim/physics/ActuatorParameters.h>
-#include <hydrosim/run/BenchMechanism.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/input/ScenarioLoader.h>
@@ -115,40 +108,6 @@ int benchMechanisms(int runs) {
     return 0;
 }
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-
-int benchBuilders(int runs) {
-    std::printf(
-        "the tuned bench scenarios built by BenchSystem and as a one-slider mechanism; wall: median of %d runs "
-        "of the simulation alone, the two in alternation\n\n",
-        runs);
-    std::printf("| scenario | simulated s | BenchSystem wall s | MechanismSystem wall s | ratio | same Me |\n");
-    std::printf("|---|---|---|---|---|---|\n");
-    for (const char* trajectory : {"normal", "slow"})
-        for (const char* controller : {"pi", "esoc", "ofac", "ofalugre"}) {
-            const std::string name = std::string(trajectory) + "_" + controller;
-            const ScenarioSpec spec = loadScenario(std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/" + name + ".xml");
-            const MechanismSpec slider = benchAsMechanism(spec);
-            std::vector<double> bench, mechanism;
-            RunResult b;
-            MechanismRunResult m;
-            for (int k = 0; k < runs; ++k) {
-                b = runScenario(spec);
-                bench.push_back(b.stats.wallTime_s);
-                m = runMechanism(slider);
-                mechanism.push_back(m.stats.wallTime_s);
-            }
-            const double wb = median(bench), wm = median(mechanism);
-            std::printf("| %s | %.1f | %.3f | %.3f | %.3f | %s |\n", name.c_str(), b.simTime_s, wb, wm, wm / wb,
-                        b.indexes.Me_m == m.actuators.front().indexes.Me_m ? "yes" : "no");
-            std::fflush(stdout);
-        }
-    return 0;
-}
-
 // The integrator table: the scenario with each integrator and accuracy against a reference run.
 int benchIntegrators(const std::string& file, double duration, bool skipReference, bool defaultOnly) {
     ScenarioSpec base = loadScenario(file);
@@ -211,7 +170,7 @@ int benchIntegrators(const std::string& file, double duration, bool skipReferenc
 int main(int argc, char** argv) {
     std::string file = std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/normal_pi.xml";
     double duration = 0;
-    bool skipReference = false, mechanisms = false, builders = false;
+    bool skipReference = false, mechanisms = false;
     int runs = 3;
     CLI::App app{
         "hydrosim-bench: speed and accuracy of the integrators on one scenario, or of the reference "
@@ -225,12 +184,10 @@ int main(int argc, char** argv) {
     auto* onlyDefault =
         app.add_flag("--default-only", defaultOnly, "only the scenario's own numerics (and the reference)");
     auto* mech = app.add_flag("--mechanisms", mechanisms, "one row per reference mechanism instead");
-    auto* build = app.add_flag("--builders", builders,
-                               "each tuned bench scenario built by BenchSystem and as a one-slider mechanism instead");
-    app.add_option("--runs", runs, "with --mechanisms or --builders: runs of each, the median is shown")
-        ->check(CLI::Range(1, 1000));
-    mech->excludes(scenario)->excludes(durationOpt)->excludes(skip)->excludes(onlyDefault)->excludes(build);
-    build->excludes(scenario)->excludes(durationOpt)->excludes(skip)->excludes(onlyDefault);
+    app.add_option("--runs", runs, "with --mechanisms: runs per mechanism, the median is shown")
+        ->check(CLI::Range(1, 1000))
+        ->needs(mech);
+    mech->excludes(scenario)->excludes(durationOpt)->excludes(skip)->excludes(onlyDefault);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -238,7 +195,6 @@ int main(int argc, char** argv) {
     }
     try {
         if (mechanisms) return benchMechanisms(runs);
-        if (builders) return benchBuilders(runs);
         return benchIntegrators(file, duration, skipReference, defaultOnly);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "hydrosim-bench: %s\n", e.what());

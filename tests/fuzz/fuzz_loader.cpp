@@ -8,6 +8,8 @@
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/input/Units.h>
 
+#include "FuzzText.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -23,28 +25,8 @@ const std::string kScenarioDir = HYDROSIM_SCENARIO_DIR;
 
 // A scenario with a plant file, for overrides that reach into both.
 const std::string& baseScenarioText() {
-    static const std::string text = [] {
-        std::string t;
-        std::FILE* f = std::fopen((kScenarioDir + "/normal_ofalugre.xml").c_str(), "rb");
-        if (!f) std::abort();
-        char buf[4096];
-        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) t.append(buf, n);
-        std::fclose(f);
-        return t;
-    }();
+    static const std::string text = hydrosim::fuzz::readFile(kScenarioDir + "/normal_ofalugre.xml");
     return text;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::size_t begin = 0;
-    while (begin <= text.size() && out.size() < 64) {
-        const std::size_t end = text.find('\n', begin);
-        out.push_back(text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
-        if (end == std::string::npos) break;
-        begin = end + 1;
-    }
-    return out;
 }
 
 constexpr int kDimensions = int(hydrosim::Dimension::Angle) + 1;
@@ -71,7 +53,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             }
             case 3: { // '3': --set overrides, one a line, on a real scenario
                 std::vector<hydrosim::Override> overrides;
-                for (const std::string& l : lines(text)) overrides.push_back(hydrosim::parseOverride(l));
+                for (const std::string& l : hydrosim::fuzz::lines(text))
+                    overrides.push_back(hydrosim::parseOverride(l));
                 hydrosim::parseScenario(baseScenarioText(), kScenarioDir + "/normal_ofalugre.xml", overrides);
                 break;
             }

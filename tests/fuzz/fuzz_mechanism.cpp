@@ -14,6 +14,8 @@
 #include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/UrdfMechanism.h>
 
+#include "FuzzText.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -29,33 +31,11 @@ namespace {
 
 const std::string kMechanismDir = HYDROSIM_MECHANISM_DIR;
 
-std::string readFile(const std::string& path) {
-    std::string t;
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) std::abort();
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) t.append(buf, n);
-    std::fclose(f);
-    return t;
-}
-
 // The three-actuator excavator with the model-based controllers: the overrides' target.
 const std::string kBaseFile = kMechanismDir + "/excavator_ofalugre.xml";
 const std::string& baseScenarioText() {
-    static const std::string text = readFile(kBaseFile);
+    static const std::string text = hydrosim::fuzz::readFile(kBaseFile);
     return text;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::size_t begin = 0;
-    while (begin <= text.size() && out.size() < 64) {
-        const std::size_t end = text.find('\n', begin);
-        out.push_back(text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
-        if (end == std::string::npos) break;
-        begin = end + 1;
-    }
-    return out;
 }
 
 // As a run builds it, up to its initial state (the static start).
@@ -86,7 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             }
             case 2: { // '2': --set overrides, one a line, on the excavator
                 std::vector<hydrosim::Override> overrides;
-                for (const std::string& l : lines(text)) overrides.push_back(hydrosim::parseOverride(l));
+                for (const std::string& l : hydrosim::fuzz::lines(text))
+                    overrides.push_back(hydrosim::parseOverride(l));
                 build(hydrosim::parseMechanismScenario(baseScenarioText(), kBaseFile, overrides));
                 break;
             }
