@@ -83,14 +83,6 @@ TrackingIndexes worstOf(const std::vector<ActuatorRunResult>& actuators) {
 
 } // namespace
 
-std::vector<std::string> mechanismColumns(const MechanismSystem& m) {
-    std::vector<std::string> columns{"t"};
-    for (const MechanismActuatorSpec& a : m.spec().actuators)
-        for (const char* c : kActuatorColumns) columns.push_back(a.name + "." + c);
-    for (const std::string& j : m.jointColumns()) columns.push_back(j);
-    return columns;
-}
-
 namespace {
 
 // What a run leaves: its result, each actuator's recorder and the first controller's last signals.
@@ -126,7 +118,7 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
         checkMemoryFits("the actuators' recorders of the index window", n,
                         RunRecorder::reservedBytes(first, spec.period_s(), false), spec.sourceFile);
     }
-    for (std::size_t i = 0; bench && i < n; ++i) {
+    if (bench) {
         recorders.push_back(std::make_shared<RunRecorder>(*bench, options.showProgress, options.rowSinks));
         sinks.push_back(recorders.back());
         watched.push_back(recorders.back().get());
@@ -193,6 +185,14 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
 }
 
 } // namespace
+
+std::vector<std::string> mechanismColumns(const MechanismSystem& m) {
+    std::vector<std::string> columns{"t"};
+    for (const MechanismActuatorSpec& a : m.spec().actuators)
+        for (const char* c : kActuatorColumns) columns.push_back(a.name + "." + c);
+    for (const std::string& j : m.jointColumns()) columns.push_back(j);
+    return columns;
+}
 
 MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& options,
                                 const std::vector<MechanismObserver*>& observers) {

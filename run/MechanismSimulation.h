@@ -4,7 +4,9 @@
 // recorded by its own RunRecorder (the bench's checks: pressures, volumes, finite values, the
 // step budget, the wall time), the indexes per actuator over the reference's last period, and one
 // output row per output interval handed to observers as the run goes, with the state, so that
-// they can write timeseries.csv or draw the mechanism.
+// they can write timeseries.csv or draw the mechanism. The bench's runs (run/Simulation.h's
+// runScenario, defined here) are this run of the bench as its one-slider mechanism
+// (run/BenchMechanism), its one recorder seeing the bench's scenario and giving the bench's rows.
 #include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/run/Simulation.h>

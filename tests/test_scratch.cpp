@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The tests' scratch folders (tests/CliHarness.h scratch()): under the build tree's test area,
 // removed when the test that made them passes, kept and named when it fails. A GoogleTest
-// listener does the removal at the end of each test, so a test needs no clean-up of its own.
+// listener does the removal at the end of each test, so a test needs no clean-up of its own; a
+// folder a fixture makes for its whole suite (in SetUpTestSuite, outside any test) goes at the
+// end of the suite, so that the suite's later tests still find it when they run in one process.
 #include "CliHarness.h"
 
 #include <gtest/gtest.h>
@@ -18,22 +20,32 @@ std::vector<std::filesystem::path>& made() {
     return dirs;
 }
 
-// At the end of a test: its scratch folders removed if it passed, kept and named if not.
-void endScratch(bool passed, const std::string& test) {
-    for (const std::filesystem::path& d : made()) {
+std::vector<std::filesystem::path>& madeForSuite() {
+    static std::vector<std::filesystem::path> dirs;
+    return dirs;
+}
+
+void endFolders(std::vector<std::filesystem::path>& folders, bool passed, const std::string& owner) {
+    for (const std::filesystem::path& d : folders) {
         if (passed) {
             std::error_code ec;
             std::filesystem::remove_all(d, ec);
         } else {
-            std::cerr << "[ scratch  ] kept for the failed test " << test << ": " << d.string() << "\n";
+            std::cerr << "[ scratch  ] kept for the failed " << owner << ": " << d.string() << "\n";
         }
     }
-    made().clear();
+    folders.clear();
 }
+
+// At the end of a test: its scratch folders removed if it passed, kept and named if not.
+void endScratch(bool passed, const std::string& test) { endFolders(made(), passed, "test " + test); }
 
 class ScratchCleaner : public ::testing::EmptyTestEventListener {
     void OnTestEnd(const ::testing::TestInfo& info) override {
         endScratch(info.result()->Passed(), std::string(info.test_suite_name()) + "." + info.name());
+    }
+    void OnTestSuiteEnd(const ::testing::TestSuite& suite) override {
+        endFolders(madeForSuite(), suite.Passed(), std::string("suite ") + suite.name());
     }
 };
 
@@ -49,7 +61,7 @@ std::filesystem::path scratch(const std::string& suite, const std::string& name)
         std::filesystem::current_path() / "scratch" / (suite + "_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
-    made().push_back(d);
+    (::testing::UnitTest::GetInstance()->current_test_info() ? made() : madeForSuite()).push_back(d);
     return d;
 }
 
