@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // A sweep's plots from its loaded folder, each a PNG with the gnuplot script that draws it: the
-// boxplots of Me and mu per controller, theta_hat against the true theta, and a scatter per parameter.
+// boxplots of Me and mu per controller, theta_hat against the true theta, and a scatter per parameter
+// that varies.
 #include <hydrosim/sweep/SweepInternal.h>
 
 #include <hydrosim/report/Gnuplot.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace hydrosim {
 
@@ -91,6 +94,7 @@ std::string boxplotScript(const Loaded& l, const IndexEntry& index, const std::s
 std::string scatterScript(const Loaded& l, std::size_t k, const std::string& stem) {
     std::string blocks;
     bool any = false;
+    double lowest = INFINITY, highest = -INFINITY; // a parameter held at one value has nothing to show
     bool positive[kIndexCount] = {true, true, true, true, true}; // a logarithmic axis for Me, mu, sigma if so
     for (std::size_t c = 0; c < l.controllers.size(); ++c) {
         blocks += "$c" + std::to_string(c) + " << EOD\n";
@@ -98,7 +102,10 @@ std::string scatterScript(const Loaded& l, std::size_t k, const std::string& ste
             const Json& v = s.at("values")[k];
             const Json& r = s.at("runs")[c];
             if (v.at("si").is_null() || r.at("status") != "ok") continue;
-            blocks += number(v.at("si").get<double>());
+            const double x0 = v.at("si").get<double>();
+            lowest = std::min(lowest, x0);
+            highest = std::max(highest, x0);
+            blocks += number(x0);
             for (std::size_t ix = 0; ix < kIndexCount; ++ix) {
                 const double x = r.at(kIndexKeys[ix]).get<double>();
                 blocks += " " + number(x);
@@ -109,7 +116,7 @@ std::string scatterScript(const Loaded& l, std::size_t k, const std::string& ste
         }
         blocks += "EOD\n";
     }
-    if (!any) return "";
+    if (!any || !(highest > lowest)) return "";
     std::string s = plotHeader(stem, 1200, 1000) + blocks + "set multiplot layout 3,2 title " +
                     gnuplotQuoted(l.plan.at("name").get<std::string>() + ": indexes against " + l.paths[k]) + "\n" +
                     "set xlabel " + gnuplotQuoted(l.paths[k] + " (SI)") + "\n";

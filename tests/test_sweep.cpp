@@ -387,3 +387,22 @@ TEST(Sweep, ACompareWithATrajectoryAndAMechanismIsRefused) {
                       "  <parameter path=\"plant.friction.fs\" values=\"300 N\"/>\n</sweep>\n"),
               "s.xml:2: <compare> with both trajectory= and mechanism=: expected one of them");
 }
+
+// A scatter per parameter that varies; one held at a single value (a payload's link or point, set
+// for every sample) has nothing to show against and gets none.
+TEST(Sweep, AParameterHeldAtOneValueGetsNoScatterPlot) {
+    const fs::path d = scratch("Sweep", "Held");
+    writeShortScenarios(d);
+    writeFile(d / "s.xml",
+              "<sweep name=\"held\" samples=\"2\" seed=\"3\" design=\"random\">\n"
+              "  <scenario file=\"normal_pi.xml\"/>\n"
+              "  <parameter path=\"plant.friction.fs\" distribution=\"uniform\" low=\"210 N\" high=\"390 N\"/>\n"
+              "  <parameter path=\"controller.law.kp\" values=\"1500 V/m\"/>\n"
+              "</sweep>\n");
+    const auto r = runHydrosim("sweep " + (d / "s.xml").string() + " --out " + (d / "o").string(), d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(d / "o" / "scatter_plant.friction.fs.png"));
+    EXPECT_FALSE(fs::exists(d / "o" / "scatter_controller.law.kp.png"));
+    EXPECT_FALSE(fs::exists(d / "o" / "scatter_controller.law.kp.gp"));
+    EXPECT_EQ(r.out.find("scatter_controller.law.kp"), std::string::npos) << r.out;
+}
