@@ -27,18 +27,20 @@
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/input/ScenarioSpec.h>
 
+#include <hydrosim/run/BenchMechanism.h>
+#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/ScenarioParts.h>
 #include <hydrosim/run/Simulation.h>
+#include <hydrosim/run/StaticForces.h>
+#include <hydrosim/run/UrdfMechanism.h>
 
 #include <hydrosim/report/OutputFiles.h>
 
 #if HYDROSIM_HAS_MECHANISM
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/MechanismOutputs.h>
-#include <hydrosim/run/MechanismSimulation.h>
-#include <hydrosim/run/MechanismSystem.h>
-#include <hydrosim/run/StaticForces.h>
-#include <hydrosim/run/UrdfMechanism.h>
+#include <hydrosim/mechanism/UrdfFile.h>
 
 #include <hydrosim/suite/Expectations.h>
 #include <hydrosim/suite/JUnitReport.h>
