@@ -111,7 +111,6 @@ void mountOnJoint(const Field& jointField, const std::string& name, const UrdfMe
     a.rod = {j.childLink, SimTK::Vec3(0)};
     a.midLengthAtInitialPose = false;
     a.midLength_m = L + qMid;
-    a.joint = name;
 }
 
 MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, const KinematicMap& map,
@@ -156,14 +155,12 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
                 throw InputError(e.origin().locate(*x) + ": <" + station + "> in an <actuator joint='" + joint +
                                  "'>: expected either joint= or <barrel> and <rod>, not both");
         mountOnJoint(jointField, joint, urdf, map, initialPose, mid, af.midLength, a);
-    }
-    std::string barrelWhere;
-    if (!jointField.present)
+    } else {
+        std::string barrelWhere;
         e.requiredChild("barrel", [&](ElementReader& s) {
             a.barrel = readStation(s, urdf);
             barrelWhere = s.where();
         });
-    if (!jointField.present)
         e.requiredChild("rod", [&](ElementReader& s) {
             a.rod = readStation(s, urdf);
             if (a.rod.link == a.barrel.link)
@@ -171,6 +168,7 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
                                  a.barrel.link + "' (at " + barrelWhere +
                                  "): an actuator between two points of one body never changes its length");
         });
+    }
     e.requiredChild("controller", [&](ElementReader& c) { af.ts = readController(c, a.controller); });
     af.delay = e.absentField("sensor", "delay_samples", "0");
     e.child("sensor", [&](ElementReader& s) { af.delay = readSensor(s, a.sensor); });

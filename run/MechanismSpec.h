@@ -26,10 +26,7 @@ struct MechanismActuatorSpec {
     // The plant as the file gives it, without --set actuator[<name>].plant.* values: what the
     // model-based controller's design model takes (ScenarioSpec::designPlant).
     PlantSpec designPlant;
-    Station barrel, rod; // the force extends the distance rod - barrel
-    // <actuator joint=>: the prismatic joint it lies along (barrel and rod on its line); "" for
-    // one mounted between two stations.
-    std::string joint;
+    Station barrel, rod; // the force extends the distance rod - barrel (<actuator joint=>: on its line)
     bool midLengthAtInitialPose = true; // l_mid = the length at the initial pose (mid-stroke there)
     double midLength_m = 0; // l_mid [m] (computed by the loader for the initial pose)
     std::string midLengthWhere; // "FILE:LINE: <actuator> attribute 'mid_length'", for messages
