@@ -44,13 +44,15 @@ void outOfMemory() {
     const double size = addressSpace_bytes();
     if (gReserve != MAP_FAILED) ::munmap(gReserve, kReserve_bytes);
     gReserve = MAP_FAILED;
-    char line[256];
-    const int n = std::snprintf(line, sizeof line,
-                                "hydrosim: out of memory: an allocation failed at %.3g GB of address space (the "
-                                "limit of ulimit -v or -d, or the machine's memory); no outputs written\n",
-                                size / 1e9);
+    // The folders first (the reserve gave them the memory), so that the line can say what is left.
+    const AbandonedOutputs left = abandonOutputSets();
+    char line[320];
+    const int n =
+        std::snprintf(line, sizeof line,
+                      "hydrosim: out of memory: an allocation failed at %.3g GB of address space (the "
+                      "limit of ulimit -v or -d, or the machine's memory); %s\n",
+                      size / 1e9, left.committed ? abandonedOutputsInWords(left).c_str() : "no outputs written");
     if (n > 0) (void)!::write(STDERR_FILENO, line, static_cast<std::size_t>(n));
-    abandonOutputSets();
     std::_Exit(3);
 }
 

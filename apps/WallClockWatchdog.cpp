@@ -17,11 +17,12 @@ WallClockWatchdog::WallClockWatchdog(double maxWall_s, std::chrono::steady_clock
         std::unique_lock<std::mutex> lock(m_);
         if (cv_.wait_until(lock, deadline, [this] { return done_; })) return;
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        // First, so that a set being committed is either in place or removed when the line says which.
+        const AbandonedOutputs left = abandonOutputSets();
         std::fprintf(stderr,
                      "hydrosim: stopped after %.3g s of wall time (--max-wall %g s), before the run reached a "
-                     "sample at which to stop; no outputs written\n",
-                     wall, maxWall_s);
-        abandonOutputSets();
+                     "sample at which to stop; %s\n",
+                     wall, maxWall_s, abandonedOutputsInWords(left).c_str());
         std::_Exit(3);
     });
 }

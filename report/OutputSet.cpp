@@ -76,16 +76,28 @@ std::set<fs::path>& liveStaging() {
     static std::set<fs::path>* s = new std::set<fs::path>;
     return *s;
 }
+int committedSets = 0; // by this process, under liveMutex
 
 } // namespace
 
-void abandonOutputSets() {
+AbandonedOutputs abandonOutputSets() {
     liveMutex().lock(); // kept: the process ends right after
+    AbandonedOutputs a;
+    a.committed = committedSets;
     for (const fs::path& p : liveStaging()) {
         std::error_code ec;
         // A writer thread may still be adding a file; a few tries empty the folder after it.
         for (int i = 0; i < 5 && fs::exists(p, ec); ++i) fs::remove_all(p, ec);
+        ++a.removed;
     }
+    return a;
+}
+
+std::string abandonedOutputsInWords(const AbandonedOutputs& a) {
+    if (a.committed == 0) return "no outputs written";
+    const std::string inPlace = a.committed == 1 ? "the outputs already in place are complete and stay"
+                                                 : "the output sets already in place are complete and stay";
+    return a.removed == 0 ? inPlace : inPlace + "; those not yet in place are not written";
 }
 
 OutputSet::OutputSet(const fs::path& dir, OutputNames own) : dir_(dir) {
@@ -154,12 +166,14 @@ void OutputSet::commit() {
     // Into place if there is no folder yet, or an empty one.
     if (::rename(staging_.c_str(), final_.c_str()) == 0) {
         committed_ = true;
+        ++committedSets;
         liveStaging().erase(staging_);
         return;
     }
     if (errno != EEXIST && errno != ENOTEMPTY) throw OutputError(what + std::strerror(errno));
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) == 0) {
         committed_ = true;
+        ++committedSets;
         liveStaging().erase(staging_); // staging_ now holds the previous set
         std::error_code ec;
         fs::remove_all(staging_, ec);
@@ -176,6 +190,7 @@ void OutputSet::commit() {
         throw OutputError(what + std::strerror(e));
     }
     committed_ = true;
+    ++committedSets;
     liveStaging().erase(staging_);
     std::error_code ec;
     fs::remove_all(old, ec);

@@ -45,7 +45,15 @@ private:
 
 // For a process about to end without unwinding (the wall-time watchdog, an allocation that
 // failed): removes the staging folder of every OutputSet not yet committed and keeps their lock,
-// so that none commits or starts after it. Call it only right before std::_Exit.
-void abandonOutputSets();
+// so that none commits or starts after it; says how many it removed and how many sets this
+// process had put in place, so that the last message can say which. Call it only right before
+// std::_Exit.
+struct AbandonedOutputs {
+    int removed = 0; // staging folders removed: their outputs are not written
+    int committed = 0; // sets put in place before: complete, and they stay
+};
+AbandonedOutputs abandonOutputSets();
+// "no outputs written", or what is in place: the end of such a last message.
+std::string abandonedOutputsInWords(const AbandonedOutputs& a);
 
 } // namespace hydrosim

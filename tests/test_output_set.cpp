@@ -147,6 +147,36 @@ TEST(OutputSet, CommitOrNothingInTheLibrary) {
     EXPECT_THROW(hydrosim::OutputSet(d / "o" / "a.txt", {{"a.txt"}, {}, {}}), hydrosim::OutputError);
 }
 
+// What a process ending at once (the wall-time watchdog, memory run out) leaves: the set it has
+// put in place stays whole, the one still staged is removed, and its last line says so. In a
+// child process (a death test), since the abandoning keeps the output sets' lock to the end.
+TEST(OutputSet, AbandoningRemovesTheStagedSetsAndSaysWhichAreInPlace) {
+    GTEST_FLAG_SET(death_test_style, "fast"); // the child forked here, with this scratch folder
+    const fs::path d = scratch("abandon");
+    EXPECT_EXIT(
+        {
+            hydrosim::OutputSet done(d / "done", {{"a.txt"}, {}, {}});
+            hydrosim::writeTextFile(done.staging() / "a.txt", "complete");
+            done.commit();
+            hydrosim::OutputSet staged(d / "staged", {{"a.txt"}, {}, {}});
+            hydrosim::writeTextFile(staged.staging() / "a.txt", "half");
+            const hydrosim::AbandonedOutputs left = hydrosim::abandonOutputSets();
+            std::fprintf(stderr, "removed %d, committed at least one: %d; %s\n", left.removed, left.committed >= 1,
+                         hydrosim::abandonedOutputsInWords(left).c_str());
+            std::_Exit(0);
+        },
+        ::testing::ExitedWithCode(0),
+        // earlier tests in this process may have put sets in place too: "outputs" or "output sets"
+        "removed 1, committed at least one: 1; the output(s| sets) already in place are complete and stay; those "
+        "not yet in place are not written");
+    EXPECT_EQ(slurp(d / "done/a.txt"), "complete");
+    EXPECT_FALSE(fs::exists(d / "staged"));
+    expectNoTemporaries(d);
+    EXPECT_EQ(hydrosim::abandonedOutputsInWords({1, 0}), "no outputs written");
+    EXPECT_EQ(hydrosim::abandonedOutputsInWords({0, 1}), "the outputs already in place are complete and stay");
+    EXPECT_EQ(hydrosim::abandonedOutputsInWords({0, 3}), "the output sets already in place are complete and stay");
+}
+
 // timeseries.csv is written as the run goes: ten times the duration, ten times the rows, about
 // the same peak memory (before, every row stayed in memory: some 25 MB more for the longer run).
 TEST(OutputSet, PeakMemoryDoesNotGrowWithTheDuration) {
