@@ -184,7 +184,9 @@ std::unique_ptr<KinematicMap> readMechanismUrdf(ElementReader& e, MechanismSpec&
     const std::string path = resolveBeside(m.sourceFile, file);
     std::string text, why;
     if (!readInputFile(path, text, why)) fail(urdf, "a readable URDF file (" + path + ": " + why + ")");
-    m.urdf = std::make_shared<const UrdfMechanism>(parseUrdf(text, path));
+    UrdfOptions options;
+    e.boolean("balance_inertia", options.balanceInertia);
+    m.urdf = std::make_shared<const UrdfMechanism>(parseUrdf(text, path, options, &m.inertiaBalanced));
     return std::make_unique<KinematicMap>(*m.urdf);
 }
 

@@ -217,6 +217,14 @@ nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
     j["actuators"] = actuators;
     // The payload the plant carries (which the controllers do not know), beside their estimates.
     if (s.payload) j["payload"] = {{"link", s.payload->point.link}, {"mass_kg", s.payload->mass_kg}};
+    // What <mechanism balance_inertia="true"> changed in the URDF, so that no repair goes unseen.
+    for (const UrdfInertiaBalance& b : s.inertiaBalanced) {
+        const SimTK::Vec3& p = b.principalMoments_kg_m2;
+        j["inertia_balanced"].push_back({{"link", b.link},
+                                         {"where", b.where},
+                                         {"principal_moments_kg_m2", {p[0], p[1], p[2]}},
+                                         {"balanced_kg_m2", b.balanced_kg_m2}});
+    }
     j["worst"] = indexesJson(r.worst);
     j["integrator"] = toString(s.simulation.integrator);
     j["accuracy"] = s.simulation.accuracy;
@@ -259,6 +267,14 @@ std::string mechanismSummaryTable(const MechanismRunResult& r) {
         else std::snprintf(buf, sizeof buf, "  payload       none");
         out += buf;
         out += estimates.empty() ? "\n" : "; estimated at the end by" + estimates + "\n";
+    }
+    for (const UrdfInertiaBalance& b : r.spec.inertiaBalanced) {
+        const SimTK::Vec3& p = b.principalMoments_kg_m2;
+        std::snprintf(buf, sizeof buf,
+                      "  inertia       link '%s' balanced (balance_inertia): principal moments %.4g, %.4g, %.4g kg "
+                      "m^2 -> %.4g each\n",
+                      b.link.c_str(), p[0], p[1], p[2], b.balanced_kg_m2);
+        out += buf;
     }
     std::snprintf(buf, sizeof buf,
                   "  integrator    %s, accuracy %g: %lld steps, %lld realizations\n"

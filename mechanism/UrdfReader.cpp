@@ -41,9 +41,11 @@ std::string oneLine(std::string text) {
 
 // The tinyxml2 view of the file: lines, elements and attribute texts as written, for messages.
 struct Source {
-    explicit Source(std::string fileName) : origin(std::move(fileName)) {}
+    Source(std::string fileName, UrdfOptions options) : origin(std::move(fileName)), options(options) {}
     tinyxml2::XMLDocument dom;
     XmlOrigin origin;
+    UrdfOptions options;
+    mutable std::vector<UrdfInertiaBalance> balanced; // what options.balanceInertia changed
     const XMLElement* robot = nullptr;
     std::vector<const XMLElement*> links, joints; // in document order
     std::map<std::string, std::size_t> linkByName, jointByName;
@@ -269,7 +271,12 @@ LinkMass massOf(const Source& src, const XMLElement& linkElement, const urdf::Li
     // The limits are valid: a point mass (all three 0) and a slender rod (one 0, the others equal).
     const bool nonNegative = principal[0] >= -1e-12 * std::abs(principal[2]);
     const bool triangle = principal[0] + principal[1] >= principal[2] - 1e-9 * sum;
-    if (!nonNegative || !triangle) {
+    Mat33 I_C = I_I; // what the link gets
+    if (nonNegative && !triangle && src.options.balanceInertia) {
+        const double mean = sum / 3;
+        src.balanced.push_back({name, src.at(*inertiaElement), principal, mean});
+        I_C = Mat33(mean, 0, 0, 0, mean, 0, 0, 0, mean);
+    } else if (!nonNegative || !triangle) {
         std::ostringstream got;
         got.precision(6);
         for (const auto& [attribute, value] : moments) {
@@ -280,10 +287,13 @@ LinkMass massOf(const Source& src, const XMLElement& linkElement, const urdf::Li
         throw InputError(src.inside(*inertiaElement, "link", name) +
                          ": expected a physically valid inertia about the centre of mass (no negative principal "
                          "moment, each at most the sum of the other two), got " +
-                         got.str());
+                         got.str() +
+                         (nonNegative ? "; balance_inertia=\"true\" in the scenario's <mechanism> replaces them by "
+                                        "their mean"
+                                      : ""));
     }
     const Mat33 R = X_LI.R().asMat33();
-    const Mat33 I_L = R * I_I * ~R;
+    const Mat33 I_L = R * I_C * ~R;
     const SymMat33 sym(I_L(0, 0), 0.5 * (I_L(1, 0) + I_L(0, 1)), I_L(1, 1), 0.5 * (I_L(2, 0) + I_L(0, 2)),
                        0.5 * (I_L(2, 1) + I_L(1, 2)), I_L(2, 2));
     const Vec3 com = X_LI.p();
@@ -506,8 +516,8 @@ UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface
 
 } // namespace
 
-UrdfContents read(const std::string& xmlText, const std::string& fileName) {
-    Source src(fileName);
+UrdfContents read(const std::string& xmlText, const std::string& fileName, const UrdfOptions& options) {
+    Source src(fileName, options);
     parseXml(src.dom, xmlText, src.origin);
     readStructure(src);
 
@@ -523,6 +533,7 @@ UrdfContents read(const std::string& xmlText, const std::string& fileName) {
     out.robotLine = src.robot->GetLineNum();
     for (std::size_t l : tree.linkOrder) out.links.push_back(readLink(src, tree, *model, l));
     for (std::size_t j : tree.jointOrder) out.joints.push_back(readJoint(src, tree, *model, j));
+    out.balanced = std::move(src.balanced);
     return out;
 }
 

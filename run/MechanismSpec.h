@@ -64,6 +64,8 @@ struct MechanismSpec {
     std::string name; // from the file name unless the file gives one
     std::string sourceFile;
     std::shared_ptr<const UrdfMechanism> urdf; // as read (never added to a system: copy it for that)
+    // <mechanism balance_inertia="true">: the links whose inertia was replaced, for the run to report.
+    std::vector<UrdfInertiaBalance> inertiaBalanced;
     SimTK::Vec3 gravity{0, 0, 0}; // [m/s^2] in Ground
     std::vector<double> initialPose; // per KinematicMap coordinate, SI; unlisted ones 0
     std::vector<MechanismActuatorSpec> actuators;

@@ -93,6 +93,14 @@ struct UrdfJoint {
     std::optional<double> locked;
 };
 
+// A link whose inertia a reader replaced, when asked to (mechanism/UrdfFile.h UrdfOptions::balanceInertia).
+struct UrdfInertiaBalance {
+    std::string link;
+    std::string where; // "FILE:LINE" of its <inertia>
+    SimTK::Vec3 principalMoments_kg_m2; // as the file gives them, about the centre of mass, ascending
+    double balanced_kg_m2 = 0; // each of the three now: their mean
+};
+
 // R_JF, the frame F of a joint's Simbody mobilizer in the URDF joint frame J: the smallest
 // rotation taking the Pin's and the Planar's z, or the Slider's x, onto the joint's axis (the
 // identity for fixed and floating joints). A planar joint moves along F's x and y.

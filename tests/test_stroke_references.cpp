@@ -16,6 +16,7 @@
 #include <hydrosim/input/InputError.h>
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
+#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Simulation.h>
@@ -330,4 +331,30 @@ TEST(JointActuatorErrors, AJointAndStationsTogetherAreRefused) {
                "not both"),
         std::string::npos)
         << m;
+}
+
+// <mechanism balance_inertia="true"> on a carriage whose moments about its centre of mass are 1, 1
+// and 5 kg m^2 (5 > 1 + 1): it runs, with 7/3 each, and the summary and the run's table say so.
+TEST(JointActuators, ABalancedInertiaIsReportedInTheSummaryAndTheTable) {
+    std::string urdf = kLiftUrdf;
+    urdf.replace(urdf.find(R"(ixx="5")"), 7, R"(ixx="1")");
+    urdf.replace(urdf.find(R"(iyy="5")"), 7, R"(iyy="1")");
+    const fs::path file = writeLift("balanced", liftActuator("joint=\"lift\""));
+    std::ofstream(file.parent_path() / "lift.urdf") << urdf;
+    EXPECT_NE(inputErrorOf(file).find("balance_inertia"), std::string::npos);
+    std::string scenario = hydrosim::testing::slurp(file.string());
+    scenario.replace(scenario.find("<mechanism urdf=\"lift.urdf\">"), 29,
+                     "<mechanism urdf=\"lift.urdf\" balance_inertia=\"true\">");
+    std::ofstream(file) << scenario;
+    const MechanismRunResult r =
+        runMechanism(loadMechanismScenario(file.string(), {parseOverride("simulation.duration=2.1 s")}));
+    const auto j = mechanismSummaryJson(r);
+    ASSERT_EQ(j["inertia_balanced"].size(), 1u) << j.dump();
+    EXPECT_EQ(j["inertia_balanced"][0]["link"], "carriage");
+    EXPECT_NEAR(j["inertia_balanced"][0]["balanced_kg_m2"].get<double>(), 7.0 / 3, 1e-12);
+    EXPECT_NE(mechanismSummaryTable(r).find("inertia       link 'carriage' balanced (balance_inertia): principal "
+                                            "moments 1, 1, 5 kg m^2 -> 2.333 each"),
+              std::string::npos)
+        << mechanismSummaryTable(r);
+    EXPECT_NEAR(r.actuators.at(0).staticForce_N, 200 * 9.81, 1e-9 * 200 * 9.81); // the weight, as before
 }

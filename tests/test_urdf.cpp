@@ -632,6 +632,52 @@ TEST(UrdfErrors, EachNamesTheFileTheLineAndTheElement) {
     EXPECT_EQ(errorOf(twoLinks("fixed", "world", "a", "0 0 1", "")), "(no error)");
 }
 
+// balanceInertia: moments breaking the triangle inequality (1, 1, 3 about the centre of mass,
+// and principal 0, 1, 2 of a tensor with products) become their mean, the trace kept, and the
+// reader says what it changed; without it the refusal names the option; a negative moment stays
+// refused with it.
+TEST(Urdf, BalanceInertiaReplacesMomentsBreakingTheTriangleInequalityByTheirMean) {
+    struct Case {
+        const char* inertia;
+        SimTK::Vec3 principal;
+    };
+    for (const Case& c : {Case{R"(ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3")", {1, 1, 3}},
+                          Case{R"(ixx="1" ixy="1" ixz="0" iyy="1" iyz="0" izz="1")", {0, 1, 2}}}) {
+        const std::string link = "<inertial><origin xyz=\"0.3 0 0\"/><mass value=\"2\"/><inertia " +
+                                 std::string(c.inertia) + "/></inertial>";
+        const std::string urdf = twoLinks("continuous", "world", "a", "0 0 1", link);
+        const std::string refused = errorOf(urdf);
+        EXPECT_NE(refused.find("; balance_inertia=\"true\" in the scenario's <mechanism> replaces them by their mean"),
+                  std::string::npos)
+            << refused;
+        std::vector<UrdfInertiaBalance> balanced;
+        const UrdfMechanism m = parseUrdf(urdf, "inline/bad.urdf", UrdfOptions{true}, &balanced);
+        const double mean = (c.principal[0] + c.principal[1] + c.principal[2]) / 3;
+        ASSERT_EQ(balanced.size(), 1u);
+        EXPECT_EQ(balanced[0].link, "a");
+        EXPECT_EQ(balanced[0].where, "inline/bad.urdf:4");
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(balanced[0].principalMoments_kg_m2[k], c.principal[k], 1e-12);
+        EXPECT_NEAR(balanced[0].balanced_kg_m2, mean, 1e-12);
+        // About the centre of mass (0.3, 0, 0): mean times the identity; the mass and its centre as given.
+        const SimTK::MassProperties& mp = m.link("a").massProperties;
+        EXPECT_EQ(mp.getMass(), 2.0);
+        EXPECT_NEAR(mp.getMassCenter()[0], 0.3, 1e-15);
+        const SimTK::Inertia central = mp.calcCentralInertia();
+        for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(central.toMat33()(r, k), r == k ? mean : 0.0, 1e-12);
+    }
+    const std::string negative =
+        "<inertial><mass value=\"1\"/><inertia ixx=\"-1\" ixy=\"0\" ixz=\"0\" iyy=\"-1\" iyz=\"0\" "
+        "izz=\"-1\"/></inertial>";
+    try {
+        parseUrdf(twoLinks("continuous", "world", "a", "0 0 1", negative), "inline/bad.urdf", UrdfOptions{true});
+        ADD_FAILURE() << "a negative moment was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("expected a physically valid inertia"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).find("balance_inertia"), std::string::npos) << e.what();
+    }
+}
+
 // <dynamics damping> is a linear damper on the joint: I q'' + c q' + m g d q = 0 for small
 // swings, whose envelope decays as exp(-c t / (2 I)).
 TEST(Urdf, JointDampingDecaysAPendulumAtItsClosedFormRate) {
