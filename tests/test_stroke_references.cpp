@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // A mechanism actuator's own stroke reference (<reference><stroke actuator=...>, docs/mechanisms.md
 // "References"), checked against what does not share its code:
-//   - the bench (run/Simulation's runScenario on model/BenchSystem) and the same bench written as a
-//     mechanism file, a URDF slider of the bench's 30 kg with the bench's plant and cylinder
-//     mounted along it, tracking the same stroke: two builders of the same equations, which must
-//     agree to the bit;
+//   - the bench as hydrosim runs it (run/Simulation's runScenario: the slider made in code,
+//     run/BenchMechanism) and the same bench written as a mechanism file, a URDF slider of the
+//     bench's 30 kg with its plant and cylinder mounted along it, tracking the same stroke: the
+//     file's reader and mounts against the code's, which must agree to the bit (against
+//     model/BenchSystem itself: tests/test_bench_mechanism.cpp);
 //   - the reference column against the atan-sine closed form of docs/design/plant.md, shifted by the
 //     stroke at the initial pose (0.5 m - mid_length, from the geometry);
 //   - bad <stroke> elements: the message names the file, line, element and what was expected;
