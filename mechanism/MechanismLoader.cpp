@@ -2,6 +2,7 @@
 #include <hydrosim/mechanism/MechanismLoader.h>
 
 #include <hydrosim/mechanism/UrdfFile.h>
+#include <hydrosim/run/PoseAssembly.h>
 #include <hydrosim/input/ScenarioElements.h>
 #include <hydrosim/input/Units.h>
 #include <hydrosim/input/XmlFile.h>
@@ -18,6 +19,14 @@ namespace hydrosim {
 
 using tinyxml2::XMLElement;
 using D = Dimension;
+using SimTK::BodyOrSpaceType;
+using SimTK::Rotation;
+using SimTK::Transform;
+using SimTK::UnitVec3;
+using SimTK::Vec3;
+using SimTK::XAxis;
+using SimTK::YAxis;
+using SimTK::ZAxis;
 
 double MechanismSpec::period_s() const {
     double period = 0;
@@ -205,9 +214,19 @@ void readPayload(ElementReader& e, MechanismSpec& m) {
     });
 }
 
-void readInitialPose(ElementReader& e, const KinematicMap& map, MechanismSpec& m) {
+// <initial_pose>: each <coordinate>'s value= (held), or its guess= (where constraints couple the
+// coordinates: a start from which the pose is assembled). The guesses' fields, for a mechanism
+// without constraints, which has nothing to assemble.
+struct InitialPose {
+    std::vector<bool> held; // per coordinate: given by value= (the unlisted ones are guesses of 0)
+    std::vector<Field> guesses;
+};
+
+InitialPose readInitialPose(ElementReader& e, const KinematicMap& map, MechanismSpec& m) {
     const Coordinates coordinates{map};
     std::vector<std::string> seen;
+    InitialPose pose;
+    pose.held.assign(map.coordinateCount(), false);
     e.child("initial_pose", [&](ElementReader& p) {
         p.children("coordinate", [&](ElementReader& c) {
             std::string name;
@@ -217,9 +236,18 @@ void readInitialPose(ElementReader& e, const KinematicMap& map, MechanismSpec& m
                 fail(nameField, "each coordinate once in <initial_pose>");
             seen.push_back(name);
             const Field value = c.quantity("value", coordinates.dimension(i), m.initialPose[i]);
-            if (!value.present) throw InputError(value.where + ": " + value.name() + " is required");
+            const Field guess = c.quantity("guess", coordinates.dimension(i), m.initialPose[i]);
+            if (value.present && guess.present)
+                fail(guess, "value= or guess=, not both (value= holds the coordinate, guess= starts the assembly of "
+                            "a constrained pose from it)");
+            if (!value.present && !guess.present)
+                throw InputError(value.where + ": " + value.name() + " is required (or guess= where constraints " +
+                                 "couple the coordinate)");
+            pose.held[i] = value.present;
+            if (guess.present) pose.guesses.push_back(guess);
         });
     });
+    return pose;
 }
 
 // <lock joint=>s: each a revolute, continuous or prismatic joint, once, held at its initial value
@@ -244,7 +272,69 @@ void readLocks(ElementReader& e, const KinematicMap& map, MechanismSpec& m) {
     if (!m.lockedJoints.empty()) m.urdf = std::make_shared<const UrdfMechanism>(std::move(locked));
 }
 
-// <mechanism>: the URDF, gravity, the payload and the initial pose; the URDF's kinematic map.
+// One end of a <constraint>: <on link= x= y= z=> (a station), with roll= pitch= yaw= for a weld's
+// frame, or dx= dy= dz= for a point_on_line's line direction (on its first <on>).
+void readConstraintEnd(ElementReader& on, const UrdfMechanism& urdf, LoopClosure& c, int end) {
+    const Station s = readStation(on, urdf);
+    (end == 0 ? c.link1 : c.link2) = s.link;
+    Transform& frame = end == 0 ? c.frame1 : c.frame2;
+    frame.updP() = s.point;
+    if (c.type == LoopClosure::Type::Weld) {
+        double rpy[3] = {0, 0, 0};
+        on.quantity("roll", D::Angle, rpy[0]);
+        on.quantity("pitch", D::Angle, rpy[1]);
+        on.quantity("yaw", D::Angle, rpy[2]);
+        frame.updR() = Rotation(BodyOrSpaceType::SpaceRotationSequence, rpy[0], XAxis, rpy[1], YAxis, rpy[2], ZAxis);
+    }
+    if (c.type == LoopClosure::Type::PointOnLine && end == 0) {
+        Vec3 d(0);
+        const char* axes[] = {"dx", "dy", "dz"};
+        Field last;
+        for (int i = 0; i < 3; ++i) last = on.quantity(axes[i], D::Dimensionless, d[i]);
+        if (!(d.norm() > 0))
+            fail(last, "a line direction dx= dy= dz= (in the link's frame) that is not zero");
+        c.direction1 = UnitVec3(d);
+    }
+}
+
+// <constraint name= type="ball|weld|point_on_line"> with two <on>s: a loop closure the URDF's
+// tree cannot say; m.urdf becomes the closed copy.
+void readConstraints(ElementReader& e, MechanismSpec& m) {
+    UrdfMechanism closed = *m.urdf;
+    std::vector<std::string> names;
+    const int count = e.children("constraint", [&](ElementReader& r) {
+        LoopClosure c;
+        c.where = r.where();
+        const Field nameField = r.text("name", c.name);
+        if (!nameField.present) throw InputError(nameField.where + ": " + nameField.name() + " is required");
+        if (std::find(names.begin(), names.end(), c.name) != names.end())
+            fail(nameField, "a name no other <constraint> has");
+        names.push_back(c.name);
+        const Field type = r.choice("type",
+                                    {{"ball", LoopClosure::Type::Ball},
+                                     {"weld", LoopClosure::Type::Weld},
+                                     {"point_on_line", LoopClosure::Type::PointOnLine}},
+                                    c.type, /*required=*/true);
+        int ends = 0;
+        r.children("on", [&](ElementReader& on) {
+            if (ends == 2) on.failHere("a <constraint> joins two links: two <on> elements, not more");
+            readConstraintEnd(on, *m.urdf, c, ends++);
+        });
+        if (ends != 2)
+            r.failHere("a <constraint> joins two links: expected two <on> elements (link= x= y= z=), got " +
+                       std::to_string(ends));
+        if (c.link1 == c.link2)
+            r.failHere("expected two different links in its <on>s, got '" + c.link1 +
+                       "' twice: a constraint within one body holds always or never");
+        closed.close(c);
+        (void)type;
+    });
+    if (count) m.urdf = std::make_shared<const UrdfMechanism>(std::move(closed));
+}
+
+// <mechanism>: the URDF, gravity, the payload, the initial pose, locks and constraints; the URDF's
+// kinematic map. Where constraints couple the coordinates, the initial pose is assembled from the
+// coordinates given by value=.
 std::unique_ptr<KinematicMap> readMechanismElement(ElementReader& e, MechanismSpec& m) {
     std::unique_ptr<KinematicMap> map = readMechanismUrdf(e, m);
     m.initialPose.assign(map->coordinateCount(), 0.0);
@@ -253,8 +343,21 @@ std::unique_ptr<KinematicMap> readMechanismElement(ElementReader& e, MechanismSp
         for (int i = 0; i < 3; ++i) g.quantity(axes[i], D::Acceleration, m.gravity[i]);
     });
     readPayload(e, m);
-    readInitialPose(e, *map, m);
+    const InitialPose pose = readInitialPose(e, *map, m);
     readLocks(e, *map, m);
+    readConstraints(e, m);
+    if (!m.urdf->isConstrained()) {
+        if (!pose.guesses.empty())
+            fail(pose.guesses.front(), "value=: guess= is for coordinates that constraints (a <mimic> or a "
+                                       "<constraint>) couple, and this mechanism has none");
+        return map;
+    }
+    try {
+        m.initialPose = assemblePose(*m.urdf, m.initialPose, pose.held);
+    } catch (const std::runtime_error& ex) {
+        throw InputError(e.where() + ": <mechanism>: the initial pose: " + ex.what() +
+                         " (give the coordinates a constraint moves by guess= near the pose, not value=)");
+    }
     return map;
 }
 
@@ -286,6 +389,12 @@ std::optional<Field> readReferences(ElementReader& r, const Coordinates& coordin
             CoordinateReferenceSpec ref;
             const Field nameField = c.text("name", ref.coordinate);
             ref.index = coordinates.index(nameField, ref.coordinate);
+            // A constrained pose does not follow from some of its coordinates without an assembly
+            // at every sample; the actuators' own strokes say the motion without one.
+            if (m.urdf->isConstrained())
+                c.failHere("a <stroke actuator=> reference for each actuator that moves: constraints (a <mimic> "
+                           "or a <constraint>) couple this mechanism's coordinates, so a motion of some of them "
+                           "does not give the others");
             if (std::find(m.lockedJoints.begin(), m.lockedJoints.end(), ref.coordinate) != m.lockedJoints.end())
                 fail(nameField, "a coordinate no <lock> holds ('" + ref.coordinate +
                                     "' is locked at its initial value in <mechanism>)");

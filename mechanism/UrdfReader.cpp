@@ -353,9 +353,6 @@ void readJointLinks(const Source& src, Tree& t) {
                               " has");
         }
         movedBy[childOf[j]] = int(j);
-        if (const XMLElement* mimic = e.FirstChildElement("mimic"))
-            throw InputError(src.inside(*mimic, "joint", name) +
-                             ": expected none: hydrosim does not couple joints (each joint has its own coordinates)");
     }
     t.types = std::move(types);
     t.parentOf = std::move(parentOf);
@@ -496,9 +493,42 @@ UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface
             failAttribute(src.inside(*d, "joint", joint.name), *d, "damping",
                           "a damping >= 0 (N*m*s/rad on a revolute joint, N*s/m on a prismatic one)");
         joint.damping = c;
-        if (uj->dynamics->friction != 0)
+        const double f = uj->dynamics->friction;
+        if (f != 0 && !oneCoordinate)
             failAttribute(src.inside(*d, "joint", joint.name), *d, "friction",
-                          "0 or none: hydrosim models joint friction with its own forces");
+                          std::string("0 or none on a ") + urdfJointTypeName(joint.type) +
+                              " joint (a Coulomb friction acts on one coordinate: revolute, continuous or prismatic)");
+        if (!(std::isfinite(f) && f >= 0))
+            failAttribute(src.inside(*d, "joint", joint.name), *d, "friction",
+                          "a friction >= 0 (N*m on a revolute joint, N on a prismatic one)");
+        joint.friction = f;
+    }
+    if (const XMLElement* m = uniqueChild(src, e, "mimic", owner)) {
+        const std::string where = src.inside(*m, "joint", joint.name);
+        const bool oneCoordinate = joint.type == UrdfJointType::Revolute || joint.type == UrdfJointType::Continuous ||
+                                   joint.type == UrdfJointType::Prismatic;
+        if (!oneCoordinate)
+            throw InputError(where + ": expected none on a " + urdfJointTypeName(joint.type) +
+                             " joint: a <mimic> couples one coordinate (revolute, continuous or prismatic)");
+        if (!uj->mimic) throw InputError(where + ": urdfdom did not read this <mimic>");
+        const char* leaderName = m->Attribute("joint");
+        if (!leaderName) throw InputError(where + ": attribute 'joint' is required: the joint it follows");
+        const auto found = src.jointByName.find(leaderName);
+        const std::size_t leader = found == src.jointByName.end() ? src.joints.size() : found->second;
+        std::vector<std::string> names;
+        for (std::size_t k = 0; k < src.joints.size(); ++k)
+            if (k != j && (t.types[k] == UrdfJointType::Revolute || t.types[k] == UrdfJointType::Continuous ||
+                           t.types[k] == UrdfJointType::Prismatic))
+                names.push_back(src.joints[k]->Attribute("name"));
+        if (leader == src.joints.size() || leader == j || !(t.types[leader] == UrdfJointType::Revolute ||
+                                                            t.types[leader] == UrdfJointType::Continuous ||
+                                                            t.types[leader] == UrdfJointType::Prismatic))
+            failAttribute(where, *m, "joint", "another revolute, continuous or prismatic joint of the file (" +
+                                                  nameList(names) + ")");
+        const double multiplier = uj->mimic->multiplier, offset = uj->mimic->offset;
+        if (!std::isfinite(multiplier)) failAttribute(where, *m, "multiplier", "a finite number");
+        if (!std::isfinite(offset)) failAttribute(where, *m, "offset", "a finite number (rad or m)");
+        joint.mimic = UrdfJoint::Mimic{leaderName, multiplier, offset, m->GetLineNum()};
     }
     switch (joint.type) {
         case UrdfJointType::Revolute:
@@ -512,6 +542,25 @@ UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface
         case UrdfJointType::Fixed: break;
     }
     return joint;
+}
+
+// Mimics may follow mimics, but a chain must end at a joint that follows none.
+void checkMimicChains(const Source& src, const std::vector<UrdfJoint>& joints) {
+    std::map<std::string, const UrdfJoint*> byName;
+    for (const UrdfJoint& j : joints) byName[j.name] = &j;
+    for (const UrdfJoint& j : joints) {
+        const UrdfJoint* at = &j;
+        std::vector<std::string> chain{j.name};
+        while (at->mimic) {
+            at = byName.at(at->mimic->joint);
+            if (at == &j)
+                throw InputError(src.origin.at(j.mimic->line) + ": <mimic> of joint " +
+                                 inQuotes(j.name) + ": expected a chain of <mimic>s that ends at a joint that " +
+                                 "follows none, got a cycle: " + nameList(chain) + ", " + j.name);
+            chain.push_back(at->name);
+            if (chain.size() > joints.size()) break; // a cycle that does not pass through j: found from its own joints
+        }
+    }
 }
 
 } // namespace
@@ -533,6 +582,7 @@ UrdfContents read(const std::string& xmlText, const std::string& fileName, const
     out.robotLine = src.robot->GetLineNum();
     for (std::size_t l : tree.linkOrder) out.links.push_back(readLink(src, tree, *model, l));
     for (std::size_t j : tree.jointOrder) out.joints.push_back(readJoint(src, tree, *model, j));
+    checkMimicChains(src, out.joints);
     out.balanced = std::move(src.balanced);
     return out;
 }

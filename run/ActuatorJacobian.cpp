@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/run/ActuatorJacobian.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -29,17 +31,54 @@ using namespace SimTK;
     return J;
 }
 
+::Eigen::MatrixXd constraintJacobian(const SimbodyMatterSubsystem& matter, const State& s) {
+    Matrix Gs;
+    if (matter.getNumConstraints() > 0) matter.calcG(s, Gs);
+    ::Eigen::MatrixXd G(Gs.nrow(), s.getNU());
+    for (int r = 0; r < Gs.nrow(); ++r)
+        for (int k = 0; k < s.getNU(); ++k) G(r, k) = Gs(r, k);
+    return G;
+}
+
 std::vector<double> effectiveActuatorMasses(const SimbodyMatterSubsystem& matter, const State& s,
                                             const std::vector<ActuatorMount>& mounts) {
     const ::Eigen::MatrixXd J = actuatorLengthJacobian(matter, s, mounts);
+    const int nu = s.getNU();
     std::vector<double> masses;
-    Vector row(s.getNU()), MinvRow;
+    if (matter.getNumConstraints() == 0) {
+        Vector row(nu), MinvRow;
+        for (::Eigen::Index i = 0; i < J.rows(); ++i) {
+            for (int k = 0; k < nu; ++k) row[k] = J(i, k);
+            matter.multiplyByMInv(s, row, MinvRow);
+            double mobility = 0; // J_i M^-1 J_i^T [1/kg]
+            for (int k = 0; k < nu; ++k) mobility += row[k] * MinvRow[k];
+            masses.push_back(mobility > 0 ? 1.0 / mobility : INFINITY);
+        }
+        return masses;
+    }
+    // The mobility M^-1, restricted by the constraints where there are any (G u' = b): the
+    // accelerations a force f gives are P f with P = M^-1 - M^-1 G^T (G M^-1 G^T)^+ G M^-1, the
+    // pseudo-inverse because a planar linkage's ball closures are redundant.
+    ::Eigen::MatrixXd Minv(nu, nu);
+    Vector unit(nu, 0.0), column;
+    for (int k = 0; k < nu; ++k) {
+        unit[k] = 1;
+        matter.multiplyByMInv(s, unit, column);
+        unit[k] = 0;
+        for (int r = 0; r < nu; ++r) Minv(r, k) = column[r];
+    }
+    ::Eigen::MatrixXd P = Minv;
+    const ::Eigen::MatrixXd G = constraintJacobian(matter, s);
+    if (G.rows() > 0) {
+        const ::Eigen::MatrixXd GMinv = G * Minv;
+        const ::Eigen::MatrixXd S = GMinv * G.transpose();
+        P -= GMinv.transpose() * S.completeOrthogonalDecomposition().pseudoInverse() * GMinv;
+    }
     for (::Eigen::Index i = 0; i < J.rows(); ++i) {
-        for (int k = 0; k < s.getNU(); ++k) row[k] = J(i, k);
-        matter.multiplyByMInv(s, row, MinvRow);
-        double mobility = 0; // J_i M^-1 J_i^T [1/kg]
-        for (int k = 0; k < s.getNU(); ++k) mobility += row[k] * MinvRow[k];
-        masses.push_back(mobility > 0 ? 1.0 / mobility : INFINITY);
+        const double mobility = J.row(i) * P * J.row(i).transpose(); // J_i P J_i^T [1/kg]
+        // Rounding leaves a mobility of order 1e-16 of M^-1's where the constraints forbid the motion.
+        masses.push_back(mobility > 1e-12 * std::max(1.0, Minv.norm()) * J.row(i).squaredNorm() ? 1.0 / mobility
+                                                                                                 : INFINITY);
     }
     return masses;
 }

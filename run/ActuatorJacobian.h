@@ -27,9 +27,14 @@ struct ActuatorMount {
 Eigen::MatrixXd actuatorLengthJacobian(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                                        const std::vector<ActuatorMount>& mounts);
 
+// G (constraint equations x nu) at s (Stage::Position): the constraints' velocity Jacobian, G u = 0
+// for every motion they allow (Simbody's calcG); no rows without constraints.
+Eigen::MatrixXd constraintJacobian(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s);
+
 // (J_i M^-1 J_i^T)^-1 [kg] per mount at s (Stage::Position): the mass the actuator's force
 // accelerates along its line, the others held by nothing. Infinite for an actuator whose line
-// the mechanism cannot move along.
+// the mechanism cannot move along. Through the system's constraints where it has any (a <mimic>,
+// a loop closure): J_i P J_i^T with P the constrained mobility.
 std::vector<double> effectiveActuatorMasses(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                                             const std::vector<ActuatorMount>& mounts);
 

@@ -11,6 +11,8 @@ hydrosim_layer(run
     Metrics.cpp
     MemoryLimit.cpp
     UrdfMechanism.cpp
+    JointFriction.cpp
+    PoseAssembly.cpp
     KinematicMap.cpp
     ActuatorJacobian.cpp
     StaticForces.cpp

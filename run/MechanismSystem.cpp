@@ -193,37 +193,7 @@ void MechanismSystem::setInitialPose() {
     // static forces; the controllers are added after (which invalidates the topology once more).
     system_.realizeTopology();
     initialPose_ = system_.getDefaultState();
-    const std::vector<double>& q0 = spec_.initialPose;
-    std::size_t c = 0;
-    for (const UrdfJoint& j : urdf_.joints()) {
-        if (j.locked) { // welded at its initial value
-            ++c;
-            continue;
-        }
-        switch (j.type) {
-            case UrdfJointType::Revolute:
-            case UrdfJointType::Continuous:
-            case UrdfJointType::Prismatic: urdf_.setQ(initialPose_, j.name, q0[c++]); break;
-            case UrdfJointType::Floating: {
-                const Rotation R(BodyOrSpaceType::SpaceRotationSequence, q0[c + 3], XAxis, q0[c + 4], YAxis, q0[c + 5],
-                                 ZAxis);
-                urdf_.jointBody(j.name).setQToFitTransform(initialPose_,
-                                                           Transform(R, Vec3(q0[c], q0[c + 1], q0[c + 2])));
-                c += 6;
-                break;
-            }
-            case UrdfJointType::Planar: {
-                // Simbody's Planar q: the angle, then the translation (KinematicMap's x, y, angle).
-                const MobilizedBody& b = urdf_.jointBody(j.name);
-                b.setOneQ(initialPose_, 0, q0[c + 2]);
-                b.setOneQ(initialPose_, 1, q0[c]);
-                b.setOneQ(initialPose_, 2, q0[c + 1]);
-                c += 3;
-                break;
-            }
-            case UrdfJointType::Fixed: break;
-        }
-    }
+    urdf_.setCoordinates(initialPose_, spec_.initialPose);
     for (const HydraulicActuator& a : actuators_) a.setRestState(initialPose_);
     system_.realize(initialPose_, Stage::Position);
     effectiveMasses_ = effectiveActuatorMasses(matter_, initialPose_, mounts_);
@@ -343,28 +313,7 @@ State MechanismSystem::makeInitialState() {
     return s;
 }
 
-void MechanismSystem::jointValues(const State& s, double* out) const {
-    for (const UrdfJoint& j : urdf_.joints()) {
-        if (j.type == UrdfJointType::Fixed) continue;
-        if (j.locked) {
-            *out++ = *j.locked;
-            continue;
-        }
-        if (j.type == UrdfJointType::Planar) {
-            const MobilizedBody& b = urdf_.jointBody(j.name);
-            for (int k : {1, 2, 0}) *out++ = b.getOneQ(s, k);
-            continue;
-        }
-        if (j.type != UrdfJointType::Floating) {
-            *out++ = urdf_.getQ(s, j.name);
-            continue;
-        }
-        const Transform X = urdf_.jointBody(j.name).getMobilizerTransform(s);
-        const Vec3 rpy = X.R().convertThreeAxesRotationToThreeAngles(SpaceRotationSequence, XAxis, YAxis, ZAxis);
-        for (int k = 0; k < 3; ++k) *out++ = X.p()[k];
-        for (int k = 0; k < 3; ++k) *out++ = rpy[k];
-    }
-}
+void MechanismSystem::jointValues(const State& s, double* out) const { urdf_.getCoordinates(s, out); }
 
 Vec3 MechanismSystem::linkOrigin(const State& s, const std::string& link) const {
     return urdf_.body(link).getBodyOriginLocation(s);

@@ -52,6 +52,11 @@ Integration integrate(SimTK::MultibodySystem& system, const SimTK::State& initia
     State s = initial;
     IntegratorPtr integ = makeIntegrator(sim.integrator, system);
     integ->setAccuracy(sim.accuracy);
+    // Loop closures and <mimic> couplers held to a micrometre-scale tolerance (m or rad) of their
+    // own, not to the relative accuracy (Simbody's default), which for 1e-3 would let a linkage
+    // come apart by a millimetre. Systems without constraints keep Simbody's default, which also
+    // governs their quaternions.
+    if (system.getMatterSubsystem().getNumConstraints() > 0) integ->setConstraintTolerance(kConstraintTolerance);
     integ->setFinalTime(sim.duration_s);
     TimeStepper stepper(system, *integ);
     for (RunRecorder* r : recorders) {

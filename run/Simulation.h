@@ -17,6 +17,9 @@
 namespace hydrosim {
 
 // The simulation left the model's range or the integrator gave up; what() says when and why.
+// The integrator's tolerance on constraint errors (loop closures, <mimic> couplers) [m or rad].
+constexpr double kConstraintTolerance = 1e-8;
+
 class SimulationFailure : public std::runtime_error {
 public:
     // details: what the integrator itself said (Simbody's exception text, several lines), if any.

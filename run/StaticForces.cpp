@@ -36,9 +36,15 @@ std::vector<double> staticActuatorForces(const MultibodySystem& system, const St
     for (int i = 0; i < m; ++i) now(i) = appliedNow_N[std::size_t(i)];
     for (int k = 0; k < nu; ++k) rhs(k) = -f[k];
     rhs += J.transpose() * now;
-    const ::Eigen::MatrixXd Jt = J.transpose();
-    const ::Eigen::VectorXd F = Jt.completeOrthogonalDecomposition().solve(rhs);
-    const ::Eigen::VectorXd left = Jt * F - rhs;
+    // With constraints, their forces G^T lambda hold the pose too: [J^T G^T] (F, lambda) = rhs, whose
+    // F is unique where the actuators drive independent motions (lambda need not be: a planar
+    // linkage's ball closures are redundant).
+    const ::Eigen::MatrixXd G = constraintJacobian(matter, s);
+    ::Eigen::MatrixXd Jt(nu, m + G.rows());
+    Jt << J.transpose(), G.transpose();
+    const ::Eigen::VectorXd x = Jt.completeOrthogonalDecomposition().solve(rhs);
+    const ::Eigen::VectorXd F = x.head(m);
+    const ::Eigen::VectorXd left = Jt * x - rhs;
     // Relative to the load, and absolute for a load that is (nearly) none: an arm standing straight
     // up carries almost nothing, and rounding is not an unbalanced load.
     const double tolerance = std::max(1e-9 * rhs.norm(), 1e-9);

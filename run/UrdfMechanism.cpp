@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/run/UrdfMechanism.h>
 
+#include <hydrosim/run/JointFriction.h>
+
 #include <hydrosim/input/ScenarioLoader.h> // InputError
 #include <hydrosim/input/XmlSchema.h> // shownText
 
@@ -154,12 +156,55 @@ void UrdfMechanism::addTo(SimbodyMatterSubsystem& matter, GeneralForceSubsystem*
             case UrdfJointType::Floating: bodies[child] = MobilizedBody::Free(parent, j.X_PJ, info, Transform()); break;
         }
     }
+    const auto bodyOfJoint = [&](const std::string& joint) -> MobilizedBody& {
+        return bodies[std::size_t(linkIndex(joints_[std::size_t(jointIndex(joint))].childLink))];
+    };
     if (forces)
-        for (const UrdfJoint& j : joints_)
+        for (const UrdfJoint& j : joints_) {
+            if (j.locked) continue;
             if (j.damping != 0)
-                Force::MobilityLinearDamper(*forces, bodies[std::size_t(linkIndex(j.childLink))], MobilizerUIndex(0),
-                                            j.damping);
+                Force::MobilityLinearDamper(*forces, bodyOfJoint(j.name), MobilizerUIndex(0), j.damping);
+            if (j.friction != 0) Force::Custom(*forces, new JointFriction(bodyOfJoint(j.name), j.friction));
+        }
+    for (const UrdfJoint& j : joints_) {
+        if (!j.mimic) continue;
+        // f(q_leader, q) = multiplier q_leader - q + offset = 0 (Function::Linear's last coefficient
+        // is its constant term).
+        Vector c(3);
+        c[0] = j.mimic->multiplier;
+        c[1] = -1;
+        c[2] = j.mimic->offset;
+        const std::vector<MobilizedBodyIndex> coordinateBodies{bodyOfJoint(j.mimic->joint).getMobilizedBodyIndex(),
+                                                               bodyOfJoint(j.name).getMobilizedBodyIndex()};
+        Constraint::CoordinateCoupler(matter, new Function::Linear(c), coordinateBodies,
+                                      std::vector<MobilizerQIndex>{MobilizerQIndex(0), MobilizerQIndex(0)});
+    }
+    for (const LoopClosure& c : closures_) {
+        MobilizedBody &b1 = bodies[std::size_t(linkIndex(c.link1))], &b2 = bodies[std::size_t(linkIndex(c.link2))];
+        switch (c.type) {
+            case LoopClosure::Type::Ball: Constraint::Ball(b1, c.frame1.p(), b2, c.frame2.p()); break;
+            case LoopClosure::Type::Weld: Constraint::Weld(b1, c.frame1, b2, c.frame2); break;
+            case LoopClosure::Type::PointOnLine:
+                Constraint::PointOnLine(b1, c.direction1, c.frame1.p(), b2, c.frame2.p());
+                break;
+        }
+    }
     bodies_ = std::move(bodies);
+}
+
+void UrdfMechanism::close(const LoopClosure& closure) {
+    if (isAdded()) throw std::invalid_argument("UrdfMechanism::close: " + fileName_ + " is already in a system");
+    for (const std::string* link : {&closure.link1, &closure.link2})
+        if (linkIndex_.find(*link) == linkIndex_.end())
+            throw std::invalid_argument("UrdfMechanism::close: no link '" + *link + "'");
+    closures_.push_back(closure);
+}
+
+bool UrdfMechanism::isConstrained() const {
+    if (!closures_.empty()) return true;
+    for (const UrdfJoint& j : joints_)
+        if (j.mimic) return true;
+    return false;
 }
 
 const MobilizedBody& UrdfMechanism::bodyOf(int index) const {
@@ -193,6 +238,11 @@ void UrdfMechanism::lock(const std::string& name, double q) {
         if (j.name == name) {
             if (j.numQ != 1)
                 throw std::invalid_argument("UrdfMechanism::lock: joint '" + name + "' has not one coordinate");
+            if (j.mimic) throw std::invalid_argument("UrdfMechanism::lock: joint '" + name + "' follows a <mimic>");
+            for (const UrdfJoint& other : joints_)
+                if (other.mimic && other.mimic->joint == name)
+                    throw std::invalid_argument("UrdfMechanism::lock: joint '" + other.name + "' mimics joint '" +
+                                                name + "'");
             j.locked = q;
             return;
         }
@@ -229,5 +279,63 @@ void UrdfMechanism::setU(State& s, const std::string& j, const Vector& u) const 
     b.setUFromVector(s, u);
 }
 Vector UrdfMechanism::getUVector(const State& s, const std::string& j) const { return jointBody(j).getUAsVector(s); }
+
+void UrdfMechanism::setCoordinates(State& s, const std::vector<double>& q) const {
+    const std::vector<double>& q0 = q;
+    std::size_t c = 0;
+    for (const UrdfJoint& j : joints_) {
+        if (j.locked) { // welded at its initial value
+            ++c;
+            continue;
+        }
+        switch (j.type) {
+            case UrdfJointType::Revolute:
+            case UrdfJointType::Continuous:
+            case UrdfJointType::Prismatic: setQ(s, j.name, q0[c++]); break;
+            case UrdfJointType::Floating: {
+                const Rotation R(BodyOrSpaceType::SpaceRotationSequence, q0[c + 3], XAxis, q0[c + 4], YAxis, q0[c + 5],
+                                 ZAxis);
+                jointBody(j.name).setQToFitTransform(s,
+                                                           Transform(R, Vec3(q0[c], q0[c + 1], q0[c + 2])));
+                c += 6;
+                break;
+            }
+            case UrdfJointType::Planar: {
+                // Simbody's Planar q: the angle, then the translation (KinematicMap's x, y, angle).
+                const MobilizedBody& b = jointBody(j.name);
+                b.setOneQ(s, 0, q0[c + 2]);
+                b.setOneQ(s, 1, q0[c]);
+                b.setOneQ(s, 2, q0[c + 1]);
+                c += 3;
+                break;
+            }
+            case UrdfJointType::Fixed: break;
+        }
+    }
+
+}
+
+void UrdfMechanism::getCoordinates(const State& s, double* out) const {
+    for (const UrdfJoint& j : joints_) {
+        if (j.type == UrdfJointType::Fixed) continue;
+        if (j.locked) {
+            *out++ = *j.locked;
+            continue;
+        }
+        if (j.type == UrdfJointType::Planar) {
+            const MobilizedBody& b = jointBody(j.name);
+            for (int k : {1, 2, 0}) *out++ = b.getOneQ(s, k);
+            continue;
+        }
+        if (j.type != UrdfJointType::Floating) {
+            *out++ = getQ(s, j.name);
+            continue;
+        }
+        const Transform X = jointBody(j.name).getMobilizerTransform(s);
+        const Vec3 rpy = X.R().convertThreeAxesRotationToThreeAngles(SpaceRotationSequence, XAxis, YAxis, ZAxis);
+        for (int k = 0; k < 3; ++k) *out++ = X.p()[k];
+        for (int k = 0; k < 3; ++k) *out++ = rpy[k];
+    }
+}
 
 } // namespace hydrosim

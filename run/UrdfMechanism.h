@@ -12,8 +12,11 @@
 // <parent link>, <child link> and <axis xyz> (default 1 0 0). <visual>, <collision>, <material>,
 // <limit> (which urdfdom requires on revolute and prismatic joints), <safety_controller>,
 // <calibration> and other elements are accepted and not modelled: joint limits are not enforced
-// (in hydrosim the cylinders' end stops bound the motion). <dynamics> with a non-zero damping or
-// friction and <mimic> are refused, since ignoring them would change the physics silently.
+// (in hydrosim the cylinders' end stops bound the motion). <dynamics damping> is a linear damper on
+// the joint's coordinate, <dynamics friction> a regularized Coulomb friction (run/JointFriction),
+// <mimic joint multiplier offset> a coupler constraint q = multiplier q_joint + offset (Simbody's
+// Constraint::CoordinateCoupler). Closed loops, which URDF cannot say, come from a scenario's
+// <constraint>s (LoopClosure below).
 //
 // Conventions:
 //   - Ground. A root link named "world" is Ground (it must have no <inertial>). Any other root
@@ -89,8 +92,34 @@ struct UrdfJoint {
     // <dynamics damping>: a linear damper on the one coordinate, N*m*s/rad (revolute, continuous)
     // or N*s/m (prismatic); 0 = none.
     double damping = 0;
+    // <dynamics friction>: the Coulomb friction force on the one coordinate, N*m (revolute,
+    // continuous) or N (prismatic), regularized as run/JointFriction says; 0 = none.
+    double friction = 0;
+    // <mimic>: this joint's coordinate follows another one-coordinate joint's,
+    // q = multiplier q_leader + offset [rad or m], as a holonomic constraint.
+    struct Mimic {
+        std::string joint;
+        double multiplier = 1, offset = 0;
+        int line = 0; // of the <mimic> element
+    };
+    std::optional<Mimic> mimic;
     // A scenario's <lock>: the joint held at this value [rad or m] (built as a Weld there).
     std::optional<double> locked;
+};
+
+// A loop closure between two links, which a URDF tree cannot say (a scenario's <constraint>):
+//   Ball         point1 on link1 and point2 on link2 coincide (3 equations; in a planar linkage
+//                one is redundant, which Simbody's constraint solver accepts)
+//   Weld         frame1 on link1 and frame2 on link2 coincide (6 equations)
+//   PointOnLine  point2 on link2 stays on the line through point1 along direction1 of link1 (2)
+// Points and frames in the links' frames [m].
+struct LoopClosure {
+    enum class Type { Ball, Weld, PointOnLine };
+    Type type = Type::Ball;
+    std::string name, where; // where: "FILE:LINE" of its element, for messages
+    std::string link1, link2;
+    SimTK::Transform frame1, frame2; // Ball, PointOnLine: their origins are the points
+    SimTK::UnitVec3 direction1{1, 0, 0}; // PointOnLine's line direction in link1's frame
 };
 
 // A link whose inertia a reader replaced, when asked to (mechanism/UrdfFile.h UrdfOptions::balanceInertia).
@@ -131,10 +160,18 @@ public:
     // std::invalid_argument for another joint type, or after addTo.
     void lock(const std::string& joint, double q);
 
+    // Adds a loop closure, built by addTo; std::invalid_argument after addTo or for an unknown link.
+    void close(const LoopClosure& closure);
+    const std::vector<LoopClosure>& loopClosures() const { return closures_; }
+    // Whether any constraint couples its coordinates (a <mimic> or a loop closure): then its
+    // coordinates are not independent, and a pose must be assembled (run/PoseAssembly).
+    bool isConstrained() const;
+
     // Adds one MobilizedBody per link but a "world" root (which is Ground) to matter, once: to
     // build the same file into several systems, copy the UrdfMechanism before calling this.
     // std::logic_error if called twice. With forces, each joint's <dynamics damping> becomes a
-    // Force::MobilityLinearDamper there (without, none: a model for statics needs none).
+    // Force::MobilityLinearDamper there and its friction a JointFriction (without, none: a model
+    // for statics needs none). The <mimic> couplers and the loop closures are added either way.
     void addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem* forces = nullptr);
     bool isAdded() const { return !bodies_.empty(); }
 
@@ -160,6 +197,12 @@ public:
     void setU(SimTK::State& s, const std::string& joint, const SimTK::Vector& u) const;
     SimTK::Vector getUVector(const SimTK::State& s, const std::string& joint) const;
 
+    // The whole pose in KinematicMap's coordinates (its order and units; a locked joint's value
+    // is read and skipped), after addTo: into a state realized to at least Stage::Model, and out of
+    // one (q.size() = the map's coordinateCount()).
+    void setCoordinates(SimTK::State& s, const std::vector<double>& q) const;
+    void getCoordinates(const SimTK::State& s, double* q) const;
+
 private:
     UrdfMechanism() = default;
     int linkIndex(const std::string& name) const;
@@ -171,6 +214,7 @@ private:
     int robotLine_ = 0;
     std::vector<UrdfLink> links_;
     std::vector<UrdfJoint> joints_;
+    std::vector<LoopClosure> closures_;
     std::map<std::string, int> linkIndex_, jointIndex_;
     std::vector<SimTK::MobilizedBody> bodies_; // per link, after addTo
 };
