@@ -238,8 +238,9 @@ InitialPose readInitialPose(ElementReader& e, const KinematicMap& map, Mechanism
             const Field value = c.quantity("value", coordinates.dimension(i), m.initialPose[i]);
             const Field guess = c.quantity("guess", coordinates.dimension(i), m.initialPose[i]);
             if (value.present && guess.present)
-                fail(guess, "value= or guess=, not both (value= holds the coordinate, guess= starts the assembly of "
-                            "a constrained pose from it)");
+                fail(guess,
+                     "value= or guess=, not both (value= holds the coordinate, guess= starts the assembly of "
+                     "a constrained pose from it)");
             if (!value.present && !guess.present)
                 throw InputError(value.where + ": " + value.name() + " is required (or guess= where constraints " +
                                  "couple the coordinate)");
@@ -291,8 +292,7 @@ void readConstraintEnd(ElementReader& on, const UrdfMechanism& urdf, LoopClosure
         const char* axes[] = {"dx", "dy", "dz"};
         Field last;
         for (int i = 0; i < 3; ++i) last = on.quantity(axes[i], D::Dimensionless, d[i]);
-        if (!(d.norm() > 0))
-            fail(last, "a line direction dx= dy= dz= (in the link's frame) that is not zero");
+        if (!(d.norm() > 0)) fail(last, "a line direction dx= dy= dz= (in the link's frame) that is not zero");
         c.direction1 = UnitVec3(d);
     }
 }
@@ -317,14 +317,14 @@ void readConstraints(ElementReader& e, MechanismSpec& m) {
                                     c.type, /*required=*/true);
         int ends = 0;
         r.children("on", [&](ElementReader& on) {
-            if (ends == 2) on.failHere("a <constraint> joins two links: two <on> elements, not more");
+            if (ends == 2) on.failHere("<on>: expected two <on>s in a <constraint>, one per link it joins, not more");
             readConstraintEnd(on, *m.urdf, c, ends++);
         });
         if (ends != 2)
-            r.failHere("a <constraint> joins two links: expected two <on> elements (link= x= y= z=), got " +
+            r.failHere("<constraint>: expected two <on> elements (link= x= y= z=), one per link it joins, got " +
                        std::to_string(ends));
         if (c.link1 == c.link2)
-            r.failHere("expected two different links in its <on>s, got '" + c.link1 +
+            r.failHere("<constraint>: expected two different links in its <on>s, got '" + c.link1 +
                        "' twice: a constraint within one body holds always or never");
         closed.close(c);
         (void)type;
@@ -348,8 +348,9 @@ std::unique_ptr<KinematicMap> readMechanismElement(ElementReader& e, MechanismSp
     readConstraints(e, m);
     if (!m.urdf->isConstrained()) {
         if (!pose.guesses.empty())
-            fail(pose.guesses.front(), "value=: guess= is for coordinates that constraints (a <mimic> or a "
-                                       "<constraint>) couple, and this mechanism has none");
+            fail(pose.guesses.front(),
+                 "value=: guess= is for coordinates that constraints (a <mimic> or a "
+                 "<constraint>) couple, and this mechanism has none");
         return map;
     }
     try {
@@ -392,9 +393,10 @@ std::optional<Field> readReferences(ElementReader& r, const Coordinates& coordin
             // A constrained pose does not follow from some of its coordinates without an assembly
             // at every sample; the actuators' own strokes say the motion without one.
             if (m.urdf->isConstrained())
-                c.failHere("a <stroke actuator=> reference for each actuator that moves: constraints (a <mimic> "
-                           "or a <constraint>) couple this mechanism's coordinates, so a motion of some of them "
-                           "does not give the others");
+                c.failHere(
+                    "<coordinate>: expected a <stroke actuator=> reference for each actuator that moves "
+                    "instead: constraints (a <mimic> or a <constraint>) couple this mechanism's coordinates, so "
+                    "a motion of some of them does not give the others");
             if (std::find(m.lockedJoints.begin(), m.lockedJoints.end(), ref.coordinate) != m.lockedJoints.end())
                 fail(nameField, "a coordinate no <lock> holds ('" + ref.coordinate +
                                     "' is locked at its initial value in <mechanism>)");

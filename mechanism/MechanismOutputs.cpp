@@ -59,6 +59,11 @@ std::vector<LinkDrawing> drawingsOf(const MechanismSystem& m) {
         for (const MechanismActuatorSpec& a : m.spec().actuators)
             for (const Station* s : {&a.barrel, &a.rod})
                 if (s->link == l.name) pins.push_back(s->point);
+        // A loop closure's points, so that the picture shows the loop closed.
+        for (const LoopClosure& c : urdf.loopClosures()) {
+            if (c.link1 == l.name) pins.push_back(c.frame1.p());
+            if (c.link2 == l.name) pins.push_back(c.frame2.p());
+        }
         if (d.line.size() == 1 && pins.size() >= 3) {
             std::sort(pins.begin(), pins.end(),
                       [](const Vec3& a, const Vec3& b) { return std::atan2(a[1], a[0]) < std::atan2(b[1], b[0]); });

@@ -520,11 +520,11 @@ UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface
             if (k != j && (t.types[k] == UrdfJointType::Revolute || t.types[k] == UrdfJointType::Continuous ||
                            t.types[k] == UrdfJointType::Prismatic))
                 names.push_back(src.joints[k]->Attribute("name"));
-        if (leader == src.joints.size() || leader == j || !(t.types[leader] == UrdfJointType::Revolute ||
-                                                            t.types[leader] == UrdfJointType::Continuous ||
-                                                            t.types[leader] == UrdfJointType::Prismatic))
-            failAttribute(where, *m, "joint", "another revolute, continuous or prismatic joint of the file (" +
-                                                  nameList(names) + ")");
+        if (leader == src.joints.size() || leader == j ||
+            !(t.types[leader] == UrdfJointType::Revolute || t.types[leader] == UrdfJointType::Continuous ||
+              t.types[leader] == UrdfJointType::Prismatic))
+            failAttribute(where, *m, "joint",
+                          "another revolute, continuous or prismatic joint of the file (" + nameList(names) + ")");
         const double multiplier = uj->mimic->multiplier, offset = uj->mimic->offset;
         if (!std::isfinite(multiplier)) failAttribute(where, *m, "multiplier", "a finite number");
         if (!std::isfinite(offset)) failAttribute(where, *m, "offset", "a finite number (rad or m)");
@@ -554,8 +554,8 @@ void checkMimicChains(const Source& src, const std::vector<UrdfJoint>& joints) {
         while (at->mimic) {
             at = byName.at(at->mimic->joint);
             if (at == &j)
-                throw InputError(src.origin.at(j.mimic->line) + ": <mimic> of joint " +
-                                 inQuotes(j.name) + ": expected a chain of <mimic>s that ends at a joint that " +
+                throw InputError(src.origin.at(j.mimic->line) + ": <mimic> of joint " + inQuotes(j.name) +
+                                 ": expected a chain of <mimic>s that ends at a joint that " +
                                  "follows none, got a cycle: " + nameList(chain) + ", " + j.name);
             chain.push_back(at->name);
             if (chain.size() > joints.size()) break; // a cycle that does not pass through j: found from its own joints

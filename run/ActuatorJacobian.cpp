@@ -78,7 +78,7 @@ std::vector<double> effectiveActuatorMasses(const SimbodyMatterSubsystem& matter
         const double mobility = J.row(i) * P * J.row(i).transpose(); // J_i P J_i^T [1/kg]
         // Rounding leaves a mobility of order 1e-16 of M^-1's where the constraints forbid the motion.
         masses.push_back(mobility > 1e-12 * std::max(1.0, Minv.norm()) * J.row(i).squaredNorm() ? 1.0 / mobility
-                                                                                                 : INFINITY);
+                                                                                                : INFINITY);
     }
     return masses;
 }

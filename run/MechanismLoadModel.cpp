@@ -51,7 +51,20 @@ void MechanismLoadModel::reset(const Vector& q) {
 }
 
 void MechanismLoadModel::factorJacobian() {
-    jacobian_.compute(actuatorLengthJacobian(matter_, state_, mounts_));
+    const ::Eigen::MatrixXd J = actuatorLengthJacobian(matter_, state_, mounts_);
+    if (matter_.getNumConstraints() == 0) {
+        jacobian_.compute(J);
+    } else {
+        // Through the constraints: the lengths' rows and the position constraints' (P = d(perr)/du),
+        // for the pose (J du = dl, P du = -perr) and the loads ([J^T P^T] (F, lambda) = -f).
+        Matrix P;
+        matter_.calcP(state_, P);
+        ::Eigen::MatrixXd A(J.rows() + P.nrow(), J.cols());
+        A.topRows(J.rows()) = J;
+        for (int r = 0; r < P.nrow(); ++r)
+            for (int k = 0; k < P.ncol(); ++k) A(J.rows() + r, k) = P(r, k);
+        jacobian_.compute(A);
+    }
     factored_ = true;
 }
 
@@ -76,7 +89,7 @@ void MechanismLoadModel::evaluate(std::vector<LoadSample>& out) {
         rhs(k, 0) = -f[k];
         rhs(k, 1) = -fp[k];
     }
-    const ::Eigen::MatrixXd F = jacobian_.transpose().solve(rhs);
+    const ::Eigen::MatrixXd F = jacobian_.transpose().solve(rhs); // rows n.. are the constraints' multipliers
     for (int i = 0; i < n; ++i) {
         out[std::size_t(i)].force_N = F(i, 0);
         out[std::size_t(i)].payloadRegressor_N_per_kg = F(i, 1);
@@ -106,11 +119,17 @@ const std::vector<LoadSample>& MechanismLoadModel::update(const std::vector<doub
     for (int step = 0;; ++step) {
         system_.realize(state_, Stage::Position);
         const std::vector<double> l = lengths();
-        ::Eigen::VectorXd r(n);
+        const int mp = int(jacobian_.rows()) - n; // position constraint equations
+        const Vector& pErr = state_.getQErr(matter_.getMySubsystemIndex()); // perr first, then quaternions'
+        ::Eigen::VectorXd r(n + mp);
         double worst = 0;
         for (int i = 0; i < n; ++i) {
             r(i) = strokes[std::size_t(i)] + mid_[std::size_t(i)] - l[std::size_t(i)];
             worst = std::max(worst, std::abs(r(i)));
+        }
+        for (int k = 0; k < mp; ++k) {
+            r(n + k) = -pErr[k];
+            worst = std::max(worst, std::abs(r(n + k)));
         }
         if (worst <= kPoseTolerance_m) break;
         if (step == kMaxNewtonSteps || !std::isfinite(worst)) {

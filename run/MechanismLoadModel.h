@@ -11,6 +11,8 @@
 // It is a Simbody system of its own, built from the URDF alone: the controllers know the links'
 // masses and the geometry, not a payload the plant carries nor its hydraulics. Its coordinates
 // are the plant's (the same URDF in the same order), so a plant state's q is a valid start.
+// Through the mechanism's constraints where it has any (a <mimic>, a loop closure): the pose solves
+// the strokes and the constraints together, and J^T F + P^T lambda = -g.
 // Rates: dp/dt and dgamma/dt over the last sample (a backward difference; 0 at the first).
 #include <hydrosim/control/Controller.h>
 #include <hydrosim/run/ActuatorJacobian.h>
@@ -68,7 +70,7 @@ private:
     std::vector<double> mid_;
     std::optional<BodyStation> payload_;
     SimTK::State state_;
-    // J = dl/du at the last pose, factored: its least-norm solves J x = r (Newton) and J^T F = -f
+    // J = dl/du at the last pose (stacked on P = d(perr)/du with constraints), factored: its least-norm solves J x = r (Newton) and J^T F = -f
     // (the loads). Between samples the pose moves by a few micrometres, so the last sample's J
     // serves the next one's Newton steps (a chord method), refreshed when they converge slowly.
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> jacobian_;

@@ -295,8 +295,7 @@ void UrdfMechanism::setCoordinates(State& s, const std::vector<double>& q) const
             case UrdfJointType::Floating: {
                 const Rotation R(BodyOrSpaceType::SpaceRotationSequence, q0[c + 3], XAxis, q0[c + 4], YAxis, q0[c + 5],
                                  ZAxis);
-                jointBody(j.name).setQToFitTransform(s,
-                                                           Transform(R, Vec3(q0[c], q0[c + 1], q0[c + 2])));
+                jointBody(j.name).setQToFitTransform(s, Transform(R, Vec3(q0[c], q0[c + 1], q0[c + 2])));
                 c += 6;
                 break;
             }
@@ -312,7 +311,6 @@ void UrdfMechanism::setCoordinates(State& s, const std::vector<double>& q) const
             case UrdfJointType::Fixed: break;
         }
     }
-
 }
 
 void UrdfMechanism::getCoordinates(const State& s, double* out) const {

@@ -64,4 +64,12 @@
   </reference>
 
   <simulation duration="8 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+  <!-- What `hydrosim test scenarios/` checks (docs/testing-scenarios.md): limits at about
+       1.5 times this run's indexes, and every index within 5 % of its baseline. -->
+  <expect baseline="../baselines/mechanisms/excavator_fourbar_pi.json" tolerance="5 %">
+    <index name="Me_mm" max="0.18"/>   <!-- the worst actuator's -->
+    <index name="boom.mu_mm" max="0.1"/>
+    <index name="saturated_fraction" max="0"/>
+    <status is="ok"/>
+  </expect>
 </scenario>
