@@ -53,10 +53,10 @@ std::vector<double> assemblePose(const UrdfMechanism& mechanism, const std::vect
         ::Eigen::VectorXd e(mp);
         for (int r = 0; r < mp; ++r) {
             e(r) = qErr[r];
-            for (std::size_t k = 0; k < free.size(); ++k) A(r, Eigen::Index(k)) = Pq(r, free[k]);
+            for (std::size_t k = 0; k < free.size(); ++k) A(r, ::Eigen::Index(k)) = Pq(r, free[k]);
         }
         const ::Eigen::VectorXd dq = A.completeOrthogonalDecomposition().solve(-e);
-        for (std::size_t k = 0; k < free.size(); ++k) s.updQ()[free[k]] += dq(Eigen::Index(k));
+        for (std::size_t k = 0; k < free.size(); ++k) s.updQ()[free[k]] += dq(::Eigen::Index(k));
         matter.normalizeQuaternions(s);
     }
     system.realize(s, Stage::Position);
