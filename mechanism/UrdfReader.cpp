@@ -466,7 +466,12 @@ UrdfLink readLink(const Source& src, const Tree& t, const urdf::ModelInterface& 
     return link;
 }
 
-// Joint j with its frame, axis, numbers of coordinates and damping; no friction.
+// Revolute, continuous and prismatic joints: those with one coordinate.
+bool isOneCoordinate(UrdfJointType type) {
+    return type == UrdfJointType::Revolute || type == UrdfJointType::Continuous || type == UrdfJointType::Prismatic;
+}
+
+// Joint j with its frame, axis, numbers of coordinates, damping, friction and <mimic>.
 UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface& model, std::size_t j) {
     const XMLElement& e = *src.joints[j];
     UrdfJoint joint;
@@ -482,32 +487,25 @@ UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface
         joint.X_PJ = poseOf(src, uj->parent_to_joint_origin_transform, origin, "joint", joint.name);
     if (joint.type != UrdfJointType::Fixed && joint.type != UrdfJointType::Floating) joint.axis = axisOf(src, e, *uj);
     if (const XMLElement* d = uniqueChild(src, e, "dynamics", owner); d && uj->dynamics) {
-        const double c = uj->dynamics->damping;
-        const bool oneCoordinate = joint.type == UrdfJointType::Revolute || joint.type == UrdfJointType::Continuous ||
-                                   joint.type == UrdfJointType::Prismatic;
-        if (c != 0 && !oneCoordinate)
-            failAttribute(src.inside(*d, "joint", joint.name), *d, "damping",
-                          std::string("0 or none on a ") + urdfJointTypeName(joint.type) +
-                              " joint (a damper acts on one coordinate: revolute, continuous or prismatic)");
-        if (!(std::isfinite(c) && c >= 0))
-            failAttribute(src.inside(*d, "joint", joint.name), *d, "damping",
-                          "a damping >= 0 (N*m*s/rad on a revolute joint, N*s/m on a prismatic one)");
-        joint.damping = c;
-        const double f = uj->dynamics->friction;
-        if (f != 0 && !oneCoordinate)
-            failAttribute(src.inside(*d, "joint", joint.name), *d, "friction",
-                          std::string("0 or none on a ") + urdfJointTypeName(joint.type) +
-                              " joint (a Coulomb friction acts on one coordinate: revolute, continuous or prismatic)");
-        if (!(std::isfinite(f) && f >= 0))
-            failAttribute(src.inside(*d, "joint", joint.name), *d, "friction",
-                          "a friction >= 0 (N*m on a revolute joint, N on a prismatic one)");
-        joint.friction = f;
+        // damping and friction: each >= 0, and 0 where the joint has not one coordinate to act on.
+        const auto perCoordinate = [&](const char* attribute, double value, const char* what, const char* units) {
+            if (value != 0 && !isOneCoordinate(joint.type))
+                failAttribute(src.inside(*d, "joint", joint.name), *d, attribute,
+                              std::string("0 or none on a ") + urdfJointTypeName(joint.type) + " joint (" + what +
+                                  " acts on one coordinate: revolute, continuous or prismatic)");
+            if (!(std::isfinite(value) && value >= 0))
+                failAttribute(src.inside(*d, "joint", joint.name), *d, attribute,
+                              std::string("a ") + attribute + " >= 0 (" + units + ")");
+            return value;
+        };
+        joint.damping = perCoordinate("damping", uj->dynamics->damping, "a damper",
+                                      "N*m*s/rad on a revolute joint, N*s/m on a prismatic one");
+        joint.friction = perCoordinate("friction", uj->dynamics->friction, "a Coulomb friction",
+                                       "N*m on a revolute joint, N on a prismatic one");
     }
     if (const XMLElement* m = uniqueChild(src, e, "mimic", owner)) {
         const std::string where = src.inside(*m, "joint", joint.name);
-        const bool oneCoordinate = joint.type == UrdfJointType::Revolute || joint.type == UrdfJointType::Continuous ||
-                                   joint.type == UrdfJointType::Prismatic;
-        if (!oneCoordinate)
+        if (!isOneCoordinate(joint.type))
             throw InputError(where + ": expected none on a " + urdfJointTypeName(joint.type) +
                              " joint: a <mimic> couples one coordinate (revolute, continuous or prismatic)");
         if (!uj->mimic) throw InputError(where + ": urdfdom did not read this <mimic>");
@@ -517,12 +515,8 @@ UrdfJoint readJoint(const Source& src, const Tree& t, const urdf::ModelInterface
         const std::size_t leader = found == src.jointByName.end() ? src.joints.size() : found->second;
         std::vector<std::string> names;
         for (std::size_t k = 0; k < src.joints.size(); ++k)
-            if (k != j && (t.types[k] == UrdfJointType::Revolute || t.types[k] == UrdfJointType::Continuous ||
-                           t.types[k] == UrdfJointType::Prismatic))
-                names.push_back(src.joints[k]->Attribute("name"));
-        if (leader == src.joints.size() || leader == j ||
-            !(t.types[leader] == UrdfJointType::Revolute || t.types[leader] == UrdfJointType::Continuous ||
-              t.types[leader] == UrdfJointType::Prismatic))
+            if (k != j && isOneCoordinate(t.types[k])) names.push_back(src.joints[k]->Attribute("name"));
+        if (leader == src.joints.size() || leader == j || !isOneCoordinate(t.types[leader]))
             failAttribute(where, *m, "joint",
                           "another revolute, continuous or prismatic joint of the file (" + nameList(names) + ")");
         const double multiplier = uj->mimic->multiplier, offset = uj->mimic->offset;
