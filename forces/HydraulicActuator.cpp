@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/forces/HydraulicActuator.h>
 
-#include <hydrosim/physics/OrificeFlow.h>
+#include <hydrosim/physics/EndStops.h>
+#include <hydrosim/physics/ServoValve.h>
+#include <hydrosim/physics/TwoChamberCylinder.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -34,6 +36,11 @@ void validate(const ActuatorParameters& p, double midLength) {
                 "two-chamber plant");
     }
     require(p.bulkModulus_Pa > 0, "bulk modulus must be > 0 Pa");
+    require(p.airFraction >= 0 && p.airFraction < 1, "air fraction must be >= 0 and < 1");
+    require(p.airPolytropicIndex >= 1 && p.airPolytropicIndex <= 1.4,
+            "air polytropic index must be between 1 (isothermal) and 1.4 (adiabatic)");
+    require(p.airFraction == 0 || p.hydraulics == HydraulicsModel::TwoChamber,
+            "entrained air needs the two-chamber plant (each chamber's modulus at its own pressure)");
     require(p.supplyPressure_Pa > p.returnPressure_Pa, "supply pressure must exceed return pressure");
     require(p.internalLeakage_m3_per_s_Pa >= 0 && p.externalLeakage_m3_per_s_Pa >= 0,
             "leakage coefficients must be >= 0");
@@ -73,9 +80,10 @@ public:
                           const MobilizedBody& rod, const Vec3& rodStation, double midLength,
                           const ActuatorParameters& p, HydraulicActuator::ExternalLoad load)
         : forces_(forces), barrel_(barrel), rod_(rod), barrelStation_(barrelStation), rodStation_(rodStation),
-          midLength_(midLength), p_(p), friction_(p.lugre), load_(std::move(load)), kq_(p.valve.flowGainPerLand()),
-          frictionScale_(p.lugre.fc_N / p.lugre.sigma0_N_per_m), A1_(p.area1_m2()), A2_(p.area2_m2()), Arod_(A1_ - A2_),
-          V1mid_(p.chamber1MidVolume_m3()), V2mid_(p.chamber2MidVolume_m3()) {
+          midLength_(midLength), p_(p), valve_(p.valve), chambers_(p), reduced_(p),
+          endStops_(p.endStops, p.halfStroke_m()), friction_(p.lugre), load_(std::move(load)),
+          frictionScale_(p.lugre.fc_N / p.lugre.sigma0_N_per_m), A1_(p.area1_m2()), A2_(p.area2_m2()),
+          Arod_(A1_ - A2_) {
         int n = 0;
         if (p_.hydraulics == HydraulicsModel::TwoChamber) {
             iP1_ = n++;
@@ -189,80 +197,54 @@ public:
 
         const Vector& zs = forces_.getZ(s);
         const double* z = &zs[z0Index_];
-        const ValveParameters& vp = p_.valve;
+        const double Ps = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa;
 
         // The servo amplifier saturates the command (docs/design/plant.md), whoever wrote it.
-        r.command_V = std::clamp(command(s), -vp.maxInput_V, vp.maxInput_V);
-        const double spoolTarget = r.command_V / vp.ratedInput_V;
+        r.command_V = valve_.saturated(command(s));
+        const double spoolTarget = valve_.spoolTarget(r.command_V);
         const double xv = iXv_ >= 0 ? z[iXv_] : spoolTarget;
         r.spool = xv;
 
         if (iP1_ >= 0) {
-            chambers(z, x, v, xv, r, zdot);
+            const double P1 = Ps * z[iP1_], P2 = Ps * z[iP2_];
+            const ServoValve::Flows q = valve_.chamberFlows(xv, P1, P2, Ps, Pr);
+            r.P1_Pa = P1;
+            r.P2_Pa = P2;
+            r.loadPressure_Pa = P1 - P2;
+            r.Q1_m3_per_s = q.Q1_m3_per_s;
+            r.Q2_m3_per_s = q.Q2_m3_per_s;
+            r.loadFlow_m3_per_s = 0.5 * (q.Q1_m3_per_s + q.Q2_m3_per_s);
+            r.pressureForce_N = chambers_.pressureForce_N(P1, P2);
+            if (zdot) {
+                double P1dot, P2dot;
+                chambers_.pressureRates(P1, P2, x, v, q.Q1_m3_per_s, q.Q2_m3_per_s, P1dot, P2dot);
+                zdot[iP1_] = P1dot / Ps;
+                zdot[iP2_] = P2dot / Ps;
+            }
         } else {
             // Reduced plant: P1 + P2 = Ps + Pr, each land sees half of Ps - Pr -+ PL.
-            reducedChamber(z, v, xv, r, zdot);
+            const double PL = Ps * z[iPL_];
+            const double QL = valve_.loadFlow(xv, PL, Ps, Pr);
+            r.P1_Pa = 0.5 * (Ps + Pr + PL);
+            r.P2_Pa = 0.5 * (Ps + Pr - PL);
+            r.loadPressure_Pa = PL;
+            r.Q1_m3_per_s = r.Q2_m3_per_s = r.loadFlow_m3_per_s = QL;
+            r.pressureForce_N = reduced_.pressureForce_N(PL);
+            if (zdot) zdot[iPL_] = reduced_.loadPressureRate(PL, v, QL) / Ps;
         }
 
         friction(z, v, r, zdot);
 
-        if (zdot && iXv_ >= 0) spool(z, spoolTarget, xv, zdot);
+        if (zdot && iXv_ >= 0) {
+            double xvDot, wDot;
+            valve_.spoolRates(spoolTarget, xv, iXvRate_ >= 0 ? z[iXvRate_] : 0.0, xvDot, wDot);
+            zdot[iXv_] = xvDot;
+            if (iXvRate_ >= 0) zdot[iXvRate_] = wDot;
+        }
 
-        r.endStopForce_N = endStopForce(x, v);
+        r.endStopForce_N = endStops_.force(x, v);
         r.externalForce_N = load_ ? load_(s.getTime()) : 0.0;
         r.actuatorForce_N = r.pressureForce_N - r.frictionForce_N - r.endStopForce_N + r.externalForce_N;
-    }
-
-    // The two chambers (docs/design/mechanisms.md): the valve's flows, the pressures' force, their rates.
-    void chambers(const double* z, double x, double v, double xv, ActuatorReadout& r, double* zdot) const {
-        const double Ps = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa, A1 = A1_, A2 = A2_;
-        const double be = p_.bulkModulus_Pa, Ci = p_.internalLeakage_m3_per_s_Pa, Ce = p_.externalLeakage_m3_per_s_Pa;
-        const double dpl = p_.valve.laminarDrop_Pa;
-        const double P1 = Ps * z[iP1_], P2 = Ps * z[iP2_];
-        double Q1, Q2;
-        if (xv >= 0) {
-            Q1 = kq_ * xv * signedRoot(Ps - P1, dpl);
-            Q2 = kq_ * xv * signedRoot(P2 - Pr, dpl);
-        } else {
-            Q1 = kq_ * xv * signedRoot(P1 - Pr, dpl);
-            Q2 = kq_ * xv * signedRoot(Ps - P2, dpl);
-        }
-        r.P1_Pa = P1;
-        r.P2_Pa = P2;
-        r.loadPressure_Pa = P1 - P2;
-        r.Q1_m3_per_s = Q1;
-        r.Q2_m3_per_s = Q2;
-        r.loadFlow_m3_per_s = 0.5 * (Q1 + Q2);
-        // P1 A1 - P2 A2, written so that the double rod (A_rod = 0) gives (P1 - P2) A exactly.
-        r.pressureForce_N = r.loadPressure_Pa * A2 + P1 * Arod_;
-        if (zdot) {
-            // A floor keeps a non-physical state (rod through the cap) from dividing by zero;
-            // the simulation's range check reports such a state.
-            const double V1 = std::max(V1mid_ + A1 * x, 1e-3 * V1mid_);
-            const double V2 = std::max(V2mid_ - A2 * x, 1e-3 * V2mid_);
-            const double leak = Ci * (P1 - P2);
-            zdot[iP1_] = be / V1 * (Q1 - A1 * v - leak - Ce * P1) / Ps;
-            zdot[iP2_] = be / V2 * (-Q2 + A2 * v + leak - Ce * P2) / Ps;
-        }
-    }
-
-    // The paper's reduced plant (double rod): the load pressure alone.
-    void reducedChamber(const double* z, double v, double xv, ActuatorReadout& r, double* zdot) const {
-        const double Ps = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa, A1 = A1_;
-        const double be = p_.bulkModulus_Pa, Ci = p_.internalLeakage_m3_per_s_Pa, Ce = p_.externalLeakage_m3_per_s_Pa;
-        const double dpl = p_.valve.laminarDrop_Pa;
-        const double PL = Ps * z[iPL_];
-        const double landDrop = 0.5 * (Ps - Pr - (xv >= 0 ? PL : -PL));
-        const double QL = kq_ * xv * signedRoot(landDrop, dpl);
-        r.P1_Pa = 0.5 * (Ps + Pr + PL);
-        r.P2_Pa = 0.5 * (Ps + Pr - PL);
-        r.loadPressure_Pa = PL;
-        r.Q1_m3_per_s = r.Q2_m3_per_s = r.loadFlow_m3_per_s = QL;
-        r.pressureForce_N = PL * A1; // double rod only: A1 = A2 = A
-        if (zdot) {
-            const double Ct = Ci + 0.5 * Ce;
-            zdot[iPL_] = 4.0 * be / p_.totalVolume_m3 * (-A1 * v - Ct * PL + QL) / Ps;
-        }
     }
 
     // The friction force along the rod and, for LuGre, the bristle's rate.
@@ -282,30 +264,6 @@ public:
         }
     }
 
-    // The spool's rates: first order, or second with its rate as a state.
-    void spool(const double* z, double spoolTarget, double xv, double* zdot) const {
-        const ValveParameters& vp = p_.valve;
-        const double wv = vp.naturalFrequency_rad_per_s;
-        if (iXvRate_ >= 0) {
-            const double w = z[iXvRate_];
-            zdot[iXv_] = wv * w;
-            zdot[iXvRate_] = wv * (spoolTarget - xv) - 2.0 * vp.dampingRatio * wv * w;
-        } else {
-            zdot[iXv_] = wv * (spoolTarget - xv);
-        }
-    }
-
-    // The end stops' force [N]: positive pushes the rod back toward mid-stroke from the extended end.
-    double endStopForce(double x, double v) const {
-        double Fstop = 0;
-        if (p_.endStops.enabled) {
-            const double h = p_.halfStroke_m(), k = p_.endStops.stiffness_N_per_m, c = p_.endStops.damping_s_per_m;
-            if (x > h) Fstop = std::max(0.0, k * (x - h) * (1.0 + c * v));
-            else if (x < -h) Fstop = -std::max(0.0, k * (-h - x) * (1.0 - c * v));
-        }
-        return Fstop;
-    }
-
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override {
         const ActuatorEvaluation& ev = evaluation(s);
         Vector& zd = forces_.updZDot(s);
@@ -323,12 +281,16 @@ private:
     Vec3 barrelStation_, rodStation_;
     double midLength_;
     ActuatorParameters p_;
+    // The plant's Simbody-free components (physics/), each evaluating its own rates; this class
+    // holds their states in Simbody's Z and applies the force.
+    ServoValve valve_;
+    TwoChamberCylinder chambers_;
+    LoadPressureCylinder reduced_;
+    EndStops endStops_;
     LuGreFriction friction_;
     HydraulicActuator::ExternalLoad load_;
-    double kq_; // per-land flow gain [m^3/(s sqrt(Pa))]
     double frictionScale_; // z [m] per unit of the stored bristle state
-    // The cylinder (ActuatorParameters): A1, A2, A1 - A2 [m^2]; chamber volumes at mid-stroke [m^3].
-    double A1_, A2_, Arod_, V1mid_, V2mid_;
+    double A1_, A2_, Arod_; // A1, A2, A1 - A2 [m^2], for the static pressures
     int iP1_ = -1, iP2_ = -1, iPL_ = -1, iZ_ = -1, iXv_ = -1, iXvRate_ = -1, nz_ = 0;
     mutable ZIndex z0Index_;
     mutable DiscreteVariableIndex commandIndex_;

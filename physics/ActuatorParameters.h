@@ -66,7 +66,9 @@ struct ActuatorParameters {
     double annulusArea_m2 = 0.0; // single rod: A2 = A1 - pi rod^2/4, 0 < A2 <= A1
     double capDeadVolume_m3 = 0.0; // single rod: V01 > 0, chamber 1 fully retracted, lines included
     double rodDeadVolume_m3 = 0.0; // single rod: V02 > 0, chamber 2 fully extended, lines included
-    double bulkModulus_Pa = 2e8; // beta_e
+    double bulkModulus_Pa = 2e8; // beta_e: the liquid's, the fluid's with no air (physics/Fluid.h)
+    double airFraction = 0.0; // a0: undissolved air, its volume fraction at atmospheric pressure [-]
+    double airPolytropicIndex = 1.4; // n of the air's compression [-]: adiabatic, as in a fast servo cycle
     double supplyPressure_Pa = 10e6; // Ps
     double returnPressure_Pa = 0.0; // Pr
     double internalLeakage_m3_per_s_Pa = 7e-12; // Ci (= the paper's Ct), chamber 1 -> 2

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// The servo valve of docs/design/plant.md "Servo valve": the amplifier's saturation, the spool's
+// dynamics and the four lands' turbulent orifice flows (physics/OrificeFlow.h), critically centred.
+//   spool      xv -> u/u_rated: ideal (order 0), xv' = wv (u/u_rated - xv) (order 1), or
+//              xv'' = wv^2 (u/u_rated - xv) - 2 zeta wv xv' (order 2)
+//   two lands  xv >= 0: Q1 = kq xv sroot(Ps - P1), Q2 = kq xv sroot(P2 - Pr);
+//              xv < 0:  Q1 = kq xv sroot(P1 - Pr), Q2 = kq xv sroot(Ps - P2)
+//   reduced    QL = kq xv sroot((Ps - Pr -+ PL)/2), the paper's Eq. 5
+// State, where the spool has dynamics: xv [-] (1 at the rated input) and, at order 2, w = xv'/wv [-].
+// Q1 flows into chamber 1, Q2 out of chamber 2 [m^3/s]; pressures in Pa, gauge.
+#include <hydrosim/physics/ActuatorParameters.h>
+
+namespace hydrosim {
+
+class ServoValve {
+public:
+    explicit ServoValve(const ValveParameters& p) : p_(p), kq_(p.flowGainPerLand()) {}
+
+    const ValveParameters& parameters() const { return p_; }
+    // The amplifier's output [V]: the command saturated at +-maxInput_V.
+    double saturated(double u_V) const;
+    // The spool position the command asks for, u/u_rated [-].
+    double spoolTarget(double uSaturated_V) const { return uSaturated_V / p_.ratedInput_V; }
+
+    struct Flows {
+        double Q1_m3_per_s, Q2_m3_per_s;
+    };
+    Flows chamberFlows(double xv, double P1_Pa, double P2_Pa, double Ps_Pa, double Pr_Pa) const;
+    // The reduced plant's load flow QL [m^3/s] at the load pressure PL = P1 - P2.
+    double loadFlow(double xv, double PL_Pa, double Ps_Pa, double Pr_Pa) const;
+
+    // The spool state's rates toward target: order 1 sets xvDot; order 2 both, w its scaled rate.
+    void spoolRates(double target, double xv, double w, double& xvDot, double& wDot) const;
+
+private:
+    ValveParameters p_;
+    double kq_; // per-land flow gain [m^3/(s sqrt(Pa))]
+};
+
+} // namespace hydrosim
