@@ -22,6 +22,9 @@ const Range kFrequency = Range::between(0.0, false, 1e5, true);
 // Mineral oils have 1.4-1.8 GPa, water 2.2 GPa: 10 GPa bounds any liquid. Servo hydraulics run
 // at up to 42 MPa, rarely 70: 100 MPa bounds them.
 const Range kBulkModulus = Range::between(0.0, false, 1e10, true);
+// Entrained air: a fraction below 1 (a0 = 1 is no liquid); n from isothermal to adiabatic.
+const Range kAirFraction = Range::between(0.0, true, 1.0, false);
+const Range kPolytropicIndex = Range::between(1.0, true, 1.4, true);
 const Range kSupply = Range::between(-INFINITY, false, 1e8, true);
 const Range kReturn = Range::between(0.0, true, 1e8, true);
 const Range kPositive = Range::positive(), kNonNegative = Range::nonNegative(), kAny = Range::any();
@@ -123,7 +126,16 @@ void hydraulicsRows(std::vector<PlantParameter>& t) {
     t.push_back(quantity(
         "fluid", "bulk_modulus", D::Pressure, kBulkModulus,
         [](PlantSpec& p) -> double& { return p.actuator.bulkModulus_Pa; }, &F::bulkModulus, "MPa",
-        "effective bulk modulus beta_e, oil with entrained air and hoses"));
+        "effective bulk modulus beta_e, oil with entrained air and hoses; with air_fraction > 0, the liquid's"));
+    t.push_back(quantity(
+        "fluid", "air_fraction", D::Dimensionless, kAirFraction,
+        [](PlantSpec& p) -> double& { return p.actuator.airFraction; }, &F::airFraction, "",
+        "undissolved air, its volume fraction at atmospheric pressure: each chamber's modulus then follows its "
+        "own absolute pressure, down to n p near vacuum (docs/plant.md); 0 is a constant bulk_modulus"));
+    t.push_back(quantity(
+        "fluid", "polytropic_index", D::Dimensionless, kPolytropicIndex,
+        [](PlantSpec& p) -> double& { return p.actuator.airPolytropicIndex; }, nullptr, "",
+        "n of the air's compression, 1 (isothermal) to 1.4 (adiabatic)"));
     t.push_back(quantity(
         "supply", "Ps", D::Pressure, kSupply, [](PlantSpec& p) -> double& { return p.actuator.supplyPressure_Pa; },
         &F::ps, "MPa", "supply pressure, > Pr"));

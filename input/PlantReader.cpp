@@ -174,6 +174,10 @@ void checkPlant(const PlantSpec& p, const PlantFields& pf) {
         failContradiction(volume, {area, stroke},
                           "a volume > area*stroke = " + formatQuantity(a.area_m2 * a.stroke_m, D::Volume) +
                               ", else a chamber empties at an end of the stroke");
+    if (a.airFraction > 0 && a.hydraulics == HydraulicsModel::LoadPressure)
+        failContradiction(pf.airFraction, {pf.hydraulics},
+                          "0 with the reduced load_pressure plant, which has no chamber pressures of its own (the "
+                          "two_chamber plant gives each chamber its modulus)");
     if (!(a.supplyPressure_Pa > a.returnPressure_Pa))
         failContradiction(ps, {pr}, "a pressure > Pr = " + formatQuantity(a.returnPressure_Pa, D::Pressure));
     if (!(std::abs(p.initialStroke_m) < a.halfStroke_m()))

@@ -41,7 +41,7 @@ std::string resolveBeside(const std::string& referringFile, const std::string& f
 // The plant's fields as read, for the scenario's checks against it: the trajectory amplitude
 // against the stroke, the time scales against the sample period.
 struct PlantFields {
-    Field mass, initialStroke, area, stroke, volume, bulkModulus, ps, pr;
+    Field mass, initialStroke, area, stroke, volume, bulkModulus, airFraction, ps, pr;
     // The cylinder's type and hydraulics model; a single rod's cap-side and rod-side areas (bore
     // and rod, or area1 and area2) and dead volumes.
     Field cylinderType, hydraulics, area1, area2, deadVolumeCap, deadVolumeRod;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/run/RunRecorder.h>
 
+#include <hydrosim/physics/Fluid.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +11,8 @@ namespace hydrosim {
 
 namespace {
 constexpr double kCavitationMargin_Pa = 1e5; // one atmosphere
+// With entrained air: the absolute pressure below which oil boils (docs/design/circuits.md) [Pa].
+constexpr double kVapourFloor_Pa = 1e3;
 } // namespace
 
 RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks)
@@ -135,10 +139,20 @@ bool RunRecorder::check(const SampleRecord& r) {
         return fail(r.t_s, std::string("the ") + spec_.controller.name() + " controller's command is not finite (" +
                                std::to_string(r.commandRaw_V) + " V)");
     // A chamber more than one atmosphere below the return line would cavitate (the oil cannot be
-    // pulled below vapour pressure); far above supply, only a missing relief valve holds it.
+    // pulled below vapour pressure); far above supply, only a missing relief valve holds it. With
+    // entrained air the chamber's modulus falls with its pressure, which then stays above zero
+    // absolute: only below the floor where the oil itself would boil does the run stop.
     const double lo = a.returnPressure_Pa - kCavitationMargin_Pa, hi = 3.0 * a.supplyPressure_Pa;
     for (auto [name, P] : {std::pair{"P1", p.P1_Pa}, std::pair{"P2", p.P2_Pa}}) {
-        if (P < lo) {
+        if (a.airFraction > 0) {
+            if (P + kAtmosphere_Pa < kVapourFloor_Pa) {
+                std::snprintf(buf, sizeof buf,
+                              "%s = %.4g kPa absolute is below %.4g kPa: the oil would boil (vaporous cavitation), "
+                              "which the entrained-air model does not describe",
+                              name, (P + kAtmosphere_Pa) * 1e-3, kVapourFloor_Pa * 1e-3);
+                return fail(r.t_s, buf);
+            }
+        } else if (P < lo) {
             std::snprintf(buf, sizeof buf,
                           "%s = %.4g MPa is below Pr - 1 bar = %.4g MPa: the oil would cavitate, which the model "
                           "does not describe (is the load beyond what the cylinder can hold?)",

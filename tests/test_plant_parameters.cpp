@@ -36,6 +36,7 @@ double otherValue(const PlantParameter& row, double defaultValue) {
             case Dimension::Length: return 1e-3;
             case Dimension::Force: return 10.0;
             case Dimension::AngularFrequency: return 1.0;
+            case Dimension::Dimensionless: return 0.01; // an air fraction: 1 % at atmospheric pressure
             default: ADD_FAILURE() << row.path() << ": no test value for a zero default"; return 1.0;
         }
     }
@@ -98,7 +99,7 @@ TEST(PlantParameters, EveryQuantitysSetPathReachesItsMember) {
         }
         ++checked;
     }
-    EXPECT_EQ(checked, 32) << "the table's quantities with a member (42 rows less 6 choices, flags and whole numbers, "
+    EXPECT_EQ(checked, 34) << "the table's quantities with a member (44 rows less 6 choices, flags and whole numbers, "
                               "less bore, rod, area1 and area2)";
 }
 
