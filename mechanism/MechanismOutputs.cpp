@@ -217,6 +217,7 @@ nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
         x["static_force_N"] = a.staticForce_N;
         x["mid_length_m"] = a.midLength_m;
         if (a.payloadEstimate_kg) x["payload_estimate_kg"] = *a.payloadEstimate_kg;
+        if (a.minChamberPressureAbsolute_Pa) x["chamber_pressure_min_absolute_Pa"] = *a.minChamberPressureAbsolute_Pa;
         actuators[a.name] = x;
     }
     j["actuators"] = actuators;
@@ -264,6 +265,12 @@ std::string mechanismSummaryTable(const MechanismRunResult& r) {
             std::snprintf(buf, sizeof buf, "%s %s %.3f kg", estimates.empty() ? "" : ",", a.name.c_str(),
                           *a.payloadEstimate_kg);
             estimates += buf;
+        }
+    for (const ActuatorRunResult& a : r.actuators)
+        if (a.minChamberPressureAbsolute_Pa) {
+            std::snprintf(buf, sizeof buf, "  %-13s lowest chamber pressure %.4g kPa absolute (entrained air)\n",
+                          a.name.c_str(), *a.minChamberPressureAbsolute_Pa * 1e-3);
+            out += buf;
         }
     if (r.spec.payload || !estimates.empty()) {
         if (r.spec.payload)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/run/MechanismSimulation.h>
 
+#include <hydrosim/physics/Fluid.h>
 #include <hydrosim/run/BenchMechanism.h>
 #include <hydrosim/run/MemoryLimit.h>
 #include <hydrosim/run/RunRecorder.h>
@@ -170,6 +171,8 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
         a.designMass_kg = mechanism.designMass_kg(i);
         a.staticForce_N = mechanism.staticForce_N(i);
         a.midLength_m = spec.actuators[i].midLength_m;
+        if (spec.actuators[i].plant.actuator.airFraction > 0)
+            a.minChamberPressureAbsolute_Pa = recorders[i]->minChamberPressure_Pa() + kAtmosphere_Pa;
         for (const auto& [name, value] : mechanism.controller(i).signals())
             if (name == "payload_hat_kg") a.payloadEstimate_kg = value;
         r.actuators.push_back(a);

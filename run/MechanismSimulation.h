@@ -40,6 +40,9 @@ struct ActuatorRunResult {
     double effectiveMass_kg = 0, designMass_kg = 0, staticForce_N = 0, midLength_m = 0;
     // The controller's payload estimate m^_p at the end [kg], for one that adapts a payload.
     std::optional<double> payloadEstimate_kg;
+    // With entrained air (the plant's fluid.air_fraction > 0): the lowest absolute chamber pressure
+    // of the run [Pa], how near vacuum an overrunning load took it.
+    std::optional<double> minChamberPressureAbsolute_Pa;
 };
 
 struct MechanismRunResult {

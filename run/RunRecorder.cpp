@@ -144,6 +144,7 @@ bool RunRecorder::check(const SampleRecord& r) {
     // absolute: only below the floor where the oil itself would boil does the run stop.
     const double lo = a.returnPressure_Pa - kCavitationMargin_Pa, hi = 3.0 * a.supplyPressure_Pa;
     for (auto [name, P] : {std::pair{"P1", p.P1_Pa}, std::pair{"P2", p.P2_Pa}}) {
+        pMin_ = std::min(pMin_, P);
         if (a.airFraction > 0) {
             if (P + kAtmosphere_Pa < kVapourFloor_Pa) {
                 std::snprintf(buf, sizeof buf,

@@ -58,6 +58,8 @@ public:
     // Row-major, signalNames().size() values per row of rows().
     std::vector<double>& signalValues() { return signalValues_; }
     double uMax_V() const { return uMax_; }
+    // The lowest chamber pressure of any sample, min(P1, P2) over the run [Pa, gauge].
+    double minChamberPressure_Pa() const { return pMin_; }
 
 private:
     bool fail(double t, const std::string& why);
@@ -70,6 +72,7 @@ private:
     double keepErrorsFrom_s_, lastRow_s_;
     long count_ = 0;
     double uMax_ = 0;
+    double pMin_ = INFINITY;
     std::vector<ErrorSample> errors_;
     std::vector<SampleRecord> rows_;
     std::vector<std::string> signalNames_;

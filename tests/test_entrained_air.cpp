@@ -11,10 +11,16 @@
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/physics/Fluid.h>
 
+#include "CliHarness.h"
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 using namespace hydrosim;
 
@@ -134,4 +140,53 @@ TEST(EntrainedAir, ThePlantsAirIsCheckedWhereItIsRead) {
             HydraulicActuator(forces, matter.Ground(), SimTK::Vec3(0), matter.Ground(), SimTK::Vec3(1, 0, 0), 1.0, p);
         },
         std::invalid_argument);
+}
+
+// The shipped overrun (scenarios/mechanisms/boom_overrun.xml): with its 0.5 % of air the run
+// completes and reports the lowest absolute chamber pressure, which is the lowest of its
+// timeseries.csv's (sampled every output interval, so at or above the recorder's every-sample
+// minimum, and within the 2 kPa the pressure moves in a millisecond there); with air_fraction 0
+// the same run stops with exit 3 as before, the chamber below vacuum.
+TEST(EntrainedAir, TheShippedOverrunCompletesWithAirAndStopsWithout) {
+    namespace fs = std::filesystem;
+    const fs::path d = hydrosim::testing::scratch("EntrainedAir", "overrun");
+    const std::string file = std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/mechanisms/boom_overrun.xml";
+    const auto with = hydrosim::testing::runHydrosim("run " + file + " --out " + (d / "air").string(), d);
+    ASSERT_EQ(with.exitCode, 0) << with.err;
+    const auto summary = nlohmann::json::parse(hydrosim::testing::slurp(d / "air" / "summary.json"));
+    const double reported = summary["actuators"]["boom"]["chamber_pressure_min_absolute_Pa"].get<double>();
+    EXPECT_GT(reported, 1e3);
+    EXPECT_LT(reported, 5e4);
+    std::ifstream csv(d / "air" / "timeseries.csv");
+    std::string line;
+    std::getline(csv, line); // t, boom.s, boom.s_ref, boom.e, boom.u, boom.P1, boom.P2, ...
+    double lowest = INFINITY;
+    while (std::getline(csv, line)) {
+        std::stringstream row(line);
+        std::string cell;
+        for (int c = 0; c < 7 && std::getline(row, cell, ','); ++c)
+            if (c == 5 || c == 6) lowest = std::min(lowest, std::stod(cell) + kPatm);
+    }
+    EXPECT_GE(lowest, reported);
+    EXPECT_LT(lowest - reported, 2e3);
+    EXPECT_NE(with.out.find("lowest chamber pressure"), std::string::npos) << with.out;
+
+    const auto without = hydrosim::testing::runHydrosim(
+        "run " + file + " --out " + (d / "none").string() + " --set \"actuator[boom].plant.fluid.air_fraction=0\"", d);
+    EXPECT_EQ(without.exitCode, 3);
+    EXPECT_NE(without.err.find("is below Pr - 1 bar"), std::string::npos) << without.err;
+    EXPECT_NE(without.err.find("the oil would cavitate"), std::string::npos) << without.err;
+}
+
+TEST(EntrainedAir, AirWithTheReducedPlantIsRefused) {
+    namespace fs = std::filesystem;
+    const fs::path d = hydrosim::testing::scratch("EntrainedAir", "reduced");
+    const auto r = hydrosim::testing::runHydrosim(
+        "run " + std::string(HYDROSIM_SOURCE_DIR) + "/scenarios/normal_pi.xml --out " + (d / "out").string() +
+            " --set plant.cylinder.model=load_pressure --set plant.fluid.air_fraction=0.01",
+        d);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--set plant.fluid.air_fraction=0.01: expected 0 with the reduced load_pressure plant"),
+              std::string::npos)
+        << r.err;
 }
