@@ -37,4 +37,9 @@
   </reference>
 
   <simulation duration="3 s" integrator="rk3" accuracy="1e-3" output_interval="1 ms" seed="1"/>
+  <!-- What `hydrosim test scenarios/` checks: the run completes (with air_fraction 0 it does not). -->
+  <expect>
+    <status is="ok"/>
+    <index name="Me_mm" max="12"/>
+  </expect>
 </scenario>
