@@ -16,6 +16,10 @@
 //                 xv'' = wv^2 (u/u_r - xv) - 2 zv wv xv'  (order 2), xv' = wv (u/u_r - xv) (order 1)
 //   friction      modified LuGre, paper Eq. 2-3 (physics/LuGreFriction.h)
 //   end stops     Hunt-Crossley contact beyond +-stroke/2
+//   fluid         be at each chamber's own absolute pressure with entrained air (physics/Fluid.h)
+// Each is a Simbody-free component in physics/ that evaluates its own rates (ServoValve,
+// TwoChamberCylinder, LoadPressureCylinder, EndStops, LuGreFriction, Fluid); this element holds
+// their states and applies the force.
 //
 // Continuous states (Z variables of the GeneralForceSubsystem, stored scaled so that Simbody's
 // default unit error weights give a uniform relative accuracy):
