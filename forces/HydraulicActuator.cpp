@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/forces/HydraulicActuator.h>
 
+#include <hydrosim/forces/HydraulicSupply.h>
+
 #include <hydrosim/physics/EndStops.h>
 #include <hydrosim/physics/ServoValve.h>
 #include <hydrosim/physics/TwoChamberCylinder.h>
@@ -96,6 +98,11 @@ public:
     }
 
     const ActuatorParameters& params() const { return p_; }
+    void connectSupply(const HydraulicSupply& supply) {
+        if (p_.hydraulics != HydraulicsModel::TwoChamber)
+            throw std::invalid_argument("HydraulicActuator: a shared supply needs the two-chamber plant");
+        supply_ = supply;
+    }
 
     void realizeTopology(State& s) const override {
         // The default state is the docs/design/plant.md initial state: at rest, P1 A1 = P2 A2 with
@@ -197,7 +204,11 @@ public:
 
         const Vector& zs = forces_.getZ(s);
         const double* z = &zs[z0Index_];
-        const double Ps = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa;
+        // The pressure states are stored over the file's Ps; the valve sees the supply's node
+        // where there is one.
+        const double scale = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa;
+        const double Ps = supply_.isEmptyHandle() ? scale : supply_.getPressure(s);
+        r.supplyPressure_Pa = Ps;
 
         // The servo amplifier saturates the command (docs/design/plant.md), whoever wrote it.
         r.command_V = valve_.saturated(command(s));
@@ -206,8 +217,9 @@ public:
         r.spool = xv;
 
         if (iP1_ >= 0) {
-            const double P1 = Ps * z[iP1_], P2 = Ps * z[iP2_];
+            const double P1 = scale * z[iP1_], P2 = scale * z[iP2_];
             const ServoValve::Flows q = valve_.chamberFlows(xv, P1, P2, Ps, Pr);
+            r.supplyFlow_m3_per_s = xv >= 0 ? q.Q1_m3_per_s : -q.Q2_m3_per_s;
             r.P1_Pa = P1;
             r.P2_Pa = P2;
             r.loadPressure_Pa = P1 - P2;
@@ -218,19 +230,20 @@ public:
             if (zdot) {
                 double P1dot, P2dot;
                 chambers_.pressureRates(P1, P2, x, v, q.Q1_m3_per_s, q.Q2_m3_per_s, P1dot, P2dot);
-                zdot[iP1_] = P1dot / Ps;
-                zdot[iP2_] = P2dot / Ps;
+                zdot[iP1_] = P1dot / scale;
+                zdot[iP2_] = P2dot / scale;
             }
         } else {
             // Reduced plant: P1 + P2 = Ps + Pr, each land sees half of Ps - Pr -+ PL.
-            const double PL = Ps * z[iPL_];
+            const double PL = scale * z[iPL_];
             const double QL = valve_.loadFlow(xv, PL, Ps, Pr);
+            r.supplyFlow_m3_per_s = std::abs(QL);
             r.P1_Pa = 0.5 * (Ps + Pr + PL);
             r.P2_Pa = 0.5 * (Ps + Pr - PL);
             r.loadPressure_Pa = PL;
             r.Q1_m3_per_s = r.Q2_m3_per_s = r.loadFlow_m3_per_s = QL;
             r.pressureForce_N = reduced_.pressureForce_N(PL);
-            if (zdot) zdot[iPL_] = reduced_.loadPressureRate(PL, v, QL) / Ps;
+            if (zdot) zdot[iPL_] = reduced_.loadPressureRate(PL, v, QL) / scale;
         }
 
         friction(z, v, r, zdot);
@@ -290,6 +303,7 @@ private:
     LuGreFriction friction_;
     HydraulicActuator::ExternalLoad load_;
     double frictionScale_; // z [m] per unit of the stored bristle state
+    HydraulicSupply supply_; // empty: the ideal supply at p_.supplyPressure_Pa
     double A1_, A2_, Arod_; // A1, A2, A1 - A2 [m^2], for the static pressures
     int iP1_ = -1, iP2_ = -1, iPL_ = -1, iZ_ = -1, iXv_ = -1, iXvRate_ = -1, nz_ = 0;
     mutable ZIndex z0Index_;
@@ -309,6 +323,9 @@ const HydraulicActuatorImpl& HydraulicActuator::impl() const {
 }
 const ActuatorParameters& HydraulicActuator::getParameters() const { return impl().params(); }
 void HydraulicActuator::setCommand(State& s, double u) const { impl().setCommand(s, u); }
+void HydraulicActuator::connectSupply(const HydraulicSupply& supply) {
+    static_cast<HydraulicActuatorImpl&>(updImplementation()).connectSupply(supply);
+}
 void HydraulicActuator::setChamberPressures(State& s, double P1, double P2) const { impl().setPressures(s, P1, P2); }
 void HydraulicActuator::setBristle(State& s, double z) const { impl().setBristle(s, z); }
 void HydraulicActuator::setSpool(State& s, double xv, double rate) const { impl().setSpool(s, xv, rate); }

@@ -47,6 +47,7 @@ struct ActuatorReadout {
     double command_V = 0, spool = 0;
     double bristle_m = 0, bristleRate_m_per_s = 0, frictionForce_N = 0;
     double endStopForce_N = 0, externalForce_N = 0;
+    double supplyPressure_Pa = 0, supplyFlow_m3_per_s = 0; // what the valve sees and draws (P->A or P->B)
     double pressureForce_N = 0; // P1 A1 - P2 A2 (reduced plant: PL A), extending positive
     double actuatorForce_N = 0; // net force on the rod end along the line (extending positive)
 };
@@ -95,6 +96,10 @@ public:
     double getP2(const SimTK::State& s) const { return getReadout(s).P2_Pa; }
     double getFrictionForce(const SimTK::State& s) const { return getReadout(s).frictionForce_N; }
     double getBristle(const SimTK::State& s) const { return getReadout(s).bristle_m; }
+
+    // The valve sees the supply's node pressure instead of its own ideal Ps (HydraulicSupply::feed
+    // calls this); two-chamber plant only. Before the topology is realized.
+    void connectSupply(const class HydraulicSupply& supply);
 
 private:
     // A Force::Custom handle may hold no data: everything lives in the implementation.

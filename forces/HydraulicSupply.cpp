@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: Apache-2.0
+#include <hydrosim/forces/HydraulicSupply.h>
+
+#include <hydrosim/forces/HydraulicActuator.h>
+#include <hydrosim/physics/SupplyNode.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace SimTK;
+
+namespace hydrosim {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("HydraulicSupply: " + what);
+}
+
+void validate(const SupplyParameters& p) {
+    require(p.nodeVolume_m3 > 0, "node volume must be > 0 m^3");
+    require(p.bulkModulus_Pa > 0, "bulk modulus must be > 0 Pa");
+    require(p.airFraction >= 0 && p.airFraction < 1, "air fraction must be >= 0 and < 1");
+    const PumpParameters& q = p.pump;
+    if (q.kind == PumpParameters::Kind::Fixed)
+        require(q.displacement_m3_per_rad >= 0 && q.speed_rad_per_s >= 0 && q.leakage_m3_per_s_Pa >= 0,
+                "a fixed pump needs displacement, speed and leakage >= 0");
+    else
+        require(q.maxFlow_m3_per_s >= 0 && q.compensatorPressure_Pa > p.returnPressure_Pa && q.compensatorBand_Pa > 0,
+                "a compensated pump needs Q_max >= 0, p_comp > Pr and a band > 0");
+    if (p.relief.present)
+        require(p.relief.crackingPressure_Pa > p.returnPressure_Pa && p.relief.ratedFlow_m3_per_s > 0 &&
+                    p.relief.override_Pa > 0,
+                "a relief valve needs p_crack > Pr, a rated flow > 0 and an override > 0");
+    if (p.accumulator.present)
+        require(p.accumulator.prechargeAbsolute_Pa > 0 && p.accumulator.gasVolume_m3 > 0 &&
+                    p.accumulator.polytropicIndex >= 1 && p.accumulator.polytropicIndex <= 1.4,
+                "an accumulator needs a precharge > 0 Pa absolute, a gas volume > 0 and n_g in [1, 1.4]");
+}
+
+} // namespace
+
+class HydraulicSupplyImpl : public Force::Custom::Implementation {
+public:
+    HydraulicSupplyImpl(GeneralForceSubsystem& forces, const SupplyParameters& p)
+        : forces_(forces), node_(p), steady_(node_.steadyPressure_Pa()), scale_(steady_ > 1e5 ? steady_ : 1e5) {}
+
+    const SupplyParameters& params() const { return node_.parameters(); }
+    void feed(const HydraulicActuator& a) { fed_.push_back(a); }
+    double steady() const { return steady_; }
+
+    void realizeTopology(State& s) const override { zIndex_ = forces_.allocateZ(s, Vector(1, steady_ / scale_)); }
+    double pressure(const State& s) const { return scale_ * forces_.getZ(s)[zIndex_]; }
+    void setPressure(State& s, double Ps) const { forces_.updZ(s)[zIndex_] = Ps / scale_; }
+    double drawn(const State& s) const {
+        double q = 0;
+        for (const HydraulicActuator& a : fed_) q += a.getReadout(s).supplyFlow_m3_per_s;
+        return q;
+    }
+    double pumpFlow(const State& s) const { return node_.pumpFlow_m3_per_s(pressure(s)); }
+    double reliefFlow(const State& s) const { return node_.reliefFlow_m3_per_s(pressure(s)); }
+
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override {
+        forces_.updZDot(s)[zIndex_] = node_.pressureRate(pressure(s), drawn(s)) / scale_;
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+private:
+    GeneralForceSubsystem& forces_;
+    SupplyNode node_;
+    double steady_, scale_; // [Pa]: the steady pressure, and the state's scale
+    std::vector<HydraulicActuator> fed_;
+    mutable ZIndex zIndex_;
+};
+
+HydraulicSupply::HydraulicSupply(GeneralForceSubsystem& forces, const SupplyParameters& params)
+    : Force::Custom(forces, (validate(params), new HydraulicSupplyImpl(forces, params))) {}
+
+const HydraulicSupplyImpl& HydraulicSupply::impl() const {
+    return static_cast<const HydraulicSupplyImpl&>(getImplementation());
+}
+const SupplyParameters& HydraulicSupply::getParameters() const { return impl().params(); }
+void HydraulicSupply::feed(HydraulicActuator& actuator) {
+    actuator.connectSupply(*this);
+    static_cast<HydraulicSupplyImpl&>(updImplementation()).feed(actuator);
+}
+void HydraulicSupply::setPressure(State& s, double Ps) const { impl().setPressure(s, Ps); }
+double HydraulicSupply::getSteadyPressure() const { return impl().steady(); }
+double HydraulicSupply::getPressure(const State& s) const { return impl().pressure(s); }
+double HydraulicSupply::getPumpFlow(const State& s) const { return impl().pumpFlow(s); }
+double HydraulicSupply::getReliefFlow(const State& s) const { return impl().reliefFlow(s); }
+double HydraulicSupply::getDrawnFlow(const State& s) const { return impl().drawn(s); }
+
+} // namespace hydrosim

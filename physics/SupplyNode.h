@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// One supply node shared by several valves (docs/design/circuits.md "Supply node, pump, relief
+// valve, accumulator"): its pressure Ps [Pa, gauge] rises with what the pump delivers and falls
+// with what the relief valve passes and the valves draw,
+//   Ps' = (Q_pump - Q_relief - sum Q_S,i) / (V_s/b_eff(Ps) + C_acc(Ps))
+// with the accumulator as part of the node (no orifice, no state of its own): its oil volume
+//   V_oil(Ps) = V0 (1 - (p0/p)^(1/n_g)) for p = Ps + p_atm > p0, else 0,
+// its capacitance C_acc = dV_oil/dPs = V0 p0^(1/n_g) / (n_g p^(1+1/n_g)). The pump and the relief:
+//   fixed pump           Q = D w - C_lp (Ps - Pr)
+//   compensated pump     Q = Q_max r((p_comp - Ps)/dp_comp)
+//   relief               Q = Q_rated r((Ps - p_crack)/dp_ov) sqrt((Ps - Pr)/(p_crack + dp_ov - Pr))
+// r(x) the clamp to [0, 1] made C^1 by quadratic blends over |x| < 0.05 and |x - 1| < 0.05, so
+// that the integrator sees no kink. State (the force element's): Ps.
+#include <hydrosim/physics/Fluid.h>
+#include <hydrosim/physics/SupplyParameters.h>
+
+namespace hydrosim {
+
+class SupplyNode {
+public:
+    explicit SupplyNode(const SupplyParameters& p);
+
+    const SupplyParameters& parameters() const { return p_; }
+    double pumpFlow_m3_per_s(double Ps) const;
+    double reliefFlow_m3_per_s(double Ps) const;
+    double accumulatorOil_m3(double Ps) const; // V_oil
+    double accumulatorCapacitance_m3_per_Pa(double Ps) const; // C_acc
+    // Ps' [Pa/s] with the valves drawing draw_m3_per_s from the node in all.
+    double pressureRate(double Ps, double draw_m3_per_s) const;
+    // Where the pump's flow equals the relief's with no valve drawing [Pa] (bisection on
+    // [Pr, 10 p]): the node's steady pressure with the valves centred.
+    double steadyPressure_Pa() const;
+
+    // The C^1 ramp r(x).
+    static double ramp(double x);
+
+private:
+    SupplyParameters p_;
+    Fluid fluid_;
+};
+
+} // namespace hydrosim
