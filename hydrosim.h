@@ -7,7 +7,13 @@
 
 #include <hydrosim/physics/ActuatorParameters.h>
 #include <hydrosim/physics/LuGreFriction.h>
+#include <hydrosim/physics/EndStops.h>
+#include <hydrosim/physics/Fluid.h>
 #include <hydrosim/physics/OrificeFlow.h>
+#include <hydrosim/physics/ServoValve.h>
+#include <hydrosim/physics/SupplyNode.h>
+#include <hydrosim/physics/SupplyParameters.h>
+#include <hydrosim/physics/TwoChamberCylinder.h>
 
 #include <hydrosim/control/ComposedController.h>
 #include <hydrosim/control/Controller.h>
@@ -18,6 +24,7 @@
 #include <hydrosim/control/Sensor.h>
 
 #include <hydrosim/forces/HydraulicActuator.h>
+#include <hydrosim/forces/HydraulicSupply.h>
 
 #include <hydrosim/model/AtanSineTrajectory.h>
 #include <hydrosim/model/TableTrajectory.h>
@@ -28,6 +35,8 @@
 #include <hydrosim/input/ScenarioSpec.h>
 
 #include <hydrosim/run/BenchMechanism.h>
+#include <hydrosim/run/JointFriction.h>
+#include <hydrosim/run/PoseAssembly.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/ScenarioParts.h>
