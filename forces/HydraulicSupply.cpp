@@ -24,8 +24,7 @@ void validate(const SupplyParameters& p) {
     require(p.airFraction >= 0 && p.airFraction < 1, "air fraction must be >= 0 and < 1");
     const PumpParameters& q = p.pump;
     if (q.kind == PumpParameters::Kind::Fixed)
-        require(q.displacement_m3_per_rad >= 0 && q.speed_rad_per_s >= 0 && q.leakage_m3_per_s_Pa >= 0,
-                "a fixed pump needs displacement, speed and leakage >= 0");
+        require(q.flow_m3_per_s >= 0 && q.leakage_m3_per_s_Pa >= 0, "a fixed pump needs a flow and a leakage >= 0");
     else
         require(q.maxFlow_m3_per_s >= 0 && q.compensatorPressure_Pa > p.returnPressure_Pa && q.compensatorBand_Pa > 0,
                 "a compensated pump needs Q_max >= 0, p_comp > Pr and a band > 0");
@@ -60,6 +59,7 @@ public:
     }
     double pumpFlow(const State& s) const { return node_.pumpFlow_m3_per_s(pressure(s)); }
     double reliefFlow(const State& s) const { return node_.reliefFlow_m3_per_s(pressure(s)); }
+    double accumulatorOil(const State& s) const { return node_.accumulatorOil_m3(pressure(s)); }
 
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override {
         forces_.updZDot(s)[zIndex_] = node_.pressureRate(pressure(s), drawn(s)) / scale_;
@@ -91,5 +91,6 @@ double HydraulicSupply::getPressure(const State& s) const { return impl().pressu
 double HydraulicSupply::getPumpFlow(const State& s) const { return impl().pumpFlow(s); }
 double HydraulicSupply::getReliefFlow(const State& s) const { return impl().reliefFlow(s); }
 double HydraulicSupply::getDrawnFlow(const State& s) const { return impl().drawn(s); }
+double HydraulicSupply::getAccumulatorOil(const State& s) const { return impl().accumulatorOil(s); }
 
 } // namespace hydrosim

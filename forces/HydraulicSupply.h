@@ -32,10 +32,12 @@ public:
     // The node's steady pressure with every valve centred: pump flow = relief flow [Pa].
     double getSteadyPressure() const;
     double getPressure(const SimTK::State& s) const; // [Pa]
-    // Needs Stage::Velocity: the flows at s [m^3/s].
+    // They follow from Ps alone: the pump's and the relief's flows [m^3/s], the accumulator's oil [m^3].
     double getPumpFlow(const SimTK::State& s) const;
     double getReliefFlow(const SimTK::State& s) const;
-    double getDrawnFlow(const SimTK::State& s) const; // by the valves it feeds, in all
+    double getAccumulatorOil(const SimTK::State& s) const;
+    // Needs Stage::Velocity: what the valves it feeds draw, in all [m^3/s].
+    double getDrawnFlow(const SimTK::State& s) const;
 
 private:
     const HydraulicSupplyImpl& impl() const;

@@ -14,6 +14,7 @@
 #include <cstdio>
 
 #include <map>
+#include <sstream>
 
 namespace hydrosim {
 
@@ -459,6 +460,80 @@ void checkTiming(const MechanismSpec& m, const SimulationFields& sim, const std:
                               " (the indexes are taken over the last one)");
 }
 
+// <circuit feeds="a b ..."> with <node volume=>, <pump type="fixed|pressure_compensated" ...>,
+// and optionally <relief> and <accumulator>: a supply the named actuators share.
+void readCircuit(ElementReader& r, MechanismSpec& m) {
+    r.child("circuit", [&](ElementReader& e) {
+        CircuitSpec c;
+        c.where = e.where();
+        SupplyParameters& p = c.supply;
+        std::string feeds;
+        const Field feedsField = e.text("feeds", feeds);
+        if (!feedsField.present)
+            throw InputError(feedsField.where + ": " + feedsField.name() + " is required: the actuators it feeds");
+        std::vector<std::string> names;
+        for (const MechanismActuatorSpec& a : m.actuators) names.push_back(a.name);
+        std::istringstream words(feeds);
+        for (std::string name; words >> name;) {
+            const auto at = std::find(names.begin(), names.end(), name);
+            if (at == names.end()) fail(feedsField, "the names of the scenario's actuators " + joinedNames(names));
+            const std::size_t i = std::size_t(at - names.begin());
+            if (std::find(c.feeds.begin(), c.feeds.end(), i) != c.feeds.end()) fail(feedsField, "each actuator once");
+            if (m.actuators[i].plant.actuator.hydraulics != HydraulicsModel::TwoChamber)
+                fail(feedsField, "actuators with the two-chamber plant ('" + name + "' has the reduced one)");
+            c.feeds.push_back(i);
+        }
+        if (c.feeds.empty()) fail(feedsField, "at least one actuator's name");
+        p.returnPressure_Pa = m.actuators[c.feeds.front()].plant.actuator.returnPressure_Pa;
+        e.requiredChild("node", [&](ElementReader& n) {
+            const Field v = n.quantity("volume", D::Volume, p.nodeVolume_m3, Range::positive());
+            if (!v.present)
+                throw InputError(v.where + ": " + v.name() + " is required: the hoses' and outlet's volume");
+            n.quantity("bulk_modulus", D::Pressure, p.bulkModulus_Pa, Range::positive());
+            n.quantity("air_fraction", D::Dimensionless, p.airFraction, Range::between(0.0, true, 1.0, false));
+        });
+        e.requiredChild("pump", [&](ElementReader& q) {
+            PumpParameters& pump = p.pump;
+            q.choice("type",
+                     {{"fixed", PumpParameters::Kind::Fixed},
+                      {"pressure_compensated", PumpParameters::Kind::PressureCompensated}},
+                     pump.kind, /*required=*/true);
+            if (pump.kind == PumpParameters::Kind::Fixed) {
+                const Field f = q.quantity("flow", D::Flow, pump.flow_m3_per_s, Range::nonNegative());
+                if (!f.present) throw InputError(f.where + ": " + f.name() + " is required: displacement times speed");
+                q.quantity("leakage", D::Leakage, pump.leakage_m3_per_s_Pa, Range::nonNegative());
+            } else {
+                const Field f = q.quantity("max_flow", D::Flow, pump.maxFlow_m3_per_s, Range::nonNegative());
+                const Field pc =
+                    q.quantity("compensator_pressure", D::Pressure, pump.compensatorPressure_Pa, Range::positive());
+                for (const Field* x : {&f, &pc})
+                    if (!x->present) throw InputError(x->where + ": " + x->name() + " is required");
+                q.quantity("band", D::Pressure, pump.compensatorBand_Pa, Range::positive());
+            }
+        });
+        e.child("relief", [&](ElementReader& v) {
+            p.relief.present = true;
+            const Field a =
+                v.quantity("cracking_pressure", D::Pressure, p.relief.crackingPressure_Pa, Range::positive());
+            const Field b = v.quantity("rated_flow", D::Flow, p.relief.ratedFlow_m3_per_s, Range::positive());
+            const Field o = v.quantity("override", D::Pressure, p.relief.override_Pa, Range::positive());
+            for (const Field* x : {&a, &b, &o})
+                if (!x->present) throw InputError(x->where + ": " + x->name() + " is required");
+        });
+        e.child("accumulator", [&](ElementReader& v) {
+            p.accumulator.present = true;
+            const Field a =
+                v.quantity("precharge_absolute", D::Pressure, p.accumulator.prechargeAbsolute_Pa, Range::positive());
+            const Field b = v.quantity("gas_volume", D::Volume, p.accumulator.gasVolume_m3, Range::positive());
+            for (const Field* x : {&a, &b})
+                if (!x->present) throw InputError(x->where + ": " + x->name() + " is required");
+            v.quantity("polytropic_index", D::Dimensionless, p.accumulator.polytropicIndex,
+                       Range::between(1.0, true, 1.4, true));
+        });
+        m.circuit = c;
+    });
+}
+
 MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& plantOverrides) {
     MechanismSpec m;
     m.sourceFile = r.origin().fileName();
@@ -468,6 +543,7 @@ MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& 
     const Coordinates coordinates{*map};
 
     const std::vector<ActuatorFields> fields = readActuators(r, *map, m, plantOverrides);
+    readCircuit(r, m);
     const std::optional<Field> firstFrequency = readReferences(r, coordinates, m);
 
     SimulationFields sim;

@@ -24,7 +24,7 @@ double SupplyNode::ramp(double x) {
 double SupplyNode::pumpFlow_m3_per_s(double Ps) const {
     const PumpParameters& q = p_.pump;
     if (q.kind == PumpParameters::Kind::Fixed)
-        return q.displacement_m3_per_rad * q.speed_rad_per_s - q.leakage_m3_per_s_Pa * (Ps - p_.returnPressure_Pa);
+        return q.flow_m3_per_s - q.leakage_m3_per_s_Pa * (Ps - p_.returnPressure_Pa);
     return q.maxFlow_m3_per_s * ramp((q.compensatorPressure_Pa - Ps) / q.compensatorBand_Pa);
 }
 

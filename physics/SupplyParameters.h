@@ -10,8 +10,7 @@ struct PumpParameters {
         PressureCompensated, // Q = Q_max ramp((p_comp - Ps)/dp_comp)
     };
     Kind kind = Kind::PressureCompensated;
-    double displacement_m3_per_rad = 0; // fixed: D
-    double speed_rad_per_s = 0; // fixed: w
+    double flow_m3_per_s = 0; // fixed: D w, its displacement times its shaft speed
     double leakage_m3_per_s_Pa = 0; // fixed: C_lp, its volumetric loss
     double maxFlow_m3_per_s = 0; // compensated: Q_max
     double compensatorPressure_Pa = 0; // compensated: p_comp, where the flow has fallen to 0

@@ -49,6 +49,7 @@ public:
                 *v++ = x;
         }
         m_.jointValues(s, v);
+        m_.circuitValues(s, v + m_.jointColumns().size());
         for (MechanismObserver* o : observers_)
             if (!o->row(m_, s, values_.data())) {
                 failed = true;
@@ -194,6 +195,7 @@ std::vector<std::string> mechanismColumns(const MechanismSystem& m) {
     for (const MechanismActuatorSpec& a : m.spec().actuators)
         for (const char* c : kActuatorColumns) columns.push_back(a.name + "." + c);
     for (const std::string& j : m.jointColumns()) columns.push_back(j);
+    for (const std::string& c : m.circuitColumns()) columns.push_back(c);
     return columns;
 }
 

@@ -29,7 +29,8 @@ public:
 };
 
 // The per-actuator columns, in this order after "t": <actuator>.s, .s_ref, .e [m], .u [V], .P1,
-// .P2 [Pa], .Ff [N]; then MechanismSystem::jointColumns().
+// .P2 [Pa], .Ff [N]; then MechanismSystem::jointColumns(); then, with a <circuit>, its
+// circuit.Ps [Pa], circuit.Q_pump, circuit.Q_relief, circuit.Q_valves [m^3/s], circuit.V_acc [m^3].
 inline constexpr const char* kActuatorColumns[] = {"s", "s_ref", "e", "u", "P1", "P2", "Ff"};
 std::vector<std::string> mechanismColumns(const MechanismSystem& m);
 

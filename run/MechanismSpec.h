@@ -6,6 +6,7 @@
 // reference motion in the mechanism's coordinates (KinematicMap's: joint angles, or a floating
 // joint's x, y, z, roll, pitch, yaw) or in an actuator's stroke, given as offsets from the
 // initial pose.
+#include <hydrosim/physics/SupplyParameters.h>
 #include <hydrosim/run/KinematicMap.h>
 #include <hydrosim/run/UrdfMechanism.h>
 #include <hydrosim/input/ScenarioSpec.h>
@@ -60,6 +61,13 @@ struct PayloadSpec {
     std::string where; // "FILE:LINE" of <payload>, for messages
 };
 
+// A supply circuit several actuators share (<circuit>; docs/plant.md "A shared supply").
+struct CircuitSpec {
+    SupplyParameters supply;
+    std::vector<std::size_t> feeds; // the actuators it feeds, by index in MechanismSpec::actuators
+    std::string where; // "FILE:LINE" of <circuit>, for messages
+};
+
 struct MechanismSpec {
     std::string name; // from the file name unless the file gives one
     std::string sourceFile;
@@ -70,6 +78,7 @@ struct MechanismSpec {
     std::vector<double> initialPose; // per KinematicMap coordinate, SI; unlisted ones 0
     std::vector<MechanismActuatorSpec> actuators;
     std::optional<PayloadSpec> payload; // none: the mechanism carries nothing but its links
+    std::optional<CircuitSpec> circuit; // none: every actuator has its own ideal supply
     // <lock joint=>: joints held at their initial values (urdf has them locked: Welds in Simbody).
     std::vector<std::string> lockedJoints;
     std::vector<CoordinateReferenceSpec> references; // coordinates without one stay at q(0)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/run/MechanismSystem.h>
 
+#include <hydrosim/physics/SupplyNode.h>
+
 #include <hydrosim/run/StaticForces.h>
 #include <hydrosim/run/StrokeReference.h>
 #include <hydrosim/run/ScenarioParts.h>
@@ -160,7 +162,13 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
     urdf_.addTo(matter_, &forces_);
     if (spec_.payload) addPayloadMass();
     Force::Gravity(forces_, matter_, spec_.gravity);
+    // The circuit's actuators start at its steady pressure with the valves centred
+    // (P1 + P2 = Ps + Pr there, and the push and pull they can give).
+    if (spec_.circuit)
+        for (std::size_t i : spec_.circuit->feeds)
+            spec_.actuators[i].plant.actuator.supplyPressure_Pa = SupplyNode(spec_.circuit->supply).steadyPressure_Pa();
     addActuators();
+    addCircuit();
     setInitialPose();
     makeLoadModel();
     addControllers(sinks);
@@ -186,6 +194,23 @@ void MechanismSystem::addActuators() {
         mounts_.push_back(
             {{barrel.getMobilizedBodyIndex(), a.barrel.point}, {rod.getMobilizedBodyIndex(), a.rod.point}});
     }
+}
+
+void MechanismSystem::addCircuit() {
+    if (!spec_.circuit) return;
+    supply_ = HydraulicSupply(forces_, spec_.circuit->supply);
+    for (std::size_t i : spec_.circuit->feeds) supply_.feed(actuators_[i]);
+    circuitColumns_ = {"circuit.Ps", "circuit.Q_pump", "circuit.Q_relief", "circuit.Q_valves", "circuit.V_acc"};
+}
+
+void MechanismSystem::circuitValues(const State& s, double* out) const {
+    if (!spec_.circuit) return;
+    const double Ps = supply_.getPressure(s);
+    *out++ = Ps;
+    *out++ = supply_.getPumpFlow(s);
+    *out++ = supply_.getReliefFlow(s);
+    *out++ = supply_.getDrawnFlow(s);
+    *out++ = supply_.getAccumulatorOil(s);
 }
 
 void MechanismSystem::setInitialPose() {

@@ -14,6 +14,7 @@
 // noises are independent and the run reproducible.
 #include <hydrosim/control/Controller.h>
 #include <hydrosim/forces/HydraulicActuator.h>
+#include <hydrosim/forces/HydraulicSupply.h>
 #include <hydrosim/run/ActuatorJacobian.h>
 #include <hydrosim/run/CoordinateMotion.h>
 #include <hydrosim/run/KinematicMap.h>
@@ -46,6 +47,13 @@ public:
     const CoordinateMotion& motion() const { return *motion_; }
     std::size_t actuatorCount() const { return actuators_.size(); }
     const HydraulicActuator& actuator(std::size_t i) const { return actuators_.at(i); }
+    // The supply circuit the scenario's <circuit> builds; an empty handle without one.
+    const HydraulicSupply& supply() const { return supply_; }
+    // The circuit's columns (circuitColumns) at s (Stage::Velocity): Ps [Pa], Q_pump, Q_relief,
+    // Q_valves (what the valves draw) [m^3/s], V_acc [m^3, the accumulator's oil]; nothing without
+    // a circuit.
+    void circuitValues(const SimTK::State& s, double* out) const;
+    const std::vector<std::string>& circuitColumns() const { return circuitColumns_; }
     const ActuatorMount& mount(std::size_t i) const { return mounts_.at(i); }
     const Controller& controller(std::size_t i) const { return *controllers_.at(i); }
     // The model-based controllers' model of the mechanism; null when every controller is PI.
@@ -89,6 +97,7 @@ private:
     // added to the system is the order of these calls).
     void addPayloadMass(); // the payload's point mass into its link's mass properties
     void addActuators(); // one HydraulicActuator and its mount per <actuator>
+    void addCircuit(); // the <circuit>'s HydraulicSupply, feeding its actuators
     void setInitialPose(); // initialPose_, the effective masses and the static forces there
     void checkStaticForces() const; // InputError for a static force beyond its cylinder's
     void makeLoadModel(); // the controllers' load model (if any is model-based) and design masses
@@ -105,6 +114,8 @@ private:
     SimTK::SimbodyMatterSubsystem matter_;
     SimTK::GeneralForceSubsystem forces_;
     std::vector<HydraulicActuator> actuators_;
+    HydraulicSupply supply_;
+    std::vector<std::string> circuitColumns_;
     std::vector<ActuatorMount> mounts_;
     std::vector<std::shared_ptr<Controller>> controllers_;
     std::vector<std::shared_ptr<Sensor>> sensors_;

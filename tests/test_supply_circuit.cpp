@@ -10,11 +10,17 @@
 #include <hydrosim/forces/HydraulicSupply.h>
 #include <hydrosim/physics/Fluid.h>
 
+#include "CliHarness.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
+#include <sstream>
 
 using namespace hydrosim;
 
@@ -84,8 +90,7 @@ TEST(SupplyCircuit, AFixedPumpAgainstAClosedCircuitSettlesWhereTheReliefPassesIt
     SupplyParameters p;
     p.nodeVolume_m3 = 1e-3;
     p.pump.kind = PumpParameters::Kind::Fixed;
-    p.pump.displacement_m3_per_rad = 20 * kLpm / 150.0;
-    p.pump.speed_rad_per_s = 150.0;
+    p.pump.flow_m3_per_s = 20 * kLpm;
     p.relief = {true, 16e6, 30 * kLpm, 2e6};
     Circuit c(p);
     c.start(10e6);
@@ -172,4 +177,73 @@ TEST(SupplyCircuit, BadParametersAreRefused) {
     p.pump.compensatorPressure_Pa = 10e6;
     p.relief = {true, 16e6, 0, 2e6};
     EXPECT_THROW(HydraulicSupply(forces, p), std::invalid_argument);
+}
+
+// The shipped excavator on one 16 L/min pump (scenarios/mechanisms/excavator_pump.xml): its dig cycle
+// asks for more than the pump gives for part of the time, so the pump delivers its maximum there
+// and the node falls; over the run the node's oil balances, the volume the pump delivered less
+// what the relief passed and the valves drew (trapezoids over timeseries.csv's rows) being what
+// the node stored, V_s (Ps_end - Ps_start)/b, to 1e-5 of the pump's delivery (they agree to 7e-7).
+TEST(SupplyCircuit, TheExcavatorOnOnePumpIsFlowLimitedAndItsNodeBalances) {
+    namespace fs = std::filesystem;
+    const fs::path d = hydrosim::testing::scratch("SupplyCircuit", "excavator");
+    const auto r =
+        hydrosim::testing::runHydrosim("run " + std::string(HYDROSIM_SOURCE_DIR) +
+                                           "/scenarios/mechanisms/excavator_pump.xml --out " + (d / "out").string(),
+                                       d);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream csv(d / "out" / "timeseries.csv");
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::string> names;
+    {
+        std::stringstream header(line);
+        for (std::string n; std::getline(header, n, ',');) names.push_back(n);
+    }
+    const auto column = [&](const std::string& n) {
+        const auto at = std::find(names.begin(), names.end(), n);
+        EXPECT_NE(at, names.end()) << "no column " << n;
+        return std::size_t(at - names.begin());
+    };
+    const std::size_t t = column("t"), ps = column("circuit.Ps"), pump = column("circuit.Q_pump"),
+                      relief = column("circuit.Q_relief"), valves = column("circuit.Q_valves");
+    std::vector<std::vector<double>> rows;
+    while (std::getline(csv, line)) {
+        std::stringstream row(line);
+        std::vector<double> v;
+        for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+        rows.push_back(v);
+    }
+    ASSERT_GT(rows.size(), 1000u);
+    const double Qmax = 16 * kLpm;
+    double limited = 0, lowest = INFINITY, net = 0, delivered = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        limited += rows[k][pump] > 0.999 * Qmax;
+        lowest = std::min(lowest, rows[k][ps]);
+        if (k == 0) continue;
+        const std::vector<double>&a = rows[k - 1], &b = rows[k];
+        const double dt = b[t] - a[t];
+        net += dt * 0.5 * ((a[pump] - a[relief] - a[valves]) + (b[pump] - b[relief] - b[valves]));
+        delivered += dt * 0.5 * (a[pump] + b[pump]);
+    }
+    limited /= double(rows.size());
+    EXPECT_GT(limited, 0.1);
+    EXPECT_LT(limited, 0.5);
+    EXPECT_LT(lowest, 14e6);
+    const double stored = 0.5e-3 / 2e8 * (rows.back()[ps] - rows.front()[ps]);
+    EXPECT_NEAR(net, stored, 1e-5 * delivered);
+}
+
+TEST(SupplyCircuit, ACircuitThatFeedsNoActuatorOfTheScenarioIsRefused) {
+    namespace fs = std::filesystem;
+    const fs::path d = hydrosim::testing::scratch("SupplyCircuit", "feeds");
+    const auto r = hydrosim::testing::runHydrosim("run " + std::string(HYDROSIM_SOURCE_DIR) +
+                                                      "/scenarios/mechanisms/excavator_pump.xml --out " +
+                                                      (d / "out").string() + " --set \"circuit.feeds=boom arm\"",
+                                                  d);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--set circuit.feeds=boom arm: expected the names of the scenario's actuators 'boom', "
+                         "'stick', 'bucket', got 'boom arm'"),
+              std::string::npos)
+        << r.err;
 }
