@@ -76,7 +76,7 @@ struct ActuatorEvaluation {
     double zdot[5] = {}; // rates of the scaled Z states, in their storage order
 };
 
-class HydraulicActuatorImpl : public Force::Custom::Implementation {
+class HydraulicActuatorImpl : public Force::Custom::Implementation, public SupplyDraw {
 public:
     HydraulicActuatorImpl(GeneralForceSubsystem& forces, const MobilizedBody& barrel, const Vec3& barrelStation,
                           const MobilizedBody& rod, const Vec3& rodStation, double midLength,
@@ -101,8 +101,9 @@ public:
     void connectSupply(const HydraulicSupply& supply) {
         if (p_.hydraulics != HydraulicsModel::TwoChamber)
             throw std::invalid_argument("HydraulicActuator: a shared supply needs the two-chamber plant");
-        supply_ = supply;
+        supply_ = &supply.pressureSource();
     }
+    double supplyFlow_m3_per_s(const State& s) const override { return evaluation(s).readout.supplyFlow_m3_per_s; }
 
     void realizeTopology(State& s) const override {
         // The default state is the docs/design/plant.md initial state: at rest, P1 A1 = P2 A2 with
@@ -207,7 +208,7 @@ public:
         // The pressure states are stored over the file's Ps; the valve sees the supply's node
         // where there is one.
         const double scale = p_.supplyPressure_Pa, Pr = p_.returnPressure_Pa;
-        const double Ps = supply_.isEmptyHandle() ? scale : supply_.getPressure(s);
+        const double Ps = supply_ ? supply_->supplyPressure_Pa(s) : scale;
         r.supplyPressure_Pa = Ps;
 
         // The servo amplifier saturates the command (docs/design/plant.md), whoever wrote it.
@@ -303,7 +304,7 @@ private:
     LuGreFriction friction_;
     HydraulicActuator::ExternalLoad load_;
     double frictionScale_; // z [m] per unit of the stored bristle state
-    HydraulicSupply supply_; // empty: the ideal supply at p_.supplyPressure_Pa
+    const SupplyPressureSource* supply_ = nullptr; // none: the ideal supply at p_.supplyPressure_Pa
     double A1_, A2_, Arod_; // A1, A2, A1 - A2 [m^2], for the static pressures
     int iP1_ = -1, iP2_ = -1, iPL_ = -1, iZ_ = -1, iXv_ = -1, iXvRate_ = -1, nz_ = 0;
     mutable ZIndex z0Index_;
@@ -323,6 +324,7 @@ const HydraulicActuatorImpl& HydraulicActuator::impl() const {
 }
 const ActuatorParameters& HydraulicActuator::getParameters() const { return impl().params(); }
 void HydraulicActuator::setCommand(State& s, double u) const { impl().setCommand(s, u); }
+const SupplyDraw& HydraulicActuator::supplyDraw() const { return impl(); }
 void HydraulicActuator::connectSupply(const HydraulicSupply& supply) {
     static_cast<HydraulicActuatorImpl&>(updImplementation()).connectSupply(supply);
 }

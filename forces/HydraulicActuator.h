@@ -100,6 +100,8 @@ public:
     // The valve sees the supply's node pressure instead of its own ideal Ps (HydraulicSupply::feed
     // calls this); two-chamber plant only. Before the topology is realized.
     void connectSupply(const class HydraulicSupply& supply);
+    // What its valve draws, for the supply that feeds it (forces/SupplyLink.h).
+    const class SupplyDraw& supplyDraw() const;
 
 private:
     // A Force::Custom handle may hold no data: everything lives in the implementation.

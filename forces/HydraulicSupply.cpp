@@ -40,21 +40,22 @@ void validate(const SupplyParameters& p) {
 
 } // namespace
 
-class HydraulicSupplyImpl : public Force::Custom::Implementation {
+class HydraulicSupplyImpl : public Force::Custom::Implementation, public SupplyPressureSource {
 public:
     HydraulicSupplyImpl(GeneralForceSubsystem& forces, const SupplyParameters& p)
         : forces_(forces), node_(p), steady_(node_.steadyPressure_Pa()), scale_(steady_ > 1e5 ? steady_ : 1e5) {}
 
     const SupplyParameters& params() const { return node_.parameters(); }
-    void feed(const HydraulicActuator& a) { fed_.push_back(a); }
+    void feed(const SupplyDraw& a) { fed_.push_back(&a); }
     double steady() const { return steady_; }
 
     void realizeTopology(State& s) const override { zIndex_ = forces_.allocateZ(s, Vector(1, steady_ / scale_)); }
     double pressure(const State& s) const { return scale_ * forces_.getZ(s)[zIndex_]; }
+    double supplyPressure_Pa(const State& s) const override { return pressure(s); }
     void setPressure(State& s, double Ps) const { forces_.updZ(s)[zIndex_] = Ps / scale_; }
     double drawn(const State& s) const {
         double q = 0;
-        for (const HydraulicActuator& a : fed_) q += a.getReadout(s).supplyFlow_m3_per_s;
+        for (const SupplyDraw* a : fed_) q += a->supplyFlow_m3_per_s(s);
         return q;
     }
     double pumpFlow(const State& s) const { return node_.pumpFlow_m3_per_s(pressure(s)); }
@@ -70,7 +71,7 @@ private:
     GeneralForceSubsystem& forces_;
     SupplyNode node_;
     double steady_, scale_; // [Pa]: the steady pressure, and the state's scale
-    std::vector<HydraulicActuator> fed_;
+    std::vector<const SupplyDraw*> fed_; // the actuators' implementations (forces/SupplyLink.h)
     mutable ZIndex zIndex_;
 };
 
@@ -83,8 +84,9 @@ const HydraulicSupplyImpl& HydraulicSupply::impl() const {
 const SupplyParameters& HydraulicSupply::getParameters() const { return impl().params(); }
 void HydraulicSupply::feed(HydraulicActuator& actuator) {
     actuator.connectSupply(*this);
-    static_cast<HydraulicSupplyImpl&>(updImplementation()).feed(actuator);
+    static_cast<HydraulicSupplyImpl&>(updImplementation()).feed(actuator.supplyDraw());
 }
+const SupplyPressureSource& HydraulicSupply::pressureSource() const { return impl(); }
 void HydraulicSupply::setPressure(State& s, double Ps) const { impl().setPressure(s, Ps); }
 double HydraulicSupply::getSteadyPressure() const { return impl().steady(); }
 double HydraulicSupply::getPressure(const State& s) const { return impl().pressure(s); }

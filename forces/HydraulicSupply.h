@@ -10,6 +10,7 @@
 #include <hydrosim/physics/SupplyParameters.h>
 
 #include <hydrosim/forces/SimbodyAbi.h>
+#include <hydrosim/forces/SupplyLink.h>
 
 namespace hydrosim {
 
@@ -38,6 +39,9 @@ public:
     double getAccumulatorOil(const SimTK::State& s) const;
     // Needs Stage::Velocity: what the valves it feeds draw, in all [m^3/s].
     double getDrawnFlow(const SimTK::State& s) const;
+
+    // Its pressure, for the actuators it feeds (forces/SupplyLink.h).
+    const SupplyPressureSource& pressureSource() const;
 
 private:
     const HydraulicSupplyImpl& impl() const;
