@@ -164,9 +164,10 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
     Force::Gravity(forces_, matter_, spec_.gravity);
     // The circuit's actuators start at its steady pressure with the valves centred
     // (P1 + P2 = Ps + Pr there, and the push and pull they can give).
-    if (spec_.circuit)
-        for (std::size_t i : spec_.circuit->feeds)
-            spec_.actuators[i].plant.actuator.supplyPressure_Pa = SupplyNode(spec_.circuit->supply).steadyPressure_Pa();
+    if (spec_.circuit) {
+        const double Ps = SupplyNode(spec_.circuit->supply).steadyPressure_Pa();
+        for (std::size_t i : spec_.circuit->feeds) spec_.actuators[i].plant.actuator.supplyPressure_Pa = Ps;
+    }
     addActuators();
     addCircuit();
     setInitialPose();
