@@ -27,10 +27,7 @@ std::vector<double> assemblePose(const UrdfMechanism& mechanism, const std::vect
     std::vector<int> free;
     std::size_t c = 0;
     for (const UrdfJoint& j : urdf.joints()) {
-        const std::size_t n = j.type == UrdfJointType::Floating ? 6
-                              : j.type == UrdfJointType::Planar ? 3
-                              : j.type == UrdfJointType::Fixed  ? 0
-                                                                : 1;
+        const std::size_t n = std::size_t(mapCoordinateCount(j.type));
         bool anyHeld = false;
         for (std::size_t k = 0; k < n; ++k) anyHeld = anyHeld || held[c + k];
         c += n;

@@ -34,6 +34,15 @@ std::string nameList(const std::vector<std::string>& names) {
 using urdf_reader::inQuotes;
 using urdf_reader::nameList;
 
+int mapCoordinateCount(UrdfJointType type) {
+    switch (type) {
+        case UrdfJointType::Floating: return 6;
+        case UrdfJointType::Planar: return 3;
+        case UrdfJointType::Fixed: return 0;
+        default: return 1;
+    }
+}
+
 const char* urdfJointTypeName(UrdfJointType type) {
     switch (type) {
         case UrdfJointType::Revolute: return "revolute";

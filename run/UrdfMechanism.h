@@ -71,6 +71,9 @@ std::string nameList(const std::vector<std::string>& names);
 } // namespace urdf_reader
 
 const char* urdfJointTypeName(UrdfJointType type);
+// How many KinematicMap coordinates a joint of this type has: 1 (revolute, continuous,
+// prismatic), 6 (floating), 3 (planar), 0 (fixed).
+int mapCoordinateCount(UrdfJointType type);
 
 struct UrdfLink {
     std::string name;
