@@ -103,7 +103,7 @@ public:
             throw std::invalid_argument("HydraulicActuator: a shared supply needs the two-chamber plant");
         supply_ = &supply.pressureSource();
     }
-    double supplyFlow_m3_per_s(const State& s) const override { return evaluation(s).readout.supplyFlow_m3_per_s; }
+    const ActuatorReadout& supplyReadout(const State& s) const override { return evaluation(s).readout; }
 
     void realizeTopology(State& s) const override {
         // The default state is the docs/design/plant.md initial state: at rest, P1 A1 = P2 A2 with
@@ -219,7 +219,8 @@ public:
 
         if (iP1_ >= 0) {
             const double P1 = scale * z[iP1_], P2 = scale * z[iP2_];
-            const ServoValve::Flows q = valve_.chamberFlows(xv, P1, P2, Ps, Pr);
+            // A shared supply's valve holds its load with a check valve in its P port.
+            const ServoValve::Flows q = valve_.chamberFlows(xv, P1, P2, Ps, Pr, /*loadCheck=*/supply_ != nullptr);
             r.supplyFlow_m3_per_s = xv >= 0 ? q.Q1_m3_per_s : -q.Q2_m3_per_s;
             r.P1_Pa = P1;
             r.P2_Pa = P2;
@@ -228,11 +229,14 @@ public:
             r.Q2_m3_per_s = q.Q2_m3_per_s;
             r.loadFlow_m3_per_s = 0.5 * (q.Q1_m3_per_s + q.Q2_m3_per_s);
             r.pressureForce_N = chambers_.pressureForce_N(P1, P2);
+            r.fedPressure_Pa = ServoValve::fedPressure_Pa(xv, P1, P2, Pr);
             if (zdot) {
                 double P1dot, P2dot;
                 chambers_.pressureRates(P1, P2, x, v, q.Q1_m3_per_s, q.Q2_m3_per_s, P1dot, P2dot);
                 zdot[iP1_] = P1dot / scale;
                 zdot[iP2_] = P2dot / scale;
+                chambers_.powers(P1, P2, x, v, P1dot, P2dot, Pr, r.powers);
+                r.powers.valveLoss_W = ServoValve::throttlingLoss_W(xv, q, P1, P2, Ps, Pr);
             }
         } else {
             // Reduced plant: P1 + P2 = Ps + Pr, each land sees half of Ps - Pr -+ PL.

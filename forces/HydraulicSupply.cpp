@@ -4,6 +4,8 @@
 #include <hydrosim/forces/HydraulicActuator.h>
 #include <hydrosim/physics/SupplyNode.h>
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +27,10 @@ void validate(const SupplyParameters& p) {
     const PumpParameters& q = p.pump;
     if (q.kind == PumpParameters::Kind::Fixed)
         require(q.flow_m3_per_s >= 0 && q.leakage_m3_per_s_Pa >= 0, "a fixed pump needs a flow and a leakage >= 0");
+    else if (q.kind == PumpParameters::Kind::LoadSensing)
+        require(q.maxFlow_m3_per_s >= 0 && q.compensatorPressure_Pa > p.returnPressure_Pa && q.compensatorBand_Pa > 0 &&
+                    q.margin_Pa > q.compensatorBand_Pa,
+                "a load-sensing pump needs Q_max >= 0, a cut-off > Pr, a band > 0 and a margin above the band");
     else
         require(q.maxFlow_m3_per_s >= 0 && q.compensatorPressure_Pa > p.returnPressure_Pa && q.compensatorBand_Pa > 0,
                 "a compensated pump needs Q_max >= 0, p_comp > Pr and a band > 0");
@@ -43,11 +49,14 @@ void validate(const SupplyParameters& p) {
 class HydraulicSupplyImpl : public Force::Custom::Implementation, public SupplyPressureSource {
 public:
     HydraulicSupplyImpl(GeneralForceSubsystem& forces, const SupplyParameters& p)
-        : forces_(forces), node_(p), steady_(node_.steadyPressure_Pa()), scale_(steady_ > 1e5 ? steady_ : 1e5) {}
+        : forces_(forces), node_(p), steady_(node_.steadyPressure_Pa(p.returnPressure_Pa)),
+          highest_(node_.steadyPressure_Pa(std::numeric_limits<double>::infinity())),
+          scale_(highest_ > 1e5 ? highest_ : 1e5) {}
 
     const SupplyParameters& params() const { return node_.parameters(); }
     void feed(const SupplyDraw& a) { fed_.push_back(&a); }
     double steady() const { return steady_; }
+    double highest() const { return highest_; }
 
     void realizeTopology(State& s) const override { zIndex_ = forces_.allocateZ(s, Vector(1, steady_ / scale_)); }
     double pressure(const State& s) const { return scale_ * forces_.getZ(s)[zIndex_]; }
@@ -55,22 +64,38 @@ public:
     void setPressure(State& s, double Ps) const { forces_.updZ(s)[zIndex_] = Ps / scale_; }
     double drawn(const State& s) const {
         double q = 0;
-        for (const SupplyDraw* a : fed_) q += a->supplyFlow_m3_per_s(s);
+        for (const SupplyDraw* a : fed_) q += a->supplyReadout(s).supplyFlow_m3_per_s;
         return q;
     }
-    double pumpFlow(const State& s) const { return node_.pumpFlow_m3_per_s(pressure(s)); }
+    // The load-sensing signal: the highest pressure an open valve feeds, Pr with all centred.
+    double loadSense(const State& s) const {
+        double p = params().returnPressure_Pa;
+        for (const SupplyDraw* a : fed_) p = std::max(p, a->supplyReadout(s).fedPressure_Pa);
+        return p;
+    }
+    double pumpFlow(const State& s) const { return node_.pumpFlow_m3_per_s(pressure(s), loadSense(s)); }
     double reliefFlow(const State& s) const { return node_.reliefFlow_m3_per_s(pressure(s)); }
     double accumulatorOil(const State& s) const { return node_.accumulatorOil_m3(pressure(s)); }
 
+    double pressureRate(const State& s) const {
+        return node_.pressureRate(pressure(s), drawn(s), loadSense(s));
+    }
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override {
-        forces_.updZDot(s)[zIndex_] = node_.pressureRate(pressure(s), drawn(s)) / scale_;
+        forces_.updZDot(s)[zIndex_] = pressureRate(s) / scale_;
+    }
+    CircuitPowers powers(const State& s) const {
+        const double signal = loadSense(s);
+        const SupplyNode::Powers n = node_.powers(pressure(s), pressureRate(s), signal);
+        CircuitPowers c{n.pump_W, n.relief_W, n.nodeStorage_W, n.accumulatorStorage_W, {}};
+        for (const SupplyDraw* a : fed_) c.actuators.push_back(a->supplyReadout(s).powers);
+        return c;
     }
     Real calcPotentialEnergy(const State&) const override { return 0; }
 
 private:
     GeneralForceSubsystem& forces_;
     SupplyNode node_;
-    double steady_, scale_; // [Pa]: the steady pressure, and the state's scale
+    double steady_, highest_, scale_; // [Pa]: with the valves centred, the highest it holds, the state's scale
     std::vector<const SupplyDraw*> fed_; // the actuators' implementations (forces/SupplyLink.h)
     mutable ZIndex zIndex_;
 };
@@ -89,6 +114,8 @@ void HydraulicSupply::feed(HydraulicActuator& actuator) {
 const SupplyPressureSource& HydraulicSupply::pressureSource() const { return impl(); }
 void HydraulicSupply::setPressure(State& s, double Ps) const { impl().setPressure(s, Ps); }
 double HydraulicSupply::getSteadyPressure() const { return impl().steady(); }
+double HydraulicSupply::getHighestPressure() const { return impl().highest(); }
+CircuitPowers HydraulicSupply::getPowers(const State& s) const { return impl().powers(s); }
 double HydraulicSupply::getPressure(const State& s) const { return impl().pressure(s); }
 double HydraulicSupply::getPumpFlow(const State& s) const { return impl().pumpFlow(s); }
 double HydraulicSupply::getReliefFlow(const State& s) const { return impl().reliefFlow(s); }

@@ -8,6 +8,8 @@
 
 namespace hydrosim {
 
+struct ActuatorReadout;
+
 // The node's pressure Ps [Pa, gauge] at a state (its Z variable).
 class SupplyPressureSource {
 public:
@@ -15,11 +17,13 @@ public:
     virtual double supplyPressure_Pa(const SimTK::State& s) const = 0;
 };
 
-// What a valve draws from its supply at a state [m^3/s] (needs Stage::Velocity).
+// What a fed actuator shows its supply at a state (needs Stage::Velocity): what its valve draws,
+// its load signal and where its power goes (ActuatorReadout's supplyFlow_m3_per_s, fedPressure_Pa,
+// powers).
 class SupplyDraw {
 public:
     virtual ~SupplyDraw() = default;
-    virtual double supplyFlow_m3_per_s(const SimTK::State& s) const = 0;
+    virtual const ActuatorReadout& supplyReadout(const SimTK::State& s) const = 0;
 };
 
 } // namespace hydrosim

@@ -425,6 +425,7 @@ std::optional<Field> readReferences(ElementReader& r, const Coordinates& coordin
             if (!firstFrequency) firstFrequency = tf.frequency;
             a->strokeOffset = offset;
             a->strokeWhere = c.where();
+            c.boolean("into_end_stop", a->strokeIntoEndStop);
         });
     });
     // A coordinate reference that no actuator follows would be a motion asked for and ignored.
@@ -460,7 +461,7 @@ void checkTiming(const MechanismSpec& m, const SimulationFields& sim, const std:
                               " (the indexes are taken over the last one)");
 }
 
-// <circuit feeds="a b ..."> with <node volume=>, <pump type="fixed|pressure_compensated" ...>,
+// <circuit feeds="a b ..."> with <node volume=>, <pump type="fixed|pressure_compensated|load_sensing" ...>,
 // and optionally <relief> and <accumulator>: a supply the named actuators share.
 void readCircuit(ElementReader& r, MechanismSpec& m) {
     r.child("circuit", [&](ElementReader& e) {
@@ -496,7 +497,8 @@ void readCircuit(ElementReader& r, MechanismSpec& m) {
             PumpParameters& pump = p.pump;
             q.choice("type",
                      {{"fixed", PumpParameters::Kind::Fixed},
-                      {"pressure_compensated", PumpParameters::Kind::PressureCompensated}},
+                      {"pressure_compensated", PumpParameters::Kind::PressureCompensated},
+                      {"load_sensing", PumpParameters::Kind::LoadSensing}},
                      pump.kind, /*required=*/true);
             if (pump.kind == PumpParameters::Kind::Fixed) {
                 const Field f = q.quantity("flow", D::Flow, pump.flow_m3_per_s, Range::nonNegative());
@@ -508,7 +510,16 @@ void readCircuit(ElementReader& r, MechanismSpec& m) {
                     q.quantity("compensator_pressure", D::Pressure, pump.compensatorPressure_Pa, Range::positive());
                 for (const Field* x : {&f, &pc})
                     if (!x->present) throw InputError(x->where + ": " + x->name() + " is required");
-                q.quantity("band", D::Pressure, pump.compensatorBand_Pa, Range::positive());
+                const Field band = q.quantity("band", D::Pressure, pump.compensatorBand_Pa, Range::positive());
+                if (pump.kind == PumpParameters::Kind::LoadSensing) {
+                    const Field m = q.quantity("margin", D::Pressure, pump.margin_Pa, Range::positive());
+                    if (!m.present)
+                        throw InputError(m.where + ": " + m.name() +
+                                         " is required: how far above the highest load the pump holds the node");
+                    if (!(pump.margin_Pa > pump.compensatorBand_Pa))
+                        failContradiction(m, {band}, "a margin above the compensator's band (" +
+                                                         formatQuantity(pump.compensatorBand_Pa, D::Pressure) + ")");
+                }
             }
         });
         e.child("relief", [&](ElementReader& v) {

@@ -195,6 +195,55 @@ nlohmann::ordered_json indexesJson(const TrackingIndexes& m) {
     return j;
 }
 
+// Where the circuit's pump work went (physics/CircuitEnergy.h), pressures from the tank.
+nlohmann::ordered_json energyJson(const CircuitEnergy& e, const MechanismSpec& s) {
+    using A = CircuitEnergy::Actuator;
+    nlohmann::ordered_json j;
+    j["pump_work_J"] = e.pumpWork_J;
+    j["rod_work_J"] = e.total(&A::rodWork_J);
+    j["valve_loss_J"] = e.total(&A::valveLoss_J);
+    j["relief_loss_J"] = e.reliefLoss_J;
+    j["leakage_loss_J"] = e.total(&A::leakageLoss_J);
+    j["stored_change_J"] = e.storedChange_J();
+    j["node_stored_change_J"] = e.nodeStored_J;
+    j["accumulator_stored_change_J"] = e.accumulatorStored_J;
+    j["residual_J"] = e.residual_J();
+    j["residual_fraction_of_pump_work"] = e.pumpWork_J != 0 ? e.residual_J() / e.pumpWork_J : 0.0;
+    nlohmann::ordered_json actuators = nlohmann::ordered_json::object();
+    for (std::size_t k = 0; k < e.actuators.size(); ++k) {
+        const A& a = e.actuators[k];
+        actuators[s.actuators[s.circuit->feeds[k]].name] = {{"rod_work_J", a.rodWork_J},
+                                                              {"valve_loss_J", a.valveLoss_J},
+                                                              {"leakage_loss_J", a.leakageLoss_J},
+                                                              {"stored_change_J", a.chamberStored_J}};
+    }
+    j["actuators"] = actuators;
+    return j;
+}
+
+std::string energyTable(const CircuitEnergy& e, const MechanismSpec& s) {
+    using A = CircuitEnergy::Actuator;
+    char buf[256];
+    std::string out =
+        "  energy [kJ]   pump work   rod work  valve loss  relief loss  leakage loss  stored change\n";
+    for (std::size_t k = 0; k < e.actuators.size(); ++k) {
+        const A& a = e.actuators[k];
+        std::snprintf(buf, sizeof buf, "  %-13s %9s %10.4f %11.4f %12s %13.4f %14.4f\n",
+                      s.actuators[s.circuit->feeds[k]].name.c_str(), "", a.rodWork_J * 1e-3, a.valveLoss_J * 1e-3,
+                      "", a.leakageLoss_J * 1e-3, a.chamberStored_J * 1e-3);
+        out += buf;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "  %-13s %9.4f %10.4f %11.4f %12.4f %13.4f %14.4f   (node %.4f, accumulator %.4f)\n", "circuit",
+                  e.pumpWork_J * 1e-3, e.total(&A::rodWork_J) * 1e-3, e.total(&A::valveLoss_J) * 1e-3,
+                  e.reliefLoss_J * 1e-3, e.total(&A::leakageLoss_J) * 1e-3, e.storedChange_J() * 1e-3,
+                  e.nodeStored_J * 1e-3, e.accumulatorStored_J * 1e-3);
+    out += buf;
+    std::snprintf(buf, sizeof buf, "  %-13s %.4g J, %.2g %% of the pump work\n", "residual", e.residual_J(),
+                  e.pumpWork_J != 0 ? 100 * e.residual_J() / e.pumpWork_J : 0.0);
+    return out + buf;
+}
+
 } // namespace
 
 nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
@@ -231,6 +280,7 @@ nlohmann::ordered_json mechanismSummaryJson(const MechanismRunResult& r) {
                                          {"principal_moments_kg_m2", {p[0], p[1], p[2]}},
                                          {"balanced_kg_m2", b.balanced_kg_m2}});
     }
+    if (r.energy) j["energy"] = energyJson(*r.energy, s);
     j["worst"] = indexesJson(r.worst);
     j["integrator"] = toString(s.simulation.integrator);
     j["accuracy"] = s.simulation.accuracy;
@@ -280,6 +330,7 @@ std::string mechanismSummaryTable(const MechanismRunResult& r) {
         out += buf;
         out += estimates.empty() ? "\n" : "; estimated at the end by" + estimates + "\n";
     }
+    if (r.energy) out += energyTable(*r.energy, r.spec);
     for (const UrdfInertiaBalance& b : r.spec.inertiaBalanced) {
         const SimTK::Vec3& p = b.principalMoments_kg_m2;
         std::snprintf(buf, sizeof buf,

@@ -8,13 +8,15 @@ struct PumpParameters {
     enum class Kind {
         Fixed, // Q = D w - C_lp (Ps - Pr)
         PressureCompensated, // Q = Q_max ramp((p_comp - Ps)/dp_comp)
+        LoadSensing, // as compensated at min(p_LS + margin, p_comp), p_LS the highest fed chamber's pressure
     };
     Kind kind = Kind::PressureCompensated;
     double flow_m3_per_s = 0; // fixed: D w, its displacement times its shaft speed
     double leakage_m3_per_s_Pa = 0; // fixed: C_lp, its volumetric loss
-    double maxFlow_m3_per_s = 0; // compensated: Q_max
-    double compensatorPressure_Pa = 0; // compensated: p_comp, where the flow has fallen to 0
-    double compensatorBand_Pa = 5e5; // compensated: dp_comp, the band over which it falls
+    double maxFlow_m3_per_s = 0; // compensated and load sensing: Q_max
+    double compensatorPressure_Pa = 0; // compensated: p_comp, where the flow has fallen to 0; load sensing: its cut-off
+    double compensatorBand_Pa = 5e5; // compensated and load sensing: dp_comp, the band over which it falls
+    double margin_Pa = 0; // load sensing: how far above the load signal it holds the node
 };
 
 struct ReliefParameters {

@@ -8,6 +8,7 @@
 // each chamber's modulus b1, b2 the fluid's at its own pressure (physics/Fluid.h). States (the
 // force element's): P1, P2 [Pa, gauge]. s [m] from mid-stroke, s' [m/s], flows [m^3/s].
 #include <hydrosim/physics/ActuatorParameters.h>
+#include <hydrosim/physics/ActuatorPowers.h>
 #include <hydrosim/physics/Fluid.h>
 
 namespace hydrosim {
@@ -21,10 +22,16 @@ public:
     // P1' and P2' [Pa/s] at stroke s, rate sDot, with the valve's flows Q1 (in) and Q2 (out).
     void pressureRates(double P1, double P2, double s, double sDot, double Q1, double Q2, double& P1dot,
                        double& P2dot) const;
+    // Where the power goes at that state (physics/ActuatorPowers.h), with the pressures' rates the
+    // above gave: the leakage's, the rod's and the chambers' shares (the valve's is the valve's).
+    void powers(double P1, double P2, double s, double sDot, double P1dot, double P2dot, double Pr,
+                ActuatorPowers& out) const;
 
 private:
+    void volumes(double s, double& V1, double& V2) const;
+
     Fluid fluid_;
-    double be_, A1_, A2_, Arod_, V1mid_, V2mid_, Ci_, Ce_;
+    double A1_, A2_, Arod_, V1mid_, V2mid_, Ci_, Ce_;
 };
 
 // The paper's reduced plant (Eq. 4), double rod only: one load pressure PL = P1 - P2 with

@@ -22,4 +22,5 @@ hydrosim_layer(run
     MechanismSimulation.cpp
     MechanismLoadModel.cpp
     BenchMechanism.cpp
+    EnergyLedger.cpp
   PUBLIC hydrosim::model hydrosim::input)

@@ -153,7 +153,10 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
     const State initial = mechanism.makeInitialState();
     Integration run;
     try {
-        run = integrate(mechanism.system(), initial, spec.simulation, watched, labels, options, wall0);
+        std::function<void(const State&)> afterEveryStep;
+        if (EnergyLedger* ledger = mechanism.energyLedger())
+            afterEveryStep = [ledger](const State& s) { ledger->at(s); };
+        run = integrate(mechanism.system(), initial, spec.simulation, watched, labels, options, wall0, afterEveryStep);
     } catch (const SimulationFailure&) {
         // An output that refused a row stopped the run: that is the reason, not the early stop.
         if (output->failed) throw SimulationFailure(output->failedAt_s, "an output file cannot take more rows");
@@ -179,6 +182,7 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
         r.actuators.push_back(a);
     }
     r.worst = worstOf(r.actuators);
+    if (EnergyLedger* ledger = mechanism.energyLedger()) r.energy = ledger->energy();
     r.simTime_s = run.simTime_s;
     r.stats = run.stats;
     r.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -53,6 +53,8 @@ struct MechanismRunResult {
     TrackingIndexes worst;
     double simTime_s = 0;
     RunStatistics stats;
+    // Where a <circuit>'s pump work went over the run (physics/CircuitEnergy.h); none without one.
+    std::optional<CircuitEnergy> energy;
 };
 
 // Throws SimulationFailure ("actuator 'boom': P1 = ... at t = ..."), InputError for a reference

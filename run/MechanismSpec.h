@@ -41,6 +41,9 @@ struct MechanismActuatorSpec {
     // reference gives it through the linkage. Empty: that one.
     std::optional<TrajectorySpec> strokeOffset;
     std::string strokeWhere; // "FILE:LINE" of its <stroke>, for messages
+    // <stroke into_end_stop="true">: the reference may leave the stroke, driving the rod into its
+    // end stop (as an operator holding the lever does); else such a reference is refused.
+    bool strokeIntoEndStop = false;
     // The bench's convention (benchAsMechanism): strokeOffset is s_ref itself, from mid-stroke,
     // not an offset from the initial stroke.
     bool strokeFromMidStroke = false;

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 using namespace SimTK;
@@ -100,7 +101,7 @@ void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const Coor
             const MechanismActuatorSpec& a = spec.actuators[i];
             const double s = own[i] ? own[i]->sample(t).x_m : map.length(a.barrel, a.rod, q) - a.midLength_m;
             const double half = a.plant.actuator.halfStroke_m();
-            if (std::abs(s) < half) continue;
+            if (std::abs(s) < half || (k > 0 && own[i] && a.strokeIntoEndStop)) continue;
             if (k == 0)
                 throw InputError(a.midLengthWhere +
                                  ": expected a mid-stroke length that puts the initial pose within the stroke +-" +
@@ -123,10 +124,11 @@ void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const Coor
 class Sampler : public PeriodicEventHandler {
 public:
     Sampler(double Ts, const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers, MechanismLoadModel* model,
-            const MechanismSystem::SampleCallback& after)
-        : PeriodicEventHandler(Ts), handlers_(handlers), model_(model), after_(after), records_(handlers.size()),
-          strokes_(handlers.size()) {}
+            EnergyLedger* ledger, const MechanismSystem::SampleCallback& after)
+        : PeriodicEventHandler(Ts), handlers_(handlers), model_(model), ledger_(ledger), after_(after),
+          records_(handlers.size()), strokes_(handlers.size()) {}
     void handleEvent(State& s, Real, bool& shouldTerminate) const override {
+        if (ledger_) ledger_->at(s);
         for (std::size_t i = 0; i < handlers_.size(); ++i) records_[i] = handlers_[i]->sample(s);
         const std::vector<LoadSample>* loads = nullptr;
         if (model_) {
@@ -139,12 +141,14 @@ public:
         }
         for (std::size_t i = 0; i < handlers_.size(); ++i)
             if (!handlers_[i]->command(s, records_[i], loads ? (*loads)[i] : LoadSample{})) shouldTerminate = true;
+        if (ledger_) ledger_->at(s);
         if (after_ && !after_(s, std::lround(s.getTime() / getEventInterval()))) shouldTerminate = true;
     }
 
 private:
     const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers_;
     MechanismLoadModel* model_;
+    EnergyLedger* ledger_;
     const MechanismSystem::SampleCallback& after_;
     mutable std::vector<SampleRecord> records_;
     mutable std::vector<double> strokes_;
@@ -162,10 +166,11 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
     urdf_.addTo(matter_, &forces_);
     if (spec_.payload) addPayloadMass();
     Force::Gravity(forces_, matter_, spec_.gravity);
-    // The circuit's actuators start at its steady pressure with the valves centred
-    // (P1 + P2 = Ps + Pr there, and the push and pull they can give).
+    // The circuit's actuators start as if at the highest pressure it holds (P1 + P2 = Ps + Pr there,
+    // and the push and pull they can give): its steady pressure with the valves centred, or a
+    // load-sensing pump's cut-off, where its valves' check valves have held them.
     if (spec_.circuit) {
-        const double Ps = SupplyNode(spec_.circuit->supply).steadyPressure_Pa();
+        const double Ps = SupplyNode(spec_.circuit->supply).steadyPressure_Pa(std::numeric_limits<double>::infinity());
         for (std::size_t i : spec_.circuit->feeds) spec_.actuators[i].plant.actuator.supplyPressure_Pa = Ps;
     }
     addActuators();
@@ -201,6 +206,7 @@ void MechanismSystem::addCircuit() {
     if (!spec_.circuit) return;
     supply_ = HydraulicSupply(forces_, spec_.circuit->supply);
     for (std::size_t i : spec_.circuit->feeds) supply_.feed(actuators_[i]);
+    ledger_ = std::make_unique<EnergyLedger>(system_, supply_);
     circuitColumns_ = {"circuit.Ps", "circuit.Q_pump", "circuit.Q_relief", "circuit.Q_valves", "circuit.V_acc"};
 }
 
@@ -301,7 +307,7 @@ void MechanismSystem::addControllers(const std::vector<std::shared_ptr<SampleSin
             system_, actuators_[i], reference, controllers_[i], sensors_[i], a.controller.samplePeriod_s, sinks[i]));
     }
     system_.addEventHandler(
-        new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, loadModel_.get(), onSample_));
+        new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, loadModel_.get(), ledger_.get(), onSample_));
 }
 
 void MechanismSystem::makeJointColumns() {
@@ -336,6 +342,7 @@ State MechanismSystem::makeInitialState() {
     for (auto& c : controllers_) c->reset();
     for (auto& sensor : sensors_) sensor->reset();
     if (loadModel_) loadModel_->reset(s.getQ());
+    if (ledger_) ledger_->reset();
     return s;
 }
 

@@ -6,7 +6,8 @@
 // tracking its stroke reference: the kinematic map of the reference motion
 // (run/StrokeReference), or the actuator's own <stroke> reference. The controllers share one sample clock (the loader requires one
 // Ts): one periodic event handler samples them all, in the file's order, each as its own
-// ControllerEventHandler would, then calls the onSample callback. Separate handlers would fire
+// ControllerEventHandler would, then calls the onSample callback; a circuit's energy ledger sees
+// the state just before the commands and just after. Separate handlers would fire
 // at times that differ by rounding (k Ts against k' Ts'), so nothing could rely on their order. The model-based controllers' design model takes the actuator's
 // effective mass at the initial pose, (J M^-1 J^T)^-1, unless the file gives one.
 //
@@ -17,6 +18,7 @@
 #include <hydrosim/forces/HydraulicSupply.h>
 #include <hydrosim/run/ActuatorJacobian.h>
 #include <hydrosim/run/CoordinateMotion.h>
+#include <hydrosim/run/EnergyLedger.h>
 #include <hydrosim/run/KinematicMap.h>
 #include <hydrosim/run/MechanismLoadModel.h>
 #include <hydrosim/run/MechanismSpec.h>
@@ -49,6 +51,9 @@ public:
     const HydraulicActuator& actuator(std::size_t i) const { return actuators_.at(i); }
     // The supply circuit the scenario's <circuit> builds; an empty handle without one.
     const HydraulicSupply& supply() const { return supply_; }
+    bool hasCircuit() const { return spec_.circuit.has_value(); }
+    // The circuit's energy over the run, which the sampler and the simulation keep; null without one.
+    EnergyLedger* energyLedger() const { return ledger_.get(); }
     // The circuit's columns (circuitColumns) at s (Stage::Velocity): Ps [Pa], Q_pump, Q_relief,
     // Q_valves (what the valves draw) [m^3/s], V_acc [m^3, the accumulator's oil]; nothing without
     // a circuit.
@@ -123,6 +128,7 @@ private:
     SampleCallback onSample_;
     std::vector<double> effectiveMasses_, designMasses_, staticForces_;
     std::unique_ptr<MechanismLoadModel> loadModel_; // null when every controller is PI
+    std::unique_ptr<EnergyLedger> ledger_; // null without a circuit
     std::vector<std::string> jointColumns_;
     SimTK::State initialPose_; // at the initial pose, before any controller was added
 };

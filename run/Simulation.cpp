@@ -46,7 +46,8 @@ SimulationFailure::SimulationFailure(double t, const std::string& why, std::stri
 
 Integration integrate(SimTK::MultibodySystem& system, const SimTK::State& initial, const SimulationSpec& sim,
                       const std::vector<RunRecorder*>& recorders, const std::vector<std::string>& labels,
-                      const RunOptions& options, std::chrono::steady_clock::time_point wall0) {
+                      const RunOptions& options, std::chrono::steady_clock::time_point wall0,
+                      const std::function<void(const State&)>& afterEveryStep) {
     if (recorders.empty() || labels.size() != recorders.size())
         throw std::invalid_argument("integrate: one label per recorder, at least one");
     State s = initial;
@@ -69,10 +70,14 @@ Integration integrate(SimTK::MultibodySystem& system, const SimTK::State& initia
     // returns at every sample, which changes nothing in the integration.
     integ->setInternalStepLimit(RunRecorder::kMaxStepsBetweenSamples);
     stepper.setReportAllSignificantStates(true);
+    if (afterEveryStep) integ->setReturnEveryInternalStep(true);
     try {
         stepper.initialize(s);
+        if (afterEveryStep) afterEveryStep(integ->getState());
         while (!integ->isSimulationOver() && integ->getTime() < sim.duration_s) {
-            if (stepper.stepTo(sim.duration_s) == Integrator::ReachedStepLimit) {
+            const Integrator::SuccessfulStepStatus status = stepper.stepTo(sim.duration_s);
+            if (afterEveryStep) afterEveryStep(integ->getState());
+            if (status == Integrator::ReachedStepLimit) {
                 first.endProgress();
                 throw SimulationFailure(integ->getTime(),
                                         "the integrator took more than " +

@@ -8,6 +8,7 @@
 #include <hydrosim/input/ScenarioSpec.h>
 
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -77,9 +78,11 @@ struct Integration {
 // Integrates system from initial to sim.duration_s with sim's integrator, its samples going to
 // the recorders (each watching the integrator's budget and the wall time). Throws
 // SimulationFailure for the first failure in time, its reason prefixed by that recorder's label
-// ("actuator 'boom': "; "" for the bench's one).
+// ("actuator 'boom': "; "" for the bench's one). afterEveryStep, if given, sees the state at the
+// start and after every internal step of the integrator (which then returns at each).
 Integration integrate(SimTK::MultibodySystem& system, const SimTK::State& initial, const SimulationSpec& sim,
                       const std::vector<RunRecorder*>& recorders, const std::vector<std::string>& labels,
-                      const RunOptions& options, std::chrono::steady_clock::time_point wall0);
+                      const RunOptions& options, std::chrono::steady_clock::time_point wall0,
+                      const std::function<void(const SimTK::State&)>& afterEveryStep = {});
 
 } // namespace hydrosim

@@ -179,7 +179,7 @@ TEST(SupplyCircuit, BadParametersAreRefused) {
     EXPECT_THROW(HydraulicSupply(forces, p), std::invalid_argument);
 }
 
-// The shipped excavator on one 16 L/min pump (scenarios/mechanisms/excavator_pump.xml): its dig cycle
+// The shipped excavator on one 16 L/min compensated pump (scenarios/mechanisms/excavator_pump_compensated.xml): its dig cycle
 // asks for more than the pump gives for part of the time, so the pump delivers its maximum there
 // and the node falls; over the run the node's oil balances, the volume the pump delivered less
 // what the relief passed and the valves drew (trapezoids over timeseries.csv's rows) being what
@@ -189,7 +189,8 @@ TEST(SupplyCircuit, TheExcavatorOnOnePumpIsFlowLimitedAndItsNodeBalances) {
     const fs::path d = hydrosim::testing::scratch("SupplyCircuit", "excavator");
     const auto r =
         hydrosim::testing::runHydrosim("run " + std::string(HYDROSIM_SOURCE_DIR) +
-                                           "/scenarios/mechanisms/excavator_pump.xml --out " + (d / "out").string(),
+                                           "/scenarios/mechanisms/excavator_pump_compensated.xml --out " +
+                                           (d / "out").string(),
                                        d);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream csv(d / "out" / "timeseries.csv");

@@ -1,16 +1,22 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- excavator_pi on one supply (docs/plant.md "A shared supply"): the three cylinders fed by one
-     pressure-compensated pump (16 L/min, compensated at 16 MPa over 5 bar) through a 0.5 L node, a
-     relief valve at 17.5 MPa (30 L/min at 18.5 MPa), no accumulator, instead of each its own ideal
-     16 MPa. The dig cycle asks for up to 19 L/min: the pump's flow limit binds a quarter of the
-     time (26.5 %), the node falls to 10.5 MPa, and the worst actuator's Me rises from excavator_pi's 0.328 to
-     0.447 mm. timeseries.csv adds circuit.Ps, circuit.Q_pump, circuit.Q_relief, circuit.Q_valves,
-     circuit.V_acc.
-     The arm itself, as in excavator_pi: Reference mechanism 2 of docs/design/mechanisms.md: a three-cylinder excavator arm (boom, stick, bucket),
-     each joint driven by a C50/30 single-rod cylinder at 16 MPa under its own PI controller.
-     Reference: each joint 10 deg atan(sin(pi t/2))/(pi/4) about its initial angle, ramped in with
-     tau = 0.5 s, the stick against the boom and the bucket with it: a 4 s dig-like cycle (boom up
-     while the stick and bucket curl in, then back). -->
+<!-- excavator_pi on one load-sensing pump (docs/plant.md "A shared supply"): the three cylinders fed
+     through a 0.5 L node by one pump of 20 L/min that holds the node 30 bar above the highest
+     pressure an open valve feeds (its compensator cuts off at 16 MPa, 5 bar band), a relief valve
+     at 17.5 MPa (30 L/min at 18.5 MPa), no accumulator, instead of each its own ideal 16 MPa;
+     each valve holds its load with a check valve in its P port. The dig cycle asks for more than
+     20 L/min for 6.4 % of the run: the pump delivers its maximum and the node falls below the
+     loads' margin, and the flow goes where the valves' openings and the loads send it. Between,
+     the node stands 30 bar above the load instead of at 16 MPa: the pump's work over the 8 s is
+     9.1 kJ, 8.5 of them lost in the valves, against 18.5 and 17.2 on excavator_pump_compensated's
+     compensated pump. The valves' lower pressure drop lowers their flow gain under the same PI
+     gains, and the worst actuator's Me rises from excavator_pi's 0.328 to 1.26 mm (boom).
+     timeseries.csv adds circuit.Ps, circuit.Q_pump, circuit.Q_relief, circuit.Q_valves,
+     circuit.V_acc; summary.json "energy" where the pump's work went.
+     The arm itself, as in excavator_pi: Reference mechanism 2 of docs/design/mechanisms.md: a
+     three-cylinder excavator arm (boom, stick, bucket), each joint driven by a C50/30 single-rod
+     cylinder under its own PI controller. Reference: each joint 10 deg atan(sin(pi t/2))/(pi/4)
+     about its initial angle, ramped in with tau = 0.5 s, the stick against the boom and the bucket
+     with it: a 4 s dig-like cycle (boom up while the stick and bucket curl in, then back). -->
 <scenario name="excavator_pump">
   <mechanism urdf="excavator.urdf">
     <gravity x="0 m/s2" y="-9.81 m/s2" z="0 m/s2"/>
@@ -61,7 +67,7 @@
 
   <circuit feeds="boom stick bucket">
     <node volume="0.5 L"/>
-    <pump type="pressure_compensated" max_flow="16 L/min" compensator_pressure="16 MPa" band="5 bar"/>
+    <pump type="load_sensing" max_flow="20 L/min" margin="30 bar" compensator_pressure="16 MPa" band="5 bar"/>
     <relief cracking_pressure="17.5 MPa" rated_flow="30 L/min" override="1 MPa"/>
   </circuit>
 
