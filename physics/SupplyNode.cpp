@@ -68,7 +68,7 @@ SupplyNode::Powers SupplyNode::powers(double Ps, double PsDot, double loadSense)
 double SupplyNode::nodeStoredEnergy_J(double Ps) const {
     const double Pr = p_.returnPressure_Pa, V = p_.nodeVolume_m3;
     if (!fluid_.hasAir()) return V * (Ps - Pr) * (Ps - Pr) / (2 * p_.bulkModulus_Pa);
-    const int n = 400; // even; the integrand is smooth above zero absolute pressure
+    const int n = 4000; // even; the integrand is smooth above zero absolute pressure, steep below a few bar
     const double h = (Ps - Pr) / n;
     const auto f = [&](double p) { return (p - Pr) / fluid_.bulkModulus_Pa(p); };
     double sum = f(Pr) + f(Ps);

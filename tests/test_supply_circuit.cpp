@@ -9,6 +9,8 @@
 #include <hydrosim/forces/HydraulicActuator.h>
 #include <hydrosim/forces/HydraulicSupply.h>
 #include <hydrosim/physics/Fluid.h>
+#include <hydrosim/physics/ServoValve.h>
+#include <hydrosim/physics/SupplyNode.h>
 
 #include "CliHarness.h"
 
@@ -41,13 +43,16 @@ struct Circuit {
     // A bench cylinder (docs/design/plant.md) on a 10 kg slider, frictionless and without leakage,
     // its spool ideal, fed by the supply.
     void addCylinder() {
-        rods.emplace_back(matter.Ground(), SimTK::Transform(),
-                          SimTK::Body::Rigid(SimTK::MassProperties(10, SimTK::Vec3(0), SimTK::Inertia(1))),
-                          SimTK::Transform());
         ActuatorParameters a;
         a.friction = FrictionModel::None;
         a.internalLeakage_m3_per_s_Pa = 0;
         a.valve.order = 0;
+        addCylinder(a);
+    }
+    void addCylinder(const ActuatorParameters& a) {
+        rods.emplace_back(matter.Ground(), SimTK::Transform(),
+                          SimTK::Body::Rigid(SimTK::MassProperties(10, SimTK::Vec3(0), SimTK::Inertia(1))),
+                          SimTK::Transform());
         cylinders.push_back(std::make_unique<HydraulicActuator>(forces, matter.Ground(), SimTK::Vec3(-1, 0, 0),
                                                                 rods.back(), SimTK::Vec3(0), 1.0, a));
         supply.feed(*cylinders.back());
@@ -164,6 +169,146 @@ TEST(SupplyCircuit, AFlowLimitedPumpIsSharedAsTheValvesOpenings) {
     }
     EXPECT_NEAR(flows, 10 * kLpm, 1e-6 * 10 * kLpm);
     EXPECT_NEAR(c.supply.getDrawnFlow(c.state), flows, 1e-15);
+}
+
+// The energy balance at one instant (physics/CircuitEnergy.h), at a state far from any rest: a
+// load-sensing pump on a node with air and an accumulator, its relief open, feeding a single-rod
+// C50/30 with both leakages extending (xv = 0.3) and a bench cylinder retracting (xv = -0.6)
+// whose rod side, which its valve feeds, stands above the node, so that its check valve holds. The pump's power is the sum of
+// the others to rounding, each loss is >= 0, the rods' powers are (p~1 A1 - p~2 A2) s' as this
+// test computes them, and the load signal is the highest fed chamber's pressure.
+TEST(SupplyCircuit, ThePumpsPowerIsWhereItGoesAtAnyState) {
+    SupplyParameters p;
+    p.nodeVolume_m3 = 0.5e-3;
+    p.airFraction = 0.01;
+    p.pump.kind = PumpParameters::Kind::LoadSensing;
+    p.pump.maxFlow_m3_per_s = 20 * kLpm;
+    p.pump.compensatorPressure_Pa = 25e6;
+    p.pump.margin_Pa = 2e6;
+    p.relief = {true, 11e6, 20 * kLpm, 1e6};
+    p.accumulator = {true, 5e6, 0.5e-3, 1.3};
+    Circuit c(p);
+    ActuatorParameters a; // C50/30 (docs/design/mechanisms.md)
+    a.cylinder = CylinderType::SingleRod;
+    a.capArea_m2 = M_PI / 4 * 0.05 * 0.05;
+    a.annulusArea_m2 = a.capArea_m2 - M_PI / 4 * 0.03 * 0.03;
+    a.capDeadVolume_m3 = a.rodDeadVolume_m3 = 5e-5;
+    a.stroke_m = 0.2;
+    a.externalLeakage_m3_per_s_Pa = 1e-13;
+    a.valve.order = 0;
+    c.addCylinder(a);
+    ActuatorParameters b;
+    b.valve.order = 0;
+    c.addCylinder(b);
+    c.start(11.5e6);
+    c.cylinders[0]->setChamberPressures(c.state, 9e6, 3e6);
+    c.cylinders[1]->setChamberPressures(c.state, 4e6, 13e6);
+    c.cylinders[0]->setCommand(c.state, 3);
+    c.cylinders[1]->setCommand(c.state, -6);
+    c.rods[0].setOneU(c.state, 0, 0.05);
+    c.rods[1].setOneU(c.state, 0, -0.02);
+    c.rods[1].setOneQ(c.state, 0, 0.03);
+    c.system.realize(c.state, SimTK::Stage::Dynamics);
+    const CircuitPowers w = c.supply.getPowers(c.state);
+    ASSERT_EQ(w.actuators.size(), 2u);
+    EXPECT_GT(w.relief_W, 0);
+    EXPECT_GT(w.accumulatorStorage_W * w.nodeStorage_W, 0) << "the node and the gas charge together";
+    double sum = w.relief_W + w.nodeStorage_W + w.accumulatorStorage_W, scale = std::abs(w.pump_W);
+    const double areas[2][2] = {{a.area1_m2(), a.area2_m2()}, {b.area1_m2(), b.area2_m2()}};
+    for (std::size_t i = 0; i < 2; ++i) {
+        const ActuatorPowers& x = w.actuators[i];
+        const ActuatorReadout r = c.cylinders[i]->getReadout(c.state);
+        EXPECT_GE(x.valveLoss_W, 0) << i;
+        EXPECT_GT(x.leakageLoss_W, 0) << i;
+        EXPECT_NEAR(x.rod_W, (r.P1_Pa * areas[i][0] - r.P2_Pa * areas[i][1]) * r.strokeRate_m_per_s,
+                    1e-12 * std::abs(x.rod_W))
+            << i;
+        for (double v : {x.valveLoss_W, x.leakageLoss_W, x.rod_W, x.chamberStorage_W}) {
+            sum += v;
+            scale = std::max(scale, std::abs(v));
+        }
+    }
+    EXPECT_NEAR(w.pump_W, sum, 1e-12 * scale);
+    EXPECT_EQ(c.cylinders[1]->getReadout(c.state).supplyFlow_m3_per_s, 0) << "its P2 is above the node";
+    EXPECT_GT(c.cylinders[0]->getReadout(c.state).supplyFlow_m3_per_s, 0);
+    EXPECT_EQ(c.cylinders[1]->getReadout(c.state).fedPressure_Pa, 13e6) << "the load signal";
+    EXPECT_NEAR(c.supply.getPumpFlow(c.state), 20 * kLpm, 1e-15) << "13 MPa + 2 MPa of margin is far above the node";
+}
+
+// A check valve holds what the node cannot: a bench cylinder whose cap side is at 13 MPa, opened
+// towards it from a node at 10 MPa, draws nothing and its P1 does not fall; the same valve
+// without a supply of its own circuit (its own ideal 10 MPa source) would pass oil back.
+TEST(SupplyCircuit, AFedValvesCheckValveHoldsTheLoadAboveTheNode) {
+    SupplyParameters p;
+    p.nodeVolume_m3 = 1e-3;
+    p.pump.kind = PumpParameters::Kind::Fixed;
+    Circuit c(p);
+    c.addCylinder();
+    c.start(10e6);
+    c.cylinders[0]->setChamberPressures(c.state, 13e6, 3e6);
+    c.cylinders[0]->setCommand(c.state, 5);
+    c.system.realize(c.state, SimTK::Stage::Velocity);
+    const ActuatorReadout r = c.cylinders[0]->getReadout(c.state);
+    EXPECT_EQ(r.Q1_m3_per_s, 0);
+    EXPECT_GT(r.Q2_m3_per_s, 0) << "the rod side still drains to tank";
+    const ServoValve valve{ValveParameters()};
+    EXPECT_LT(valve.chamberFlows(0.5, 13e6, 3e6, 10e6, 0).Q1_m3_per_s, 0) << "without the check valve";
+}
+
+// A load-sensing pump (physics/SupplyNode.h): with every valve centred it stands by at its margin
+// above the tank, within its band; it holds the node at the load signal plus the margin; its
+// cut-off is the highest it holds; below the signal plus the margin less the band it gives all it has.
+TEST(SupplyCircuit, ALoadSensingPumpHoldsItsMarginAboveTheHighestLoad) {
+    SupplyParameters p;
+    p.pump.kind = PumpParameters::Kind::LoadSensing;
+    p.pump.maxFlow_m3_per_s = 20 * kLpm;
+    p.pump.compensatorPressure_Pa = 16e6;
+    p.pump.compensatorBand_Pa = 5e5;
+    p.pump.margin_Pa = 3e6;
+    const SupplyNode node(p);
+    EXPECT_NEAR(node.steadyPressure_Pa(0), 3e6, 5e5);
+    EXPECT_NEAR(node.steadyPressure_Pa(8e6), 11e6, 5e5);
+    EXPECT_NEAR(node.steadyPressure_Pa(INFINITY), 16e6, 5e5);
+    EXPECT_EQ(node.pumpFlow_m3_per_s(8e6 + 3e6 - 1.06 * 5e5, 8e6), 20 * kLpm);
+    EXPECT_EQ(node.pumpFlow_m3_per_s(8e6 + 3e6 + 0.06 * 5e5, 8e6), 0);
+    EXPECT_NEAR(node.pumpFlow_m3_per_s(15.8e6, 14e6), 0.4 * 20 * kLpm, 1e-15) << "the cut-off's, not 14 + 3 MPa's";
+}
+
+// The node's and the accumulator's stored energies as functions of Ps (physics/SupplyNode.h)
+// against this test's own Simpson quadrature of p~ dV from the tank up, dV = (V_s/b(p) + C_acc(p)) dp
+// with b(p) of docs/design/circuits.md and C_acc = V0 p0^(1/n)/(n p^(1+1/n)), for the adiabatic and
+// the isothermal gas, with and without air in the node; and, without air, the closed form
+// V_s Ps^2/(2 bl).
+TEST(SupplyCircuit, TheStoredEnergyIsTheIntegralOfPressureOverTheVolumeTaken) {
+    for (double n : {1.4, 1.0})
+        for (double air : {0.0, 0.02}) {
+            SupplyParameters p;
+            p.nodeVolume_m3 = 0.5e-3;
+            p.airFraction = air;
+            p.accumulator = {true, 4e6, 1e-3, n};
+            const SupplyNode node(p);
+            const double Ps = 14e6, bl = p.bulkModulus_Pa, a = air / (1 - air);
+            const auto dVdp = [&](double P) {
+                const double pa = P + kAtmosphere_Pa;
+                const double X = a * std::pow(kAtmosphere_Pa / pa, 1 / 1.4);
+                const double b = air > 0 ? bl * (1 + X) / (1 + X * bl / (1.4 * pa)) : bl;
+                const double C = pa > 4e6 ? 1e-3 * std::pow(4e6, 1 / n) / (n * std::pow(pa, 1 + 1 / n)) : 0;
+                return std::pair<double, double>{p.nodeVolume_m3 / b, C};
+            };
+            double node_J = 0, gas_J = 0;
+            const int N = 20000;
+            const double h = Ps / N;
+            for (int k = 0; k <= N; ++k) {
+                const double P = k * h, wgt = (k == 0 || k == N) ? 1 : (k % 2 ? 4 : 2);
+                const auto [v, c] = dVdp(P);
+                node_J += wgt * P * v * h / 3;
+                gas_J += wgt * P * c * h / 3;
+            }
+            EXPECT_NEAR(node.nodeStoredEnergy_J(Ps), node_J, 1e-6 * node_J) << "n " << n << " air " << air;
+            // The gas's integrand has a kink at the precharge: Simpson's rule is first order there.
+            EXPECT_NEAR(node.accumulatorStoredEnergy_J(Ps), gas_J, 1e-4 * gas_J) << "n " << n << " air " << air;
+            if (air == 0) EXPECT_NEAR(node.nodeStoredEnergy_J(Ps), 0.5e-3 * Ps * Ps / (2 * bl), 1e-12);
+        }
 }
 
 TEST(SupplyCircuit, BadParametersAreRefused) {
