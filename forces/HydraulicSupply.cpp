@@ -77,9 +77,7 @@ public:
     double reliefFlow(const State& s) const { return node_.reliefFlow_m3_per_s(pressure(s)); }
     double accumulatorOil(const State& s) const { return node_.accumulatorOil_m3(pressure(s)); }
 
-    double pressureRate(const State& s) const {
-        return node_.pressureRate(pressure(s), drawn(s), loadSense(s));
-    }
+    double pressureRate(const State& s) const { return node_.pressureRate(pressure(s), drawn(s), loadSense(s)); }
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override {
         forces_.updZDot(s)[zIndex_] = pressureRate(s) / scale_;
     }

@@ -33,15 +33,18 @@ void applyOverride(XMLElement& start, XmlOrigin& origin, const std::vector<std::
                    const std::string& attribute, const std::string& value, const std::string& setText) {
     XMLElement* e = &start;
     for (const std::string& part : elements) {
-        // "actuator[boom]": the <actuator name="boom">, which must exist (an override names it).
+        // "actuator[boom]": the <actuator name="boom">, which must exist (an override names it);
+        // a <stroke>, which names its actuator instead, by that: "stroke[boom]".
         const std::size_t open = part.find('[');
         if (open != std::string::npos && part.back() == ']' && open > 0) {
             const std::string name = part.substr(0, open), key = part.substr(open + 1, part.size() - open - 2);
+            const char* keyAttribute = name == "stroke" ? "actuator" : "name";
             XMLElement* c = e->FirstChildElement(name.c_str());
-            while (c && !(c->Attribute("name") && key == c->Attribute("name"))) c = c->NextSiblingElement(name.c_str());
+            while (c && !(c->Attribute(keyAttribute) && key == c->Attribute(keyAttribute)))
+                c = c->NextSiblingElement(name.c_str());
             if (!c)
-                throw InputError(setText + ": no <" + name + " name=\"" + shownText(key) + "\"> in <" + e->Name() +
-                                 ">");
+                throw InputError(setText + ": no <" + name + " " + keyAttribute + "=\"" + shownText(key) + "\"> in <" +
+                                 e->Name() + ">");
             e = c;
             continue;
         }
@@ -49,12 +52,16 @@ void applyOverride(XMLElement& start, XmlOrigin& origin, const std::vector<std::
         XMLElement* c = e->FirstChildElement(name.c_str());
         if (c && c->NextSiblingElement(name.c_str())) {
             // Several of them: taking the first would change one the user may not have meant.
+            const bool stroke = name == "stroke";
+            const char* keyAttribute = stroke ? "actuator" : "name";
             std::string names;
             int n = 0;
             for (const XMLElement* x = c; x; x = x->NextSiblingElement(name.c_str()), ++n)
-                names += std::string(n ? ", " : "") + (x->Attribute("name") ? shownText(x->Attribute("name")) : "?");
+                names += std::string(n ? ", " : "") +
+                         (x->Attribute(keyAttribute) ? shownText(x->Attribute(keyAttribute)) : "?");
             throw InputError(setText + ": <" + e->Name() + "> has " + std::to_string(n) + " <" + name + "> elements (" +
-                             names + "): address one by its name, " + name + "[NAME]");
+                             names + "): address one by its " + keyAttribute + ", " + name +
+                             (stroke ? "[ACTUATOR]" : "[NAME]"));
         }
         if (!c) {
             c = e->InsertNewChildElement(name.c_str());

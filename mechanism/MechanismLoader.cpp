@@ -517,8 +517,9 @@ void readCircuit(ElementReader& r, MechanismSpec& m) {
                         throw InputError(m.where + ": " + m.name() +
                                          " is required: how far above the highest load the pump holds the node");
                     if (!(pump.margin_Pa > pump.compensatorBand_Pa))
-                        failContradiction(m, {band}, "a margin above the compensator's band (" +
-                                                         formatQuantity(pump.compensatorBand_Pa, D::Pressure) + ")");
+                        failContradiction(m, {band},
+                                          "a margin above the compensator's band (" +
+                                              formatQuantity(pump.compensatorBand_Pa, D::Pressure) + ")");
                 }
             }
         });

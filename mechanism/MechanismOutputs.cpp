@@ -213,9 +213,9 @@ nlohmann::ordered_json energyJson(const CircuitEnergy& e, const MechanismSpec& s
     for (std::size_t k = 0; k < e.actuators.size(); ++k) {
         const A& a = e.actuators[k];
         actuators[s.actuators[s.circuit->feeds[k]].name] = {{"rod_work_J", a.rodWork_J},
-                                                              {"valve_loss_J", a.valveLoss_J},
-                                                              {"leakage_loss_J", a.leakageLoss_J},
-                                                              {"stored_change_J", a.chamberStored_J}};
+                                                            {"valve_loss_J", a.valveLoss_J},
+                                                            {"leakage_loss_J", a.leakageLoss_J},
+                                                            {"stored_change_J", a.chamberStored_J}};
     }
     j["actuators"] = actuators;
     return j;
@@ -224,18 +224,16 @@ nlohmann::ordered_json energyJson(const CircuitEnergy& e, const MechanismSpec& s
 std::string energyTable(const CircuitEnergy& e, const MechanismSpec& s) {
     using A = CircuitEnergy::Actuator;
     char buf[256];
-    std::string out =
-        "  energy [kJ]   pump work   rod work  valve loss  relief loss  leakage loss  stored change\n";
+    std::string out = "  energy [kJ]   pump work   rod work  valve loss  relief loss  leakage loss  stored change\n";
     for (std::size_t k = 0; k < e.actuators.size(); ++k) {
         const A& a = e.actuators[k];
         std::snprintf(buf, sizeof buf, "  %-13s %9s %10.4f %11.4f %12s %13.4f %14.4f\n",
-                      s.actuators[s.circuit->feeds[k]].name.c_str(), "", a.rodWork_J * 1e-3, a.valveLoss_J * 1e-3,
-                      "", a.leakageLoss_J * 1e-3, a.chamberStored_J * 1e-3);
+                      s.actuators[s.circuit->feeds[k]].name.c_str(), "", a.rodWork_J * 1e-3, a.valveLoss_J * 1e-3, "",
+                      a.leakageLoss_J * 1e-3, a.chamberStored_J * 1e-3);
         out += buf;
     }
-    std::snprintf(buf, sizeof buf,
-                  "  %-13s %9.4f %10.4f %11.4f %12.4f %13.4f %14.4f   (node %.4f, accumulator %.4f)\n", "circuit",
-                  e.pumpWork_J * 1e-3, e.total(&A::rodWork_J) * 1e-3, e.total(&A::valveLoss_J) * 1e-3,
+    std::snprintf(buf, sizeof buf, "  %-13s %9.4f %10.4f %11.4f %12.4f %13.4f %14.4f   (node %.4f, accumulator %.4f)\n",
+                  "circuit", e.pumpWork_J * 1e-3, e.total(&A::rodWork_J) * 1e-3, e.total(&A::valveLoss_J) * 1e-3,
                   e.reliefLoss_J * 1e-3, e.total(&A::leakageLoss_J) * 1e-3, e.storedChange_J() * 1e-3,
                   e.nodeStored_J * 1e-3, e.accumulatorStored_J * 1e-3);
     out += buf;

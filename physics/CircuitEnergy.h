@@ -52,9 +52,7 @@ struct CircuitEnergy {
         return w;
     }
     // The change of stored energy: node, accumulator and every actuator's chambers.
-    double storedChange_J() const {
-        return nodeStored_J + accumulatorStored_J + total(&Actuator::chamberStored_J);
-    }
+    double storedChange_J() const { return nodeStored_J + accumulatorStored_J + total(&Actuator::chamberStored_J); }
     double residual_J() const {
         return pumpWork_J - reliefLoss_J - total(&Actuator::rodWork_J) - total(&Actuator::valveLoss_J) -
                total(&Actuator::leakageLoss_J) - storedChange_J();

@@ -6,8 +6,8 @@
 namespace hydrosim {
 
 TwoChamberCylinder::TwoChamberCylinder(const ActuatorParameters& p)
-    : fluid_(p.bulkModulus_Pa, p.airFraction, p.airPolytropicIndex), A1_(p.area1_m2()),
-      A2_(p.area2_m2()), Arod_(A1_ - A2_), V1mid_(p.chamber1MidVolume_m3()), V2mid_(p.chamber2MidVolume_m3()),
+    : fluid_(p.bulkModulus_Pa, p.airFraction, p.airPolytropicIndex), A1_(p.area1_m2()), A2_(p.area2_m2()),
+      Arod_(A1_ - A2_), V1mid_(p.chamber1MidVolume_m3()), V2mid_(p.chamber2MidVolume_m3()),
       Ci_(p.internalLeakage_m3_per_s_Pa), Ce_(p.externalLeakage_m3_per_s_Pa) {}
 
 void TwoChamberCylinder::volumes(double x, double& V1, double& V2) const {
@@ -34,8 +34,7 @@ void TwoChamberCylinder::powers(double P1, double P2, double x, double v, double
     const double p1 = P1 - Pr, p2 = P2 - Pr, dP = P1 - P2;
     out.leakageLoss_W = Ci_ * dP * dP + Ce_ * (P1 * p1 + P2 * p2);
     out.rod_W = (p1 * A1_ - p2 * A2_) * v;
-    out.chamberStorage_W =
-        p1 * V1 / fluid_.bulkModulus_Pa(P1) * P1dot + p2 * V2 / fluid_.bulkModulus_Pa(P2) * P2dot;
+    out.chamberStorage_W = p1 * V1 / fluid_.bulkModulus_Pa(P1) * P1dot + p2 * V2 / fluid_.bulkModulus_Pa(P2) * P2dot;
 }
 
 } // namespace hydrosim

@@ -306,8 +306,8 @@ void MechanismSystem::addControllers(const std::vector<std::shared_ptr<SampleSin
         handlers_.push_back(std::make_unique<ControllerEventHandler>(
             system_, actuators_[i], reference, controllers_[i], sensors_[i], a.controller.samplePeriod_s, sinks[i]));
     }
-    system_.addEventHandler(
-        new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, loadModel_.get(), ledger_.get(), onSample_));
+    system_.addEventHandler(new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, loadModel_.get(),
+                                        ledger_.get(), onSample_));
 }
 
 void MechanismSystem::makeJointColumns() {

@@ -12,6 +12,8 @@
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
 
+#include "CliHarness.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -163,4 +165,22 @@ TEST(CircuitScenarios, OnAFlowLimitedPumpEachCylinderMovesAsItsValvesShareOfTheF
         EXPECT_GT(moved[i], 0.05 * pumped) << "this cylinder hardly moves while the pump is limited";
         EXPECT_NEAR(passed[i], filled[i], 1e-3 * std::abs(passed[i]));
     }
+}
+
+// boom_relief.xml's stroke reference leaves the stroke on purpose; without into_end_stop the
+// loader refuses it, saying where and how far; without the 0.5 % of air its plant carries, the
+// rod's rebound from the end stop takes the drained chamber below vacuum (exit 3), as the file says.
+TEST(CircuitScenarios, TheReliefScenarioDrivesIntoItsEndStopOnlyWhenItSaysSo) {
+    const fs::path d = hydrosim::testing::scratch("CircuitScenarios", "relief");
+    const std::string run = "run " + (kMechanisms / "boom_relief.xml").string() + " --out " + (d / "out").string();
+    const auto refused = hydrosim::testing::runHydrosim(run + " --set reference.stroke[boom].into_end_stop=false", d);
+    EXPECT_EQ(refused.exitCode, 2);
+    EXPECT_NE(refused.err.find("boom_relief.xml:46: <stroke>: expected a stroke reference within the stroke +-100 mm "
+                               "of actuator 'boom', got s = 100 mm at t = 1.116 s"),
+              std::string::npos)
+        << refused.err;
+    const auto dry = hydrosim::testing::runHydrosim(run + " --set actuator[boom].plant.fluid.air_fraction=0", d);
+    EXPECT_EQ(dry.exitCode, 3);
+    EXPECT_NE(dry.err.find("actuator 'boom': P2 = "), std::string::npos) << dry.err;
+    EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
 }

@@ -332,11 +332,10 @@ TEST(SupplyCircuit, BadParametersAreRefused) {
 TEST(SupplyCircuit, TheExcavatorOnOnePumpIsFlowLimitedAndItsNodeBalances) {
     namespace fs = std::filesystem;
     const fs::path d = hydrosim::testing::scratch("SupplyCircuit", "excavator");
-    const auto r =
-        hydrosim::testing::runHydrosim("run " + std::string(HYDROSIM_SOURCE_DIR) +
-                                           "/scenarios/mechanisms/excavator_pump_compensated.xml --out " +
-                                           (d / "out").string(),
-                                       d);
+    const auto r = hydrosim::testing::runHydrosim("run " + std::string(HYDROSIM_SOURCE_DIR) +
+                                                      "/scenarios/mechanisms/excavator_pump_compensated.xml --out " +
+                                                      (d / "out").string(),
+                                                  d);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream csv(d / "out" / "timeseries.csv");
     std::string line;
