@@ -3,7 +3,9 @@
 //   hydrosim run SCENARIO.xml [--out DIR] [--set PATH=VALUE ...]
 //   hydrosim compare normal|slow|boom|excavator|hexapod [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
 //   hydrosim test PATH... [--jobs N] [--junit FILE] [--update-baselines]
-//   hydrosim sweep SPEC.xml [--out DIR] [--jobs N] [--shard I/N]
+//   hydrosim sweep SPEC.xml [--out DIR] [--jobs N] [--shard I/N|slurm:N]
+//   hydrosim sweep SPEC.xml --slurm DIR [--tasks N] [--sbatch "OPTIONS"] [--submit | --resubmit]
+//   hydrosim sweep status DIR
 //   hydrosim sweep merge DIR... --out DIR
 // Exit codes: 0 success, 1 other failure (e.g. gnuplot; the data files are written; test: an
 // expectation does not hold), 2 bad input (nothing written), 3 simulation failure (compare:
@@ -24,6 +26,7 @@
 #include <hydrosim/input/XmlFile.h>
 #include <hydrosim/suite/JUnitReport.h>
 #include <hydrosim/suite/ScenarioSuite.h>
+#include <hydrosim/sweep/SlurmArray.h>
 #include <hydrosim/sweep/Sweep.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/Simulation.h>
@@ -33,12 +36,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
+#include <sstream>
 #include <system_error>
 #include <thread>
 #include <unistd.h>
@@ -266,9 +272,97 @@ int testCommand(const std::vector<std::string>& paths, unsigned jobs, const std:
     return errors ? kExitSimulationFailure : failed ? 1 : 0;
 }
 
-int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsigned jobs, const std::string& shard) {
+// `sweep SPEC --slurm DIR`'s options.
+struct SlurmOptions {
+    std::string dir, sbatch;
+    int tasks = 0; // 0: the samples, at most 4
+    bool submit = false, resubmit = false;
+};
+
+// `sweep status DIR`: each share of a --slurm folder; 0 when all are complete, else 1.
+int sweepStatusCommand(const std::vector<std::string>& args) {
+    using namespace hydrosim;
+    if (args.size() != 2) throw InputError("sweep status: expected one folder that hydrosim sweep --slurm wrote");
+    const SlurmPlan plan = readSlurmPlan(args[1]);
+    const std::vector<ShareStatus> status = slurmStatus(plan);
+    std::size_t complete = 0;
+    for (const ShareStatus& st : status) {
+        complete += st.complete();
+        std::printf("  share %d of %d: %s (%zu of %zu samples)%s%s\n", st.share, plan.shares,
+                    st.complete() ? "complete"
+                    : st.present  ? "incomplete"
+                                  : "missing",
+                    st.present, st.expected, st.why.empty() ? "" : ": ", st.why.c_str());
+    }
+    std::printf("hydrosim sweep status: %s, %zu of %d shares complete%s\n", plan.name.c_str(), complete, plan.shares,
+                complete == status.size() ? "" : "; rerun the others with --resubmit");
+    return complete == status.size() ? 0 : 1;
+}
+
+// `sweep SPEC --slurm DIR`: the job array's scripts, submitted with --submit, the missing shares
+// resubmitted with --resubmit.
+int sweepSlurmCommand(const hydrosim::Sweep& sweep, const std::string& specFile, const SlurmOptions& o) {
+    using namespace hydrosim;
+    SlurmPlan plan;
+    plan.dir = std::filesystem::absolute(o.dir);
+    plan.sweepFile = std::filesystem::absolute(specFile).string();
+    plan.name = sweep.spec().name;
+    plan.fingerprint = sweep.fingerprint();
+    plan.samples = sweep.samples().size();
+    const int tasks = o.tasks ? o.tasks : int(std::min<std::size_t>(plan.samples, 4));
+    if (tasks > int(plan.samples))
+        throw InputError("--tasks " + std::to_string(tasks) + ": expected at most the sweep's " +
+                         std::to_string(plan.samples) + " samples (a task per share of them)");
+    plan.shares = tasks;
+    plan.hydrosim = std::filesystem::read_symlink("/proc/self/exe").string();
+    std::istringstream words(o.sbatch);
+    for (std::string w; words >> w;) plan.sbatchOptions.push_back(w);
+    if (o.resubmit) {
+        const SlurmPlan written = readSlurmPlan(plan.dir);
+        if (written.fingerprint != plan.fingerprint)
+            throw InputError(o.dir + ": --resubmit: the folder holds another sweep's shares than " + specFile);
+        std::vector<int> missing;
+        for (const ShareStatus& st : slurmStatus(written))
+            if (!st.complete()) missing.push_back(st.share);
+        if (missing.empty()) {
+            std::printf("hydrosim sweep: every share of %s is complete: nothing to resubmit\n", o.dir.c_str());
+            return 0;
+        }
+        const auto [array, merge] = submitSlurm(written, missing);
+        std::printf("hydrosim sweep: resubmitted %zu share%s as array job %s, merge job %s after it\n", missing.size(),
+                    missing.size() == 1 ? "" : "s", array.c_str(), merge.c_str());
+        return 0;
+    }
+    writeSlurmScripts(plan);
+    std::printf("hydrosim sweep: %s (%zu samples) as %d array tasks: %s/{array.sbatch,merge.sbatch,README.txt}\n",
+                plan.name.c_str(), plan.samples, plan.shares, plan.dir.string().c_str());
+    if (o.submit) {
+        const auto [array, merge] = submitSlurm(plan);
+        std::printf("hydrosim sweep: submitted array job %s and merge job %s (after it)\n", array.c_str(),
+                    merge.c_str());
+    }
+    return 0;
+}
+
+// A --shard slurm:N task's share folder under outDir, and which job ran it (task.json, for `sweep
+// status`).
+std::string slurmTaskFolder(const std::string& outDir, int share, int shares) {
+    using namespace hydrosim;
+    const std::filesystem::path folder = std::filesystem::path(outDir) / shareFolderName(share, shares);
+    std::filesystem::create_directories(folder);
+    const char* job = std::getenv("SLURM_ARRAY_JOB_ID");
+    const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
+    nlohmann::ordered_json j{
+        {"job", job ? job : "?"}, {"task", task ? task : "?"}, {"share", share}, {"shares", shares}};
+    std::ofstream(folder / "task.json") << j.dump(2) << "\n";
+    return folder.string();
+}
+
+int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsigned jobs, const std::string& shard,
+                 const SlurmOptions& slurm) {
     using namespace hydrosim;
     jobs = defaultJobs(jobs);
+    if (!args.empty() && args.front() == "status") return sweepStatusCommand(args);
     auto report = [&](const SweepTotals& t) {
         std::printf("outputs: %s/{sweep.csv,sweep.json}", outDir.c_str());
         for (const std::string& p : t.plots) std::printf(", %s", p.c_str());
@@ -278,17 +372,35 @@ int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsig
     if (!args.empty() && args.front() == "merge") {
         if (args.size() < 2) throw InputError("sweep merge: expected the sweep folders to merge");
         if (outDir.empty()) throw InputError("sweep merge: expected --out DIR");
-        const std::vector<std::string> folders(args.begin() + 1, args.end());
+        std::vector<std::string> folders(args.begin() + 1, args.end());
+        if (folders.size() == 1 && std::filesystem::exists(std::filesystem::path(folders[0]) / "slurm.json")) {
+            // A --slurm folder: its shares, every one complete.
+            const SlurmPlan plan = readSlurmPlan(folders[0]);
+            const std::string missing = missingShares(slurmStatus(plan));
+            if (!missing.empty())
+                throw InputError("sweep merge: " + folders[0] + ": " + missing +
+                                 " incomplete: resubmit (hydrosim sweep " + plan.sweepFile + " --slurm " + folders[0] +
+                                 " --resubmit) before the merge");
+            folders.clear();
+            for (int k = 1; k <= plan.shares; ++k)
+                folders.push_back((plan.dir / "shares" / shareFolderName(k, plan.shares)).string());
+        }
         std::printf("hydrosim sweep: merging %zu folders into %s\n", folders.size(), outDir.c_str());
         report(mergeSweeps(folders, outDir));
         return 0;
     }
     if (args.size() != 1) throw InputError("sweep: expected one sweep file (or: sweep merge DIR... --out DIR)");
     int shardIndex = 1, shardCount = 1;
-    if (!shard.empty()) parseShard(shard, shardIndex, shardCount);
+    const int slurmShares = slurmShardCount(shard);
+    if (slurmShares) {
+        shardCount = slurmShares;
+        shardIndex = shareFromEnvironment(slurmShares);
+    } else if (!shard.empty()) parseShard(shard, shardIndex, shardCount);
     // Every sample's scenario(s) are loaded and checked before anything runs or is written.
     Sweep sweep(args.front());
+    if (!slurm.dir.empty()) return sweepSlurmCommand(sweep, args.front(), slurm);
     if (outDir.empty()) outDir = "out/sweep_" + sweep.spec().name;
+    if (slurmShares) outDir = slurmTaskFolder(outDir, shardIndex, shardCount);
     std::printf(
         "hydrosim sweep: %s (%s, %d samples, design %s, seed %llu, %zu run%s per sample) on %u parallel run%s%s\n",
         sweep.spec().name.c_str(), args.front().c_str(), sweep.spec().samples, toString(sweep.spec().design),
@@ -324,6 +436,7 @@ struct Options {
     bool verbose = false;
     std::string scenarioFile, outDir, trajectory, scenariosDir = HYDROSIM_SOURCE_DIR "/scenarios", junit, shard;
     std::vector<std::string> sets, testPaths, sweepArgs;
+    SlurmOptions slurm;
     double maxWall_s = INFINITY;
     unsigned jobs = 0;
     bool updateBaselines = false;
@@ -383,7 +496,23 @@ CLI::App* addSweep(CLI::App& app, Options& o) {
     sweep->add_option("--out", o.outDir, "output directory (default out/sweep_<name>; kept: a rerun resumes)");
     sweep->add_option("--jobs", o.jobs, "parallel runs (default: the number of cores, at most 4)")
         ->check(CLI::Range(1u, 1000u));
-    sweep->add_option("--shard", o.shard, "run only the samples with index % N == I - 1")->type_name("I/N");
+    sweep
+        ->add_option("--shard", o.shard,
+                     "run only the samples with index % N == I - 1; slurm:N: I from the job array's task "
+                     "(into DIR/share-I-of-N)")
+        ->type_name("I/N|slurm:N");
+    sweep->add_option("--slurm", o.slurm.dir, "write the sweep as a Slurm job array and its merge into this folder")
+        ->type_name("DIR");
+    sweep
+        ->add_option("--tasks", o.slurm.tasks,
+                     "with --slurm: the array's tasks, each a share of the samples (default: "
+                     "the samples, at most 4)")
+        ->check(CLI::Range(1, 100000));
+    sweep->add_option("--sbatch", o.slurm.sbatch,
+                      "with --slurm: sbatch options for both scripts, e.g. \"--time=10 "
+                      "--partition=short\"");
+    sweep->add_flag("--submit", o.slurm.submit, "with --slurm: submit the array and the merge after it");
+    sweep->add_flag("--resubmit", o.slurm.resubmit, "with --slurm: submit only the shares not complete, and a merge");
     return sweep;
 }
 
@@ -404,7 +533,7 @@ int runChosen(const Options& o, CLI::App& run, CLI::App& compare, CLI::App& test
         if (run) return runCommand(o.scenarioFile, o.outDir, o.sets, o.maxWall_s);
         if (compare) return compareCommand(o.trajectory, o.outDir, o.sets, o.scenariosDir, o.jobs, o.maxWall_s);
         if (test) return testCommand(o.testPaths, o.jobs, o.junit, o.updateBaselines);
-        if (sweep) return sweepCommand(o.sweepArgs, o.outDir, o.jobs, o.shard);
+        if (sweep) return sweepCommand(o.sweepArgs, o.outDir, o.jobs, o.shard, o.slurm);
     } catch (const hydrosim::InputError& e) {
         std::fprintf(stderr, "hydrosim: error: %s\n", e.what());
         return kExitBadInput;

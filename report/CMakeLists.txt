@@ -8,6 +8,7 @@ hydrosim_layer(report
     OutputSet.cpp
     M4Envelope.cpp
     RunEnvelopes.cpp
+    ChildProcess.cpp
     Gnuplot.cpp
     Plots.cpp
     MechanismPictures.cpp

@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/report/Gnuplot.h>
 
+#include <hydrosim/report/ChildProcess.h>
 #include <hydrosim/report/OutputFiles.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fcntl.h>
-#include <sys/wait.h>
+#include <stdexcept>
 #include <unistd.h>
 #include <vector>
 
@@ -22,40 +20,11 @@ bool isControl(char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7
 // Runs `gnuplot -e "outfile='<image>'" <script>` with dir as its working directory and returns its
 // exit status; its stdout and stderr are collected into output.
 int runGnuplot(const fs::path& dir, const std::string& script, const std::string& image, std::string& output) {
-    // Everything the child needs is built before fork: after it only async-signal-safe calls.
-    const std::string dirText = dir.string(), outArg = "outfile='" + image + "'";
-    const char* const argv[] = {"gnuplot", "-e", outArg.c_str(), script.c_str(), nullptr};
-    int pipeFd[2];
-    if (::pipe(pipeFd) != 0) throw PlotError(std::string("cannot create a pipe for gnuplot: ") + std::strerror(errno));
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        ::close(pipeFd[0]);
-        ::close(pipeFd[1]);
-        throw PlotError(std::string("cannot start gnuplot: ") + std::strerror(errno));
+    try {
+        return runProgram({"gnuplot", "-e", "outfile='" + image + "'", script}, dir, output);
+    } catch (const std::runtime_error& e) {
+        throw PlotError(e.what());
     }
-    if (pid == 0) {
-        ::dup2(pipeFd[1], STDOUT_FILENO);
-        ::dup2(pipeFd[1], STDERR_FILENO);
-        ::close(pipeFd[0]);
-        ::close(pipeFd[1]);
-        const int devNull = ::open("/dev/null", O_RDONLY);
-        if (devNull >= 0) ::dup2(devNull, STDIN_FILENO);
-        if (::chdir(dirText.c_str()) != 0) ::_exit(126);
-        ::execvp("gnuplot", const_cast<char* const*>(argv));
-        ::_exit(127); // the shell's "command not found"
-    }
-    ::close(pipeFd[1]);
-    char buf[4096];
-    for (;;) {
-        const ssize_t n = ::read(pipeFd[0], buf, sizeof buf);
-        if (n > 0) output.append(buf, std::size_t(n));
-        else if (n == 0 || errno != EINTR) break;
-    }
-    ::close(pipeFd[0]);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
-    if (WIFEXITED(status)) return WEXITSTATUS(status);
-    return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 // The last few lines of gnuplot's messages, on one line, for an error message.

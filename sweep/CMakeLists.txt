@@ -8,4 +8,5 @@ hydrosim_layer(sweep
     Sweep.cpp
     SweepOutputs.cpp
     SweepPlots.cpp
+    SlurmArray.cpp
   PUBLIC hydrosim::mechanism hydrosim::report hydrosim::run hydrosim::input nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
