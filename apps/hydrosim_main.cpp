@@ -396,8 +396,9 @@ int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsig
         shardCount = slurmShares;
         shardIndex = shareFromEnvironment(slurmShares);
     } else if (!shard.empty()) parseShard(shard, shardIndex, shardCount);
-    // Every sample's scenario(s) are loaded and checked before anything runs or is written.
-    Sweep sweep(args.front());
+    // Every sample's scenario(s) are loaded and checked before anything runs or is written. The
+    // Slurm tasks load the file by its absolute path, which the fingerprint holds: so does --slurm.
+    Sweep sweep(slurm.dir.empty() ? args.front() : std::filesystem::absolute(args.front()).string());
     if (!slurm.dir.empty()) return sweepSlurmCommand(sweep, args.front(), slurm);
     if (outDir.empty()) outDir = "out/sweep_" + sweep.spec().name;
     if (slurmShares) outDir = slurmTaskFolder(outDir, shardIndex, shardCount);

@@ -245,7 +245,9 @@ Sweep::Sweep(const std::string& file) : spec_(loadSweep(file)), samples_(generat
             if (hashedFiles.insert(r.sourceFile()).second) {
                 std::string text, why;
                 readInputFile(r.sourceFile(), text, why);
-                fp.add(r.sourceFile());
+                // Its name and text, not its path as spelled: the same sweep given by a relative or
+                // an absolute path (a Slurm task's), or from a moved folder, is the same sweep.
+                fp.add(fs::path(r.sourceFile()).filename().string());
                 fp.add(text);
             }
             r.sample = i;

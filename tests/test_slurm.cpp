@@ -105,8 +105,10 @@ TEST(SlurmArray, StatusAndMergeSeeAMissingShareUntilItIsRun) {
     const fs::path d = scratch("SlurmArray", "local");
     writeSweep(d, 6);
     const std::string spec = (d / "s.xml").string(), dir = (d / "sl").string();
-    const auto wrote =
-        runHydrosim("sweep " + spec + " --slurm " + dir + " --tasks 4 --sbatch \"--time=10 --nice=5\"", d);
+    // The sweep file as a user types it, relative to the working folder: the tasks load it by its
+    // absolute path, and the fingerprints must agree.
+    const auto wrote = runHydrosim("sweep s.xml --slurm " + dir + " --tasks 4 --sbatch \"--time=10 --nice=5\"", d,
+                                   "cd " + d.string() + " &&");
     ASSERT_EQ(wrote.exitCode, 0) << wrote.err;
     const std::string array = slurp(d / "sl" / "array.sbatch");
     EXPECT_NE(array.find("#SBATCH --array=1-4\n"), std::string::npos) << array;
@@ -137,7 +139,9 @@ TEST(SlurmArray, StatusAndMergeSeeAMissingShareUntilItIsRun) {
     ASSERT_EQ(runHydrosim(task, d, arrayEnv(0, 0, 1, 1, "3")).exitCode, 0);
     EXPECT_EQ(runHydrosim("sweep status " + dir, d).exitCode, 0);
     ASSERT_EQ(runHydrosim("sweep merge " + dir + " --out " + dir + "/merged", d).exitCode, 0);
-    ASSERT_EQ(runHydrosim("sweep " + spec + " --jobs 1 --out " + (d / "local").string(), d).exitCode, 0);
+    // Here too by its relative path: sweep.json's fingerprint is the same as the tasks'.
+    ASSERT_EQ(
+        runHydrosim("sweep s.xml --jobs 1 --out " + (d / "local").string(), d, "cd " + d.string() + " &&").exitCode, 0);
     expectSameSweep(d / "local", d / "sl" / "merged");
 
     const auto outside = runHydrosim(task, d);
