@@ -177,7 +177,8 @@ std::string arrayJob(const fs::path& slurmDir, std::size_t submission) {
 } // namespace
 
 // On a one-node Slurm started here: the 8 samples as 4 array tasks and the merge after them give
-// sweep.csv and sweep.json identical to --jobs 1 here. Then as 2 tasks of 4 samples: task 2
+// sweep.csv and sweep.json identical to --jobs 1 here, and so does the array submitted by hand as
+// --array=0-3 or 0-6:2. Then as 2 tasks of 4 samples: task 2
 // cancelled with scancel once its first sample is written is reported by `sweep status` as
 // cancelled with 1 of its 4 samples; --resubmit runs only share 2, which resumes from that sample,
 // and its merge gives the same files again.
@@ -207,6 +208,21 @@ TEST(SlurmArray, OnAOneNodeSlurmTheArrayAndItsMergeGiveTheLocalSweep) {
     ASSERT_TRUE(waitFor([&] { return fs::exists(four / "merged" / "sweep.json"); }, 120))
         << runHydrosim("sweep status " + four.string(), d, slurmEnv).out;
     expectSameSweep(d / "local", four / "merged");
+
+    // The same array script submitted by hand with other numberings: each task still finds its share.
+    for (const char* numbering : {"0-3", "0-6:2"}) {
+        SCOPED_TRACE(numbering);
+        const fs::path by = d / (std::string("by") + (numbering[2] == '6' ? "step" : "zero"));
+        ASSERT_EQ(runHydrosim("sweep " + spec + " --slurm " + by.string() + " --tasks 4", d).exitCode, 0);
+        ASSERT_EQ(
+            std::system(
+                (slurmEnv + " sbatch --quiet --array=" + numbering + " " + (by / "array.sbatch").string()).c_str()),
+            0);
+        ASSERT_TRUE(waitFor([&] { return runHydrosim("sweep status " + by.string(), d, slurmEnv).exitCode == 0; }, 120))
+            << runHydrosim("sweep status " + by.string(), d, slurmEnv).out;
+        ASSERT_EQ(runHydrosim("sweep merge " + by.string() + " --out " + (by / "merged").string(), d).exitCode, 0);
+        expectSameSweep(d / "local", by / "merged");
+    }
 
     const fs::path two = d / "two";
     ASSERT_EQ(runHydrosim("sweep " + spec + " --slurm " + two.string() + " --tasks 2 --submit", d, slurmEnv).exitCode,
