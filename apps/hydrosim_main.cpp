@@ -390,6 +390,12 @@ int sweepCommand(const std::vector<std::string>& args, std::string outDir, unsig
         return 0;
     }
     if (args.size() != 1) throw InputError("sweep: expected one sweep file (or: sweep merge DIR... --out DIR)");
+    if (slurm.dir.empty() && (slurm.tasks || slurm.submit || slurm.resubmit || !slurm.sbatch.empty()))
+        throw InputError("sweep: --tasks, --sbatch, --submit and --resubmit go with --slurm DIR");
+    if (!slurm.dir.empty() && !shard.empty())
+        throw InputError("sweep: --slurm DIR cuts the samples into shares itself: expected no --shard with it");
+    if (slurm.submit && slurm.resubmit)
+        throw InputError("sweep: expected --submit (every share) or --resubmit (the incomplete ones), not both");
     int shardIndex = 1, shardCount = 1;
     const int slurmShares = slurmShardCount(shard);
     if (slurmShares) {

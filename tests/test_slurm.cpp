@@ -144,6 +144,10 @@ TEST(SlurmArray, StatusAndMergeSeeAMissingShareUntilItIsRun) {
         runHydrosim("sweep s.xml --jobs 1 --out " + (d / "local").string(), d, "cd " + d.string() + " &&").exitCode, 0);
     expectSameSweep(d / "local", d / "sl" / "merged");
 
+    const auto alone = runHydrosim("sweep " + spec + " --submit", d);
+    EXPECT_EQ(alone.exitCode, 2);
+    EXPECT_NE(alone.err.find("sweep: --tasks, --sbatch, --submit and --resubmit go with --slurm DIR"), std::string::npos)
+        << alone.err;
     const auto outside = runHydrosim(task, d);
     EXPECT_EQ(outside.exitCode, 2);
     EXPECT_NE(outside.err.find("--shard slurm:N: expected SLURM_ARRAY_TASK_ID in the environment"), std::string::npos)
