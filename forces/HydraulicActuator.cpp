@@ -235,8 +235,11 @@ public:
                 chambers_.pressureRates(P1, P2, x, v, q.Q1_m3_per_s, q.Q2_m3_per_s, P1dot, P2dot);
                 zdot[iP1_] = P1dot / scale;
                 zdot[iP2_] = P2dot / scale;
-                chambers_.powers(P1, P2, x, v, P1dot, P2dot, Pr, r.powers);
-                r.powers.valveLoss_W = ServoValve::throttlingLoss_W(xv, q, P1, P2, Ps, Pr);
+                // Only a circuit's energy ledger reads them: kept off the ideal supply's hot path.
+                if (supply_) {
+                    chambers_.powers(P1, P2, x, v, P1dot, P2dot, Pr, r.powers);
+                    r.powers.valveLoss_W = ServoValve::throttlingLoss_W(xv, q, P1, P2, Ps, Pr);
+                }
             }
         } else {
             // Reduced plant: P1 + P2 = Ps + Pr, each land sees half of Ps - Pr -+ PL.

@@ -50,7 +50,7 @@ struct ActuatorReadout {
     double endStopForce_N = 0, externalForce_N = 0;
     double supplyPressure_Pa = 0, supplyFlow_m3_per_s = 0; // what the valve sees and draws (P->A or P->B)
     double fedPressure_Pa = 0; // the valve's load signal (physics/ServoValve.h)
-    ActuatorPowers powers; // two-chamber plant only (physics/ActuatorPowers.h)
+    ActuatorPowers powers; // fed by a HydraulicSupply only, else zero (physics/ActuatorPowers.h)
     double pressureForce_N = 0; // P1 A1 - P2 A2 (reduced plant: PL A), extending positive
     double actuatorForce_N = 0; // net force on the rod end along the line (extending positive)
 };
