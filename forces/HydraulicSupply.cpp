@@ -62,28 +62,34 @@ public:
     double pressure(const State& s) const { return scale_ * forces_.getZ(s)[zIndex_]; }
     double supplyPressure_Pa(const State& s) const override { return pressure(s); }
     void setPressure(State& s, double Ps) const { forces_.updZ(s)[zIndex_] = Ps / scale_; }
-    double drawn(const State& s) const {
-        double q = 0;
-        for (const SupplyDraw* a : fed_) q += a->supplyReadout(s).supplyFlow_m3_per_s;
-        return q;
+    // What the valves draw in all [m^3/s] and the load-sensing signal, the highest pressure an
+    // open valve feeds (Pr with all centred) [Pa]: one pass over the fed actuators.
+    struct Draw {
+        double flow_m3_per_s, signal_Pa;
+    };
+    Draw draw(const State& s) const {
+        Draw d{0, params().returnPressure_Pa};
+        for (const SupplyDraw* a : fed_) {
+            const ActuatorReadout& r = a->supplyReadout(s);
+            d.flow_m3_per_s += r.supplyFlow_m3_per_s;
+            d.signal_Pa = std::max(d.signal_Pa, r.fedPressure_Pa);
+        }
+        return d;
     }
-    // The load-sensing signal: the highest pressure an open valve feeds, Pr with all centred.
-    double loadSense(const State& s) const {
-        double p = params().returnPressure_Pa;
-        for (const SupplyDraw* a : fed_) p = std::max(p, a->supplyReadout(s).fedPressure_Pa);
-        return p;
-    }
-    double pumpFlow(const State& s) const { return node_.pumpFlow_m3_per_s(pressure(s), loadSense(s)); }
+    double drawn(const State& s) const { return draw(s).flow_m3_per_s; }
+    double pumpFlow(const State& s) const { return node_.pumpFlow_m3_per_s(pressure(s), draw(s).signal_Pa); }
     double reliefFlow(const State& s) const { return node_.reliefFlow_m3_per_s(pressure(s)); }
     double accumulatorOil(const State& s) const { return node_.accumulatorOil_m3(pressure(s)); }
 
-    double pressureRate(const State& s) const { return node_.pressureRate(pressure(s), drawn(s), loadSense(s)); }
+    double pressureRate(const State& s) const {
+        const Draw d = draw(s);
+        return node_.pressureRate(pressure(s), d.flow_m3_per_s, d.signal_Pa);
+    }
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override {
         forces_.updZDot(s)[zIndex_] = pressureRate(s) / scale_;
     }
     CircuitPowers powers(const State& s) const {
-        const double signal = loadSense(s);
-        const SupplyNode::Powers n = node_.powers(pressure(s), pressureRate(s), signal);
+        const SupplyNode::Powers n = node_.powers(pressure(s), pressureRate(s), draw(s).signal_Pa);
         CircuitPowers c{n.pump_W, n.relief_W, n.nodeStorage_W, n.accumulatorStorage_W, {}};
         for (const SupplyDraw* a : fed_) c.actuators.push_back(a->supplyReadout(s).powers);
         return c;
