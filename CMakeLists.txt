@@ -7,6 +7,8 @@ project(hydrosim VERSION 0.2.0 LANGUAGES CXX)
 option(HYDROSIM_BUILD_APPS "Build the hydrosim and hydrosim-bench executables" ${PROJECT_IS_TOP_LEVEL})
 option(HYDROSIM_BUILD_TESTS "Build hydrosim's tests (needs the executables)" ${PROJECT_IS_TOP_LEVEL})
 option(HYDROSIM_INSTALL "Generate hydrosim's install rules and package config" ${PROJECT_IS_TOP_LEVEL})
+option(HYDROSIM_BUILD_PYTHON "Build the Python module hydrosim (pybind11-dev, python3-dev, python3-numpy)"
+       ${PROJECT_IS_TOP_LEVEL})
 set(HYDROSIM_SIMBODY_ROOT "" CACHE PATH
     "Install prefix of the Simbody to build against (tools/bootstrap's Release build); empty: the system's")
 
@@ -80,6 +82,22 @@ function(hydrosim_layer name)
   set_property(GLOBAL APPEND PROPERTY HYDROSIM_TARGETS hydrosim_${name})
 endfunction()
 
+# The Python module is a shared object that links the layers' static libraries, so they are
+# compiled position-independent (Debian's g++ makes position-independent executables anyway).
+if(HYDROSIM_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    # Debian's interpreter, the one python3-numpy, -pytest and -nbclient are installed for: a
+    # python3 first on PATH (pyenv's, a venv's) may have none of them. -DPython_EXECUTABLE=... chooses another.
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  hydrosim_find(Python 3.9 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  hydrosim_find(pybind11 2.6 CONFIG)
+  if(TARGET pybind11::module)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  endif()
+endif()
+
 add_subdirectory(physics)
 if(TARGET Eigen3::Eigen)
   add_subdirectory(control)
@@ -128,6 +146,10 @@ endif()
 
 if(HYDROSIM_BUILD_APPS AND TARGET hydrosim_hydrosim AND TARGET hydrosim_mechanism)
   add_subdirectory(apps)
+endif()
+
+if(HYDROSIM_BUILD_PYTHON AND TARGET pybind11::module AND TARGET hydrosim_hydrosim AND TARGET hydrosim_mechanism)
+  add_subdirectory(python)
 endif()
 
 if(HYDROSIM_BUILD_TESTS AND TARGET hydrosim_hydrosim AND TARGET hydrosim_mechanism AND TARGET hydrosim)

@@ -14,4 +14,22 @@ namespace hydrosim {
 std::unique_ptr<Controller> makeController(const ControllerComposition& c, const HydraulicDesignModel& model,
                                            double samplePeriod_s);
 
+// The blocks a composition names, on that design model, as makeController builds them: for a
+// program (or Python) that composes its own; null where the composition has none.
+std::unique_ptr<FrictionCompensation> makeFrictionCompensation(const ControllerComposition& c,
+                                                               const HydraulicDesignModel& model);
+std::unique_ptr<StateEstimator> makeStateEstimator(const ControllerComposition& c, const HydraulicDesignModel& model,
+                                                   double samplePeriod_s);
+std::unique_ptr<Adaptation> makeAdaptation(const ControllerComposition& c, const HydraulicDesignModel& model);
+
+// Blocks made elsewhere (a program's own, or Python's: python/) in place of the ones a composition
+// names; a null entry keeps the composition's. Only a model-based composition has blocks, and only
+// an adaptive one an adaptation (std::invalid_argument otherwise).
+struct BlockOverrides {
+    std::unique_ptr<StateEstimator> estimator;
+    std::unique_ptr<Adaptation> adaptation;
+};
+std::unique_ptr<Controller> makeController(const ControllerComposition& c, const HydraulicDesignModel& model,
+                                           double samplePeriod_s, BlockOverrides overrides);
+
 } // namespace hydrosim

@@ -143,7 +143,7 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
         watched.push_back(recorders.back().get());
         labels.push_back("actuator '" + a.name + "': ");
     }
-    MechanismSystem mechanism(spec, sinks);
+    MechanismSystem mechanism(spec, sinks, options.makeController);
     const std::vector<std::string> columns = mechanismColumns(mechanism);
     for (MechanismObserver* o : observers) o->begin(mechanism, columns);
     const long outputEvery =

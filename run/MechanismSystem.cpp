@@ -156,7 +156,8 @@ private:
 
 } // namespace
 
-MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<std::shared_ptr<SampleSink>>& sinks)
+MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<std::shared_ptr<SampleSink>>& sinks,
+                                 const ControllerMaker& maker)
     : spec_(spec), urdf_(*spec.urdf), map_(std::make_shared<const KinematicMap>(*spec.urdf)), motion_(motionOf(spec)),
       matter_(system_), forces_(system_) {
     if (sinks.size() != spec_.actuators.size())
@@ -177,7 +178,7 @@ MechanismSystem::MechanismSystem(const MechanismSpec& spec, const std::vector<st
     addCircuit();
     setInitialPose();
     makeLoadModel();
-    addControllers(sinks);
+    addControllers(sinks, maker);
     makeJointColumns();
 }
 
@@ -288,17 +289,19 @@ void MechanismSystem::makeLoadModel() {
     }
 }
 
-void MechanismSystem::addControllers(const std::vector<std::shared_ptr<SampleSink>>& sinks) {
+void MechanismSystem::addControllers(const std::vector<std::shared_ptr<SampleSink>>& sinks,
+                                     const ControllerMaker& maker) {
     for (std::size_t i = 0; i < spec_.actuators.size(); ++i) {
         const MechanismActuatorSpec& a = spec_.actuators[i];
         if (!std::isfinite(designMasses_[i]) && !a.controller.composition.isPI() && a.designMass_kg == 0)
             throw InputError(a.where + ": <actuator name='" + a.name +
                              "'>: the mechanism cannot move along this actuator at the initial pose, so it has no "
                              "effective mass for a design model: give design_mass=");
-        const HydraulicDesignModel model = a.controller.composition.isPI()
-                                               ? HydraulicDesignModel()
-                                               : HydraulicDesignModel(a.designPlant.actuator, designMass_kg(i));
-        controllers_.push_back(std::shared_ptr<Controller>(makeController(a.controller, model)));
+        const HydraulicDesignModel model = designModel(i);
+        std::unique_ptr<Controller> made;
+        if (maker) made = maker(i, a.name, a.controller, model);
+        controllers_.push_back(made ? std::shared_ptr<Controller>(std::move(made))
+                                    : std::shared_ptr<Controller>(makeController(a.controller, model)));
         sensors_.push_back(std::make_shared<Sensor>(a.sensor, spec_.simulation.seed + i));
         std::shared_ptr<const ReferenceTrajectory> reference = strokeReferences_[i];
         if (!reference)
@@ -324,6 +327,12 @@ void MechanismSystem::makeJointColumns() {
 double MechanismSystem::designMass_kg(std::size_t i) const {
     const double given = spec_.actuators.at(i).designMass_kg;
     return given > 0 ? given : designMasses_.at(i);
+}
+
+HydraulicDesignModel MechanismSystem::designModel(std::size_t i) const {
+    const MechanismActuatorSpec& a = spec_.actuators.at(i);
+    return a.controller.composition.isPI() ? HydraulicDesignModel()
+                                           : HydraulicDesignModel(a.designPlant.actuator, designMass_kg(i));
 }
 
 State MechanismSystem::makeInitialState() {

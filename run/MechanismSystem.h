@@ -27,6 +27,8 @@
 #include <hydrosim/forces/SimbodyAbi.h>
 
 #include <functional>
+#include <hydrosim/run/ControllerMaker.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,8 +37,10 @@ namespace hydrosim {
 
 class MechanismSystem {
 public:
-    // sinks: one per actuator (entries may be null), receiving its controller's samples.
-    MechanismSystem(const MechanismSpec& spec, const std::vector<std::shared_ptr<SampleSink>>& sinks);
+    // sinks: one per actuator (entries may be null), receiving its controller's samples; maker, if
+    // set, may make an actuator's controller in place of the scenario's (run/ControllerMaker.h).
+    MechanismSystem(const MechanismSpec& spec, const std::vector<std::shared_ptr<SampleSink>>& sinks,
+                    const ControllerMaker& maker = {});
     MechanismSystem(const MechanismSystem&) = delete;
     MechanismSystem& operator=(const MechanismSystem&) = delete;
 
@@ -69,6 +73,9 @@ public:
     // The design model's mass: the file's design_mass, else the effective mass at the initial pose
     // of the controllers' model of the mechanism (without a payload) [kg].
     double designMass_kg(std::size_t i) const;
+    // The design model actuator i's model-based controller takes (its design plant at that mass);
+    // the default model for a PI, which takes none.
+    HydraulicDesignModel designModel(std::size_t i) const;
     // The pressure force that holds the initial pose at rest [N], extending positive.
     double staticForce_N(std::size_t i) const { return staticForces_.at(i); }
 
@@ -106,7 +113,8 @@ private:
     void setInitialPose(); // initialPose_, the effective masses and the static forces there
     void checkStaticForces() const; // InputError for a static force beyond its cylinder's
     void makeLoadModel(); // the controllers' load model (if any is model-based) and design masses
-    void addControllers(const std::vector<std::shared_ptr<SampleSink>>& sinks); // and the sampler
+    void addControllers(const std::vector<std::shared_ptr<SampleSink>>& sinks,
+                        const ControllerMaker& maker); // and the sampler
     void makeJointColumns();
 
     MechanismSpec spec_;

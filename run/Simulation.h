@@ -3,6 +3,7 @@
 // Runs a scenario to its end with the chosen Simbody integrator, records the controller's samples,
 // watches for divergence, and computes the tracking indexes over the reference's last period.
 #include <hydrosim/model/ControllerEventHandler.h>
+#include <hydrosim/run/ControllerMaker.h>
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/run/RowSink.h>
 #include <hydrosim/input/ScenarioSpec.h>
@@ -45,6 +46,8 @@ struct RunOptions {
     // If not empty, every output row goes to each of these as the run goes, and RunResult::rows
     // and signalValues stay empty (a sink that refuses a row stops the run: SimulationFailure).
     std::vector<RowSink*> rowSinks;
+    // If set, it may make each actuator's controller in place of the scenario's (run/ControllerMaker.h).
+    ControllerMaker makeController;
 };
 
 struct RunStatistics {

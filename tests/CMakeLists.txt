@@ -88,3 +88,19 @@ if(HYDROSIM_MIMALLOC)
            COMMAND ${CMAKE_COMMAND} -E env MIMALLOC_VERBOSE=1 $<TARGET_FILE:hydrosim> --help)
   set_tests_properties(Apps.TheExecutablesRunOnMimalloc PROPERTIES PASS_REGULAR_EXPRESSION "mimalloc: process init")
 endif()
+
+# The Python module (docs/python.md): pytest against the command-line hydrosim, with the package
+# imported from the build tree; and the example notebook executed top to bottom. Neither leaves a
+# cache or bytecode in the source tree.
+if(TARGET hydrosim_python)
+  set(hydrosim_python_env PYTHONPATH=${HYDROSIM_PYTHONPATH} PYTHONDONTWRITEBYTECODE=1 HYDROSIM_EXE=$<TARGET_FILE:hydrosim>
+      HYDROSIM_BUILD_DIR=${PROJECT_BINARY_DIR} HYDROSIM_PYTHON=${Python_EXECUTABLE}
+      HYDROSIM_PYTHON_INSTALL_DIR=${HYDROSIM_PYTHON_INSTALL_DIR} MPLBACKEND=Agg)
+  add_test(NAME Python.TheModuleRunsAsTheCommandDoes
+           COMMAND ${CMAKE_COMMAND} -E env ${hydrosim_python_env}
+                   ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME Python.TheExampleNotebookRunsTopToBottom
+           COMMAND ${CMAKE_COMMAND} -E env ${hydrosim_python_env}
+                   ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_notebook.py
+                   ${PROJECT_SOURCE_DIR}/examples/python/compare.ipynb ${CMAKE_CURRENT_BINARY_DIR}/notebook)
+endif()

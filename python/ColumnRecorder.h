@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// A run's output rows kept in memory as columns, for Python's numpy arrays (python/Module.cpp):
+// the bench's rows (as a RowSink: timeseries.csv's columns, t, x1d, y, ..., then the controller's
+// signals) or a mechanism's (as a MechanismObserver: its columns). The names and values are
+// timeseries.csv's, unrounded.
+#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/run/RowSink.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace hydrosim::python {
+
+// Columns of doubles, each rows() values long and contiguous (column-major).
+struct ColumnTable {
+    std::vector<std::string> names;
+    std::vector<double> data; // names.size() * rows
+    std::size_t rows = 0;
+    const double* column(std::size_t k) const { return data.data() + k * rows; }
+};
+
+class ColumnRecorder : public RowSink, public MechanismObserver {
+public:
+    void begin(const std::vector<std::string>& signalNames, double firstRow_s, double lastRow_s) override;
+    bool row(const SampleRecord& r, const double* signals) override;
+    void begin(const MechanismSystem& m, const std::vector<std::string>& columns) override;
+    bool row(const MechanismSystem& m, const SimTK::State& s, const double* values) override;
+    // After the run: the rows as columns (one transposition, not a copy per value from Python).
+    ColumnTable take();
+
+private:
+    std::vector<std::string> names_;
+    std::vector<double> rowMajor_, scratch_;
+};
+
+} // namespace hydrosim::python

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "LoadedScenario.h"
+
+#include <hydrosim/input/InputError.h>
+#include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/input/XmlFile.h>
+#include <hydrosim/mechanism/MechanismLoader.h>
+#include <hydrosim/mechanism/MechanismOutputs.h>
+#include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/run/BenchMechanism.h>
+#include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/run/Simulation.h>
+
+namespace hydrosim::python {
+
+namespace {
+
+// summary.json's text as the command writes it (report/OutputFiles.cpp's writeSummary).
+std::string jsonText(const nlohmann::ordered_json& j) {
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
+} // namespace
+
+LoadedScenario::LoadedScenario(const std::string& file, const std::vector<std::string>& sets) {
+    std::string text, why;
+    if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
+    std::vector<Override> overrides;
+    for (const std::string& s : sets) overrides.push_back(parseOverride(s));
+    if (isMechanismScenario(text)) mechanism_ = parseMechanismScenario(text, file, overrides);
+    else {
+        bench_ = parseScenario(text, file, overrides);
+        mechanism_ = benchAsMechanism(*bench_);
+    }
+}
+
+std::vector<std::string> LoadedScenario::actuatorNames() const {
+    std::vector<std::string> names;
+    for (const MechanismActuatorSpec& a : mechanism_.actuators) names.push_back(a.name);
+    return names;
+}
+
+HydraulicDesignModel LoadedScenario::designModel(std::size_t i) const {
+    if (i >= mechanism_.actuators.size()) throw std::out_of_range("no actuator " + std::to_string(i));
+    const MechanismSystem built(mechanism_, std::vector<std::shared_ptr<SampleSink>>(mechanism_.actuators.size()));
+    return built.designModel(i);
+}
+
+RunOutput LoadedScenario::run(const ControllerMaker& maker, const std::vector<std::string>& labels) const {
+    ColumnRecorder recorder;
+    RunOptions options;
+    options.makeController = maker;
+    RunOutput out;
+    if (bench_) {
+        ScenarioSpec spec = *bench_;
+        if (!labels.empty() && !labels.front().empty()) spec.controller.composition.name = labels.front();
+        options.rowSinks = {&recorder};
+        const RunResult r = runScenario(spec, options);
+        out.summaryJson = jsonText(summaryJson(r));
+        out.table = summaryTable(r);
+    } else {
+        MechanismSpec spec = mechanism_;
+        for (std::size_t i = 0; i < labels.size() && i < spec.actuators.size(); ++i)
+            if (!labels[i].empty()) spec.actuators[i].controller.composition.name = labels[i];
+        const MechanismRunResult r = runMechanism(spec, options, {&recorder});
+        out.mechanism = true;
+        out.summaryJson = jsonText(mechanismSummaryJson(r));
+        out.table = mechanismSummaryTable(r);
+    }
+    out.columns = recorder.take();
+    return out;
+}
+
+} // namespace hydrosim::python

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// A scenario file loaded as `hydrosim run` loads it (the bench's or a mechanism's, with --set
+// overrides and the same checks and InputErrors), and its runs, for the Python module
+// (python/Module.cpp): each run's columns in memory, its summary.json and its table as the command
+// writes them. No Python here: the module adapts it.
+#include "ColumnRecorder.h"
+
+#include <hydrosim/input/ScenarioSpec.h>
+#include <hydrosim/run/ControllerMaker.h>
+#include <hydrosim/run/MechanismSpec.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hydrosim::python {
+
+struct RunOutput {
+    bool mechanism = false;
+    ColumnTable columns; // timeseries.csv's
+    std::string summaryJson; // summary.json's text
+    std::string table; // what `hydrosim run` prints
+};
+
+class LoadedScenario {
+public:
+    // sets: "PATH=VALUE" as --set takes them.
+    LoadedScenario(const std::string& file, const std::vector<std::string>& sets);
+
+    bool isMechanism() const { return !bench_.has_value(); }
+    const std::string& name() const { return mechanism_.name; }
+    const std::string& sourceFile() const { return mechanism_.sourceFile; }
+    double duration_s() const { return mechanism_.simulation.duration_s; }
+    std::vector<std::string> actuatorNames() const;
+    // Actuator i's <controller>; std::out_of_range past the last.
+    const ControllerSpec& controller(std::size_t i) const { return mechanism_.actuators.at(i).controller; }
+    // The design model actuator i's model-based controller takes in a run (the mechanism built at
+    // its initial pose); the default model where its controller is a PI.
+    HydraulicDesignModel designModel(std::size_t i) const;
+
+    // One run. maker may put other controllers in place of the file's (run/ControllerMaker.h);
+    // labels[i], where given and not empty, names actuator i's controller in the outputs.
+    // Throws SimulationFailure as `hydrosim run` stops (nothing returned).
+    RunOutput run(const ControllerMaker& maker = {}, const std::vector<std::string>& labels = {}) const;
+
+private:
+    std::optional<ScenarioSpec> bench_; // a bench scenario's spec (mechanism_ is then its one slider)
+    MechanismSpec mechanism_;
+};
+
+} // namespace hydrosim::python
