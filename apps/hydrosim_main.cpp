@@ -200,13 +200,7 @@ unsigned defaultJobs(unsigned jobs) {
 int compareMechanismCommand(const std::string& mechanism, std::string outDir, const std::vector<std::string>& sets,
                             const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
     using namespace hydrosim;
-    const std::filesystem::path dir = MechanismComparison::available(mechanism, scenariosDir)
-                                          ? std::filesystem::path(scenariosDir)
-                                          : std::filesystem::path(scenariosDir) / "mechanisms";
-    if (!MechanismComparison::available(mechanism, dir))
-        throw InputError("compare: expected normal, slow or a mechanism with its four files " + mechanism +
-                         "_{ofalugre,ofac,esoc,pi}.xml in " + scenariosDir + " or " + dir.string() + ", got '" +
-                         mechanism + "' (no " + (dir / (mechanism + "_ofalugre.xml")).string() + ")");
+    const std::filesystem::path dir = MechanismComparison::folderOf(mechanism, scenariosDir);
     MechanismComparison comparison(mechanism, dir, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/compare_" + mechanism;
     OutputSet out(outDir, comparison.outputNames());

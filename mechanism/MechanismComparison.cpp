@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/mechanism/MechanismComparison.h>
 
+#include <hydrosim/input/InputError.h>
 #include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/report/DivergedRun.h>
 #include <hydrosim/report/Gnuplot.h>
@@ -59,6 +60,16 @@ private:
 bool MechanismComparison::available(const std::string& mechanism, const fs::path& dir) {
     std::error_code ec;
     return fs::is_regular_file(fileOf(dir, mechanism, kControllers[0]), ec);
+}
+
+fs::path MechanismComparison::folderOf(const std::string& mechanism, const fs::path& scenariosDir) {
+    if (available(mechanism, scenariosDir)) return scenariosDir;
+    const fs::path dir = scenariosDir / "mechanisms";
+    if (!available(mechanism, dir))
+        throw InputError("compare: expected normal, slow or a mechanism with its four files " + mechanism +
+                         "_{ofalugre,ofac,esoc,pi}.xml in " + scenariosDir.string() + " or " + dir.string() +
+                         ", got '" + mechanism + "' (no " + fileOf(dir, mechanism, kControllers[0]) + ")");
+    return dir;
 }
 
 MechanismComparison::MechanismComparison(const std::string& mechanism, const fs::path& dir,

@@ -42,6 +42,9 @@ class MechanismComparison {
 public:
     // Whether dir holds <mechanism>_ofalugre.xml (the file compare looks for first).
     static bool available(const std::string& mechanism, const std::filesystem::path& dir);
+    // Where compare looks for them under a scenarios folder: the folder itself if it holds them,
+    // else its mechanisms/; InputError naming both (and the other names compare takes) if neither.
+    static std::filesystem::path folderOf(const std::string& mechanism, const std::filesystem::path& scenariosDir);
 
     // Loads and checks the four files (each with all the overrides) before anything runs; throws
     // InputError naming the file, or the one whose actuators differ from the first's.

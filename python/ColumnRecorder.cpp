@@ -19,6 +19,7 @@ void ColumnRecorder::begin(const std::vector<std::string>& signalNames, double, 
         start = comma + 1;
     }
     scratch_.resize(kTimeseriesPlantColumns);
+    reserve();
 }
 
 bool ColumnRecorder::row(const SampleRecord& r, const double* signals) {
@@ -28,7 +29,10 @@ bool ColumnRecorder::row(const SampleRecord& r, const double* signals) {
     return true;
 }
 
-void ColumnRecorder::begin(const MechanismSystem&, const std::vector<std::string>& columns) { names_ = columns; }
+void ColumnRecorder::begin(const MechanismSystem&, const std::vector<std::string>& columns) {
+    names_ = columns;
+    reserve();
+}
 
 bool ColumnRecorder::row(const MechanismSystem&, const SimTK::State&, const double* values) {
     rowMajor_.insert(rowMajor_.end(), values, values + names_.size());

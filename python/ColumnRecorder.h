@@ -23,6 +23,8 @@ struct ColumnTable {
 
 class ColumnRecorder : public RowSink, public MechanismObserver {
 public:
+    // expectedRows: the run's row count, if known, so that the rows are never moved as they come.
+    explicit ColumnRecorder(std::size_t expectedRows = 0) : expectedRows_(expectedRows) {}
     void begin(const std::vector<std::string>& signalNames, double firstRow_s, double lastRow_s) override;
     bool row(const SampleRecord& r, const double* signals) override;
     void begin(const MechanismSystem& m, const std::vector<std::string>& columns) override;
@@ -31,6 +33,9 @@ public:
     ColumnTable take();
 
 private:
+    void reserve() { rowMajor_.reserve(expectedRows_ * names_.size()); }
+
+    std::size_t expectedRows_;
     std::vector<std::string> names_;
     std::vector<double> rowMajor_, scratch_;
 };

@@ -12,6 +12,8 @@
 #include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Simulation.h>
 
+#include <cmath>
+
 namespace hydrosim::python {
 
 namespace {
@@ -48,7 +50,8 @@ HydraulicDesignModel LoadedScenario::designModel(std::size_t i) const {
 }
 
 RunOutput LoadedScenario::run(const ControllerMaker& maker, const std::vector<std::string>& labels) const {
-    ColumnRecorder recorder;
+    const SimulationSpec& sim = mechanism_.simulation;
+    ColumnRecorder recorder(static_cast<std::size_t>(std::ceil(sim.duration_s / sim.outputInterval_s)) + 2);
     RunOptions options;
     options.makeController = maker;
     RunOutput out;

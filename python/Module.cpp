@@ -137,29 +137,22 @@ std::string compareInto(const std::string& name, const std::string& outDir, cons
         Comparison c(name, scenariosDir, overridesOf(sets));
         return run(c);
     }
-    const std::filesystem::path dir = MechanismComparison::available(name, scenariosDir)
-                                          ? std::filesystem::path(scenariosDir)
-                                          : std::filesystem::path(scenariosDir) / "mechanisms";
-    if (!MechanismComparison::available(name, dir))
-        throw InputError("compare: expected normal, slow or a mechanism with its four files " + name +
-                         "_{ofalugre,ofac,esoc,pi}.xml in " + scenariosDir + " or " + dir.string() + ", got '" + name +
-                         "'");
-    MechanismComparison c(name, dir, overridesOf(sets));
+    MechanismComparison c(name, MechanismComparison::folderOf(name, scenariosDir), overridesOf(sets));
     return run(c);
 }
 
-// The sweep's samples run into outDir (resuming what is there), then sweep.csv and sweep.json
-// (the plots too, where gnuplot is there: a PlotError is not the data's); the number of runs
-// that diverged.
-std::size_t sweepInto(const std::string& file, const std::string& outDir, unsigned jobs) {
+// The sweep's samples run into outDir (the command's out/sweep_NAME if empty), resuming what is
+// there, then sweep.csv and sweep.json (and the plots where gnuplot draws them: a PlotError is
+// not the data's); the folder.
+std::string sweepInto(const std::string& file, std::string outDir, unsigned jobs) {
     Sweep sweep(file);
+    if (outDir.empty()) outDir = "out/sweep_" + sweep.spec().name;
     py::gil_scoped_release release;
     sweep.run(outDir, std::max(1u, jobs), 1, 1);
     try {
-        return writeSweepOutputs(outDir).runsDiverged;
-    } catch (const PlotError&) {
-        return writeSweepOutputs(outDir).runsDiverged;
-    }
+        writeSweepOutputs(outDir);
+    } catch (const PlotError&) {}
+    return outDir;
 }
 
 } // namespace

@@ -98,7 +98,8 @@ if(TARGET hydrosim_python)
       HYDROSIM_PYTHON_INSTALL_DIR=${HYDROSIM_PYTHON_INSTALL_DIR} MPLBACKEND=Agg)
   add_test(NAME Python.TheModuleRunsAsTheCommandDoes
            COMMAND ${CMAKE_COMMAND} -E env ${hydrosim_python_env}
-                   ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+                   ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/scratch/python ${CMAKE_CURRENT_SOURCE_DIR}/python)
   add_test(NAME Python.TheExampleNotebookRunsTopToBottom
            COMMAND ${CMAKE_COMMAND} -E env ${hydrosim_python_env}
                    ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_notebook.py

@@ -36,7 +36,7 @@ bool isCited(const fs::path& p) {
 std::vector<fs::path> citingFiles(const fs::path& root) {
     std::vector<fs::path> files = {root / "README.md", root / "CONTRIBUTING.md", root / "CMakeLists.txt"};
     for (const char* dir : {"physics", "control", "forces", "model", "input", "run", "report", "mechanism", "suite",
-                            "sweep", "apps", "tests", "examples", "cmake", "scenarios", "docs", "tools"})
+                            "sweep", "apps", "python", "tests", "examples", "cmake", "scenarios", "docs", "tools"})
         for (const auto& e : fs::recursive_directory_iterator(root / dir))
             if (e.is_regular_file() && (isCited(e.path()) || e.path().parent_path().filename() == "tools"))
                 files.push_back(e.path());

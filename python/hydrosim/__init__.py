@@ -24,14 +24,20 @@ from ._hydrosim import (  # noqa: F401  (the package's interface)
     LoadSample,
     Measurements,
     OutputError,
+    PressureChannelIdentifier,
     ReferenceSample,
     SimulationError,
     StateEstimator,
 )
 
+for _type in (Adaptation, Blocks, Controller, InputError, LoadSample, Measurements, OutputError,
+              PressureChannelIdentifier, ReferenceSample, SimulationError, StateEstimator):
+    _type.__module__ = "hydrosim"  # as users name them: hydrosim.InputError
+
 __all__ = [
     "load", "run", "compare", "sweep", "Scenario", "Result", "Blocks", "Measurements", "ReferenceSample",
-    "LoadSample", "Controller", "StateEstimator", "Adaptation", "InputError", "SimulationError", "OutputError",
+    "LoadSample", "Controller", "StateEstimator", "Adaptation", "PressureChannelIdentifier", "InputError",
+    "SimulationError", "OutputError",
 ]
 
 #: The scenarios that came with this build (the source tree's), used by compare() by default.
@@ -168,7 +174,8 @@ class Scenario:
         return self._core.sample_period_s(self._actuator(actuator))
 
     def design_mass_kg(self, actuator=None):
-        """The mass a model-based controller of this actuator is designed for (0 for PI's)."""
+        """The mass [kg] a model-based controller of this actuator is designed for (the design
+        model's default where the file's controller is a PI, which takes none)."""
         return self._core.design_mass_kg(self._actuator(actuator))
 
     def controller(self, actuator=None):
@@ -244,13 +251,13 @@ def compare(name, out=None, set=None, scenarios=None, jobs=None):
 
 
 def sweep(path, out=None, jobs=None):
-    """`hydrosim sweep PATH --out OUT`: the sweep's samples (resuming those already in out), then
-    sweep.csv; returns sweep.csv as a table."""
+    """`hydrosim sweep PATH --out OUT` (default out/sweep_NAME, as the command's): the sweep's
+    samples (resuming those already in out), then sweep.csv and sweep.json; returns sweep.csv as a
+    table."""
     import csv
 
-    out = _os.fspath(out) if out is not None else _os.path.join("out", "sweep_" + _os.path.splitext(
-        _os.path.basename(_os.fspath(path)))[0])
-    _core.sweep_into(_os.fspath(path), out, jobs or min(4, _os.cpu_count() or 1))
+    out = _core.sweep_into(_os.fspath(path), _os.fspath(out) if out is not None else "",
+                           jobs or min(4, _os.cpu_count() or 1))
     with open(_os.path.join(out, "sweep.csv"), newline="") as f:
         reader = csv.reader(f)
         header = next(reader)

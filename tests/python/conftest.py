@@ -3,12 +3,21 @@
 # importable from the build tree. HYDROSIM_EXE is the command-line hydrosim they compare with.
 import os
 import pathlib
+import shutil
 import subprocess
 
 import pytest
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = SOURCE_DIR / "scenarios"
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """As the C++ tests' scratch folders (tests/CliHarness.h): gone when every test passed, kept
+    (under --basetemp, build/tests/scratch/python) to look at when one failed."""
+    base = session.config.option.basetemp
+    if exitstatus == 0 and base:
+        shutil.rmtree(base, ignore_errors=True)
 
 
 @pytest.fixture(scope="session")

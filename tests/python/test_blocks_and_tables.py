@@ -179,3 +179,12 @@ def test_the_module_installs_into_the_interpreters_site_packages(tmp_path):
     where, me = p.stdout.split()
     assert pathlib.Path(where).is_relative_to(site)
     assert float(me) == hydrosim.run(SCENARIOS / "normal_pi.xml", set=SHORT).indexes["Me_mm"]
+
+
+def test_compare_refuses_what_the_command_refuses(hydrosim_exe, tmp_path):
+    code, _, err = run_cli(hydrosim_exe, "compare", "crane", "--out", tmp_path / "cli")
+    assert code == 2
+    with pytest.raises(hydrosim.InputError) as e:
+        hydrosim.compare("crane", out=tmp_path / "py")
+    assert err.strip() == "hydrosim: error: " + str(e.value)
+    assert not (tmp_path / "py").exists()  # nothing written
