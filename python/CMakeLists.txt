@@ -3,7 +3,7 @@
 # beside links to its .py files in BUILD/python/hydrosim, so that PYTHONPATH=BUILD/python imports
 # it from the build tree; `cmake --install` puts it into the interpreter's site-packages under the
 # install prefix (HYDROSIM_PYTHON_INSTALL_DIR).
-pybind11_add_module(hydrosim_python MODULE Module.cpp LoadedScenario.cpp ColumnRecorder.cpp PythonController.cpp
+pybind11_add_module(hydrosim_python MODULE Module.cpp PythonObject.h LoadedScenario.cpp ColumnRecorder.cpp PythonController.cpp
                     PythonStateEstimator.cpp PythonAdaptation.cpp)
 set(HYDROSIM_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/hydrosim")
 set_target_properties(hydrosim_python PROPERTIES OUTPUT_NAME _hydrosim LIBRARY_OUTPUT_DIRECTORY

@@ -27,30 +27,22 @@ Theta fourValues(const py::object& r, const char* method) {
 
 } // namespace
 
-PythonAdaptation::PythonAdaptation(py::object adaptation) : object_(std::move(adaptation)) {
-    for (const char* m : {"theta", "rates", "advance"})
-        if (!py::hasattr(object_, m))
-            throw py::type_error(std::string("an adaptation needs the method ") + m + "(); " +
-                                 py::repr(object_).cast<std::string>() + " has none");
-    hasReset_ = py::hasattr(object_, "reset");
-    if (py::hasattr(object_, "carries_payload")) carriesPayload_ = object_.attr("carries_payload")().cast<bool>();
-}
-
-PythonAdaptation::~PythonAdaptation() {
-    py::gil_scoped_acquire gil;
-    object_ = py::object();
+PythonAdaptation::PythonAdaptation(py::object adaptation)
+    : object_(std::move(adaptation), "an adaptation", {"theta", "rates", "advance"}) {
+    hasReset_ = object_.has("reset");
+    if (object_.has("carries_payload")) carriesPayload_ = object_.get().attr("carries_payload")().cast<bool>();
 }
 
 std::unique_ptr<Adaptation> PythonAdaptation::clone() const {
     py::gil_scoped_acquire gil;
-    return std::make_unique<PythonAdaptation>(py::module_::import("copy").attr("deepcopy")(object_));
+    return std::make_unique<PythonAdaptation>(object_.deepcopy());
 }
 
 void PythonAdaptation::reset() {
     if (!hasReset_) return;
     py::gil_scoped_acquire gil;
     try {
-        object_.attr("reset")();
+        object_.get().attr("reset")();
     } catch (py::error_already_set& e) {
         fail("reset", e);
     }
@@ -59,7 +51,7 @@ void PythonAdaptation::reset() {
 const Theta& PythonAdaptation::theta() const {
     py::gil_scoped_acquire gil;
     try {
-        theta_ = fourValues(object_.attr("theta")(), "theta");
+        theta_ = fourValues(object_.get().attr("theta")(), "theta");
     } catch (py::error_already_set& e) {
         fail("theta", e);
     }
@@ -69,7 +61,7 @@ const Theta& PythonAdaptation::theta() const {
 Theta PythonAdaptation::rates(const Regressor& phi, double e2) const {
     py::gil_scoped_acquire gil;
     try {
-        return fourValues(object_.attr("rates")(phi, e2), "rates");
+        return fourValues(object_.get().attr("rates")(phi, e2), "rates");
     } catch (py::error_already_set& e) {
         fail("rates", e);
     }
@@ -78,7 +70,7 @@ Theta PythonAdaptation::rates(const Regressor& phi, double e2) const {
 void PythonAdaptation::advance(const Theta& rates, double dt_s) {
     py::gil_scoped_acquire gil;
     try {
-        object_.attr("advance")(rates, dt_s);
+        object_.get().attr("advance")(rates, dt_s);
     } catch (py::error_already_set& e) {
         fail("advance", e);
     }

@@ -8,6 +8,8 @@
 //   reset() (optional)
 // A hydrosim C++ adaptation (Module.cpp's Adaptation) has them too, so a Python one can wrap it.
 // Each call takes the GIL; an exception stops the run with its traceback (SimulationFailure).
+#include "PythonObject.h"
+
 #include <hydrosim/control/adaptation/Adaptation.h>
 
 #include <pybind11/pybind11.h>
@@ -19,7 +21,6 @@ namespace py = pybind11;
 class PythonAdaptation : public Adaptation {
 public:
     explicit PythonAdaptation(py::object adaptation); // with the GIL held
-    ~PythonAdaptation() override;
 
     std::unique_ptr<Adaptation> clone() const override;
     void reset() override;
@@ -29,7 +30,7 @@ public:
     bool carriesPayload() const override { return carriesPayload_; }
 
 private:
-    py::object object_;
+    PythonObject object_;
     bool hasReset_ = false, carriesPayload_ = false;
     mutable Theta theta_{}; // the last theta() the object gave (the interface returns a reference)
 };

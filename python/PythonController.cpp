@@ -20,29 +20,23 @@ std::string PythonController::nameOf(const py::handle& controller) {
     return py::type::handle_of(controller).attr("__name__").cast<std::string>();
 }
 
-PythonController::PythonController(py::object controller) : object_(std::move(controller)) {
-    if (!py::hasattr(object_, "update") || !PyCallable_Check(object_.attr("update").ptr()))
-        throw py::type_error("a controller needs a method update(t, measurements) -> command [V]; " +
-                             py::repr(object_).cast<std::string>() + " has none");
-    name_ = nameOf(object_);
-    if (py::hasattr(object_, "signal_names"))
-        for (const py::handle n : object_.attr("signal_names")) signalNames_.push_back(py::str(n).cast<std::string>());
-}
-
-PythonController::~PythonController() {
-    py::gil_scoped_acquire gil;
-    object_ = py::object();
+PythonController::PythonController(py::object controller)
+    : object_(std::move(controller), "a controller (update(t, measurements) -> command [V])", {"update"}) {
+    name_ = nameOf(object_.get());
+    if (object_.has("signal_names"))
+        for (const py::handle n : object_.get().attr("signal_names"))
+            signalNames_.push_back(py::str(n).cast<std::string>());
 }
 
 std::unique_ptr<Controller> PythonController::clone() const {
     py::gil_scoped_acquire gil;
-    return std::make_unique<PythonController>(py::module_::import("copy").attr("deepcopy")(object_));
+    return std::make_unique<PythonController>(object_.deepcopy());
 }
 
 void PythonController::reset() {
     py::gil_scoped_acquire gil;
     try {
-        if (py::hasattr(object_, "reset")) object_.attr("reset")();
+        if (object_.has("reset")) object_.get().attr("reset")();
     } catch (py::error_already_set& e) {
         throw SimulationFailure(0.0,
                                 "the Python controller '" + name_ + "' raised in reset():\n" + formatPythonError(e));
@@ -52,7 +46,7 @@ void PythonController::reset() {
 double PythonController::update(const ControllerInput& in) {
     py::gil_scoped_acquire gil;
     try {
-        const py::object u = object_.attr("update")(in.t_s, in);
+        const py::object u = object_.get().attr("update")(in.t_s, in);
         return u.cast<double>();
     } catch (py::error_already_set& e) {
         throw SimulationFailure(in.t_s,
@@ -67,7 +61,7 @@ void PythonController::signalValues(double* out) const {
     if (signalNames_.empty()) return;
     py::gil_scoped_acquire gil;
     try {
-        const py::object values = object_.attr("signal_values")();
+        const py::object values = object_.get().attr("signal_values")();
         std::size_t k = 0;
         for (const py::handle v : values) {
             if (k == signalNames_.size()) break;

@@ -7,6 +7,8 @@
 // as the C++ controllers' signals are; name (else the class's name). A Python exception stops the
 // run: SimulationFailure at the sample's time, its reason the Python traceback. The slow path:
 // one Python call per sample (docs/python.md).
+#include "PythonObject.h"
+
 #include <hydrosim/control/Controller.h>
 
 #include <pybind11/pybind11.h>
@@ -18,7 +20,6 @@ namespace py = pybind11;
 class PythonController : public Controller {
 public:
     explicit PythonController(py::object controller); // with the GIL held
-    ~PythonController() override; // takes the GIL: the run may end on a thread without it
 
     std::string name() const override { return name_; }
     std::unique_ptr<Controller> clone() const override; // copy.deepcopy of the object
@@ -31,7 +32,7 @@ public:
     static std::string nameOf(const py::handle& controller);
 
 private:
-    py::object object_;
+    PythonObject object_;
     std::string name_;
     std::vector<std::string> signalNames_;
 };

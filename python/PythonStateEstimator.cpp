@@ -8,31 +8,25 @@
 
 namespace hydrosim::python {
 
-PythonStateEstimator::PythonStateEstimator(py::object estimator) : object_(std::move(estimator)) {
-    for (const char* m : {"start", "advance", "velocity", "velocity_rate", "pressure_acceleration"})
-        if (!py::hasattr(object_, m))
-            throw py::type_error(std::string("a state estimator needs the method ") + m + "(); " +
-                                 py::repr(object_).cast<std::string>() + " has none");
-    hasDisturbance_ = py::hasattr(object_, "disturbance");
-    hasReset_ = py::hasattr(object_, "reset");
-    if (!py::hasattr(object_, "identifier")) return;
-    const py::object id = object_.attr("identifier")();
+PythonStateEstimator::PythonStateEstimator(py::object estimator)
+    : object_(std::move(estimator), "a state estimator",
+              {"start", "advance", "velocity", "velocity_rate", "pressure_acceleration"}) {
+    hasDisturbance_ = object_.has("disturbance");
+    hasReset_ = object_.has("reset");
+    if (!object_.has("identifier")) return;
+    const py::object id = object_.get().attr("identifier")();
     if (id.is_none()) return;
     if (!py::isinstance<PressureChannelIdentifier>(id))
         throw py::type_error("a state estimator's identifier() returns None or a hydrosim PressureChannelIdentifier; " +
-                             py::repr(object_).cast<std::string>() + "'s returned " + py::repr(id).cast<std::string>());
+                             py::repr(object_.get()).cast<std::string>() + "'s returned " +
+                             py::repr(id).cast<std::string>());
     identifier_ = &id.cast<const PressureChannelIdentifier&>();
-}
-
-PythonStateEstimator::~PythonStateEstimator() {
-    py::gil_scoped_acquire gil;
-    object_ = py::object();
 }
 
 template <class... A> double PythonStateEstimator::call(const char* method, double t_s, A... args) const {
     py::gil_scoped_acquire gil;
     try {
-        const py::object r = object_.attr(method)(args...);
+        const py::object r = object_.get().attr(method)(args...);
         return r.is_none() ? 0.0 : r.cast<double>();
     } catch (py::error_already_set& e) {
         throw SimulationFailure(
@@ -44,7 +38,7 @@ template <class... A> double PythonStateEstimator::call(const char* method, doub
 
 std::unique_ptr<StateEstimator> PythonStateEstimator::clone() const {
     py::gil_scoped_acquire gil;
-    return std::make_unique<PythonStateEstimator>(py::module_::import("copy").attr("deepcopy")(object_));
+    return std::make_unique<PythonStateEstimator>(object_.deepcopy());
 }
 
 void PythonStateEstimator::reset() {

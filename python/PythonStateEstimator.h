@@ -11,6 +11,8 @@
 //   one of a C++ estimator it wraps, whose estimates the law then takes, or None
 // A hydrosim C++ estimator (Module.cpp's StateEstimator) has them too, so a Python one can wrap it.
 // Each call takes the GIL; an exception stops the run with its traceback (SimulationFailure).
+#include "PythonObject.h"
+
 #include <hydrosim/control/estimators/StateEstimator.h>
 
 #include <pybind11/pybind11.h>
@@ -22,7 +24,6 @@ namespace py = pybind11;
 class PythonStateEstimator : public StateEstimator {
 public:
     explicit PythonStateEstimator(py::object estimator); // with the GIL held
-    ~PythonStateEstimator() override;
 
     std::unique_ptr<StateEstimator> clone() const override;
     void reset() override;
@@ -38,7 +39,7 @@ private:
     // object.method(args...) as a double, with the GIL; t_s for a failure's time.
     template <class... A> double call(const char* method, double t_s, A... args) const;
 
-    py::object object_;
+    PythonObject object_;
     bool hasDisturbance_ = false, hasReset_ = false;
     // The object's identifier(), asked once (the signals it adds are fixed for the controller's
     // life): it lives in the object (a C++ estimator it holds), which this keeps alive.
