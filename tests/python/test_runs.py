@@ -22,7 +22,7 @@ def without_wall_time(summary):
 
 def test_every_shipped_scenario_gives_the_commands_summary_bit_for_bit(hydrosim_exe, tmp_path):
     files = shipped_scenarios()
-    assert len(files) >= 35, [f.name for f in files]
+    assert len(files) >= 36, [f.name for f in files]  # 36 at this writing: bench, mechanisms, paper_gains, retuned
 
     def cli(k):
         out = tmp_path / f"cli{k}"
@@ -219,3 +219,29 @@ def test_the_gil_is_released_while_cpp_integrates():
         counted += 1
     t.join()
     assert counted > 1000
+
+
+class Returning:
+    signal_names = ["a", "b"]
+
+    def __init__(self, command, signals=(0.0, 0.0)):
+        self.command, self.signals = command, signals
+
+    def update(self, t, m):
+        return self.command
+
+    def signal_values(self):
+        return list(self.signals)
+
+
+@pytest.mark.parametrize("controller, message", [
+    (Returning(None), "the Python controller 'Returning': update() returned no number (expected the command in V)"),
+    (Returning("1 V"), "the Python controller 'Returning': update() returned no number (expected the command in V)"),
+    (Returning(float("nan")), "the Returning controller's command is not finite (nan V)"),
+    (Returning(0.0, [1.0]), "the Python controller 'Returning': signal_values() gave 1 values for 2 signal_names"),
+])
+def test_a_python_controllers_bad_answer_stops_the_run_saying_which(controller, message):
+    s = hydrosim.load(SCENARIOS / "normal_pi.xml", set={"simulation.duration": "2.1 s"})
+    with pytest.raises(hydrosim.SimulationError) as e:
+        s.run(controller=controller)
+    assert str(e.value) == "simulation failed at t = 0.000000 s: " + message
