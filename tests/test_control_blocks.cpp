@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -599,5 +600,49 @@ TEST(ComposedController, ProjectionWithZeroGammaIsTheFrozenAdaptationBitForBit) 
         }
         EXPECT_TRUE(differs) << "the adapting controller gave the frozen one's commands";
         EXPECT_NE(adapting->theta(), b->theta());
+    }
+}
+
+// ---- blocks made elsewhere (ControllerFactory's BlockOverrides, what Python's blocks use) -------
+
+// A composition's own blocks, made apart and given back, run as the ones it builds; another
+// estimator given in their place is the one that runs; blocks a composition lacks are refused.
+TEST(ControllerFactory, BlocksGivenInPlaceOfTheCompositionsOwnRunAsThem) {
+    const HydraulicDesignModel m(ActuatorParameters{}, 30.0);
+    const Feed f;
+    for (const ControllerComposition& c : composedControllers()) {
+        SCOPED_TRACE(c.name + " on " + kindName(c.estimator));
+        const auto built = makeController(c, m, kTs);
+        const auto given =
+            makeController(c, m, kTs, BlockOverrides{makeStateEstimator(c, m, kTs), makeAdaptation(c, m)});
+        ControllerComposition slower = c;
+        if (auto* eso = std::get_if<ESOEstimatorParameters>(&slower.estimator)) eso->omega0_rad_per_s *= 0.5;
+        if (auto* paper = std::get_if<PaperEstimatorParameters>(&slower.estimator)) paper->omega0_rad_per_s *= 0.5;
+        const auto other = makeController(c, m, kTs, BlockOverrides{makeStateEstimator(slower, m, kTs), nullptr});
+        double u = 0, largestDifference = 0;
+        for (int k = 0; k < 3000; ++k) {
+            const ControllerInput in = f.at(k, u);
+            const double ua = built->update(in), ub = given->update(in), uo = other->update(in);
+            ASSERT_TRUE(sameBits(ua, ub)) << "sample " << k << ": " << ua << " vs " << ub;
+            largestDifference = std::max(largestDifference, std::abs(uo - ua));
+            u = ua;
+        }
+        EXPECT_GT(largestDifference, 1e-6) << "the estimator given in its place did not run";
+    }
+    const ControllerComposition pi = *namedComposition("PI"), esoc = *namedComposition("ESOC"),
+                                ofalugre = *namedComposition("OFALuGre");
+    try {
+        makeController(pi, m, kTs, BlockOverrides{makeStateEstimator(esoc, m, kTs), nullptr});
+        ADD_FAILURE() << "a PI took an estimator";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "controller 'PI': a PI law has no estimator or adaptation to replace");
+    }
+    try {
+        makeController(esoc, m, kTs, BlockOverrides{nullptr, makeAdaptation(ofalugre, m)});
+        ADD_FAILURE() << "ESOC's fixed friction model took an adaptation";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(),
+                     "controller 'ESOC': its friction model is fixed (no <adaptation>), so there is no "
+                     "adaptation to replace");
     }
 }
