@@ -9,6 +9,7 @@
 #include "PythonController.h"
 #include "PythonStateEstimator.h"
 
+#include <hydrosim/config.h>
 #include <hydrosim/control/ControllerFactory.h>
 #include <hydrosim/input/InputError.h>
 #include <hydrosim/input/ScenarioLoader.h>
@@ -160,6 +161,7 @@ std::string sweepInto(const std::string& file, std::string outDir, unsigned jobs
 PYBIND11_MODULE(_hydrosim, m) {
     m.doc() = "hydrosim's C++ core (use the package hydrosim)";
     m.attr("scenarios_dir") = HYDROSIM_SOURCE_DIR "/scenarios";
+    m.attr("version") = HYDROSIM_VERSION;
 
     static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
     static py::exception<SimulationFailure> simulationError(m, "SimulationError", PyExc_RuntimeError);

@@ -40,6 +40,8 @@ __all__ = [
     "SimulationError", "OutputError",
 ]
 
+__version__ = _core.version
+
 #: The scenarios that came with this build (the source tree's), used by compare() by default.
 SCENARIOS_DIR = _core.scenarios_dir
 

@@ -167,6 +167,11 @@ def test_a_python_controller_that_raises_stops_the_run_with_its_traceback():
     assert e.value.time_s == 0.25  # the sample (Ts = 0.5 ms) at which it raised
 
 
+def test_the_version_is_the_projects():
+    cmake = (SCENARIOS.parent / "CMakeLists.txt").read_text()
+    assert f"project(hydrosim VERSION {hydrosim.__version__} " in cmake
+
+
 def test_a_controller_without_update_is_refused_before_the_run():
     s = hydrosim.load(SCENARIOS / "normal_pi.xml")
     with pytest.raises(TypeError, match="update"):
