@@ -242,8 +242,7 @@ std::string MechanismComparison::table() const {
 void MechanismComparison::writeData(const fs::path& dir) const {
     for (const auto& r : runs_)
         if (r.result) writeMechanismSummary(dir / r.controller, *r.result);
-    writeTextFile(dir / "compare.json",
-                  json().dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+    writeTextFile(dir / "compare.json", jsonFileText(json()));
 }
 
 Comparison::PlotsWritten MechanismComparison::writePlots(const fs::path& dir) const {

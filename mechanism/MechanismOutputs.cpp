@@ -347,8 +347,7 @@ std::string mechanismSummaryTable(const MechanismRunResult& r) {
 }
 
 void writeMechanismSummary(const std::filesystem::path& dir, const MechanismRunResult& r) {
-    writeTextFile(dir / "summary.json",
-                  mechanismSummaryJson(r).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+    writeTextFile(dir / "summary.json", jsonFileText(mechanismSummaryJson(r)));
 }
 
 } // namespace hydrosim

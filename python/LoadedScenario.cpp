@@ -16,15 +16,6 @@
 
 namespace hydrosim::python {
 
-namespace {
-
-// summary.json's text as the command writes it (report/OutputFiles.cpp's writeSummary).
-std::string jsonText(const nlohmann::ordered_json& j) {
-    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
-}
-
-} // namespace
-
 LoadedScenario::LoadedScenario(const std::string& file, const std::vector<std::string>& sets) {
     std::string text, why;
     if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
@@ -60,7 +51,7 @@ RunOutput LoadedScenario::run(const ControllerMaker& maker, const std::vector<st
         if (!labels.empty() && !labels.front().empty()) spec.controller.composition.name = labels.front();
         options.rowSinks = {&recorder};
         const RunResult r = runScenario(spec, options);
-        out.summaryJson = jsonText(summaryJson(r));
+        out.summaryJson = jsonFileText(summaryJson(r));
         out.table = summaryTable(r);
     } else {
         MechanismSpec spec = mechanism_;
@@ -68,7 +59,7 @@ RunOutput LoadedScenario::run(const ControllerMaker& maker, const std::vector<st
             if (!labels[i].empty()) spec.actuators[i].controller.composition.name = labels[i];
         const MechanismRunResult r = runMechanism(spec, options, {&recorder});
         out.mechanism = true;
-        out.summaryJson = jsonText(mechanismSummaryJson(r));
+        out.summaryJson = jsonFileText(mechanismSummaryJson(r));
         out.table = mechanismSummaryTable(r);
     }
     out.columns = recorder.take();

@@ -132,7 +132,7 @@ std::string compareInto(const std::string& name, const std::string& outDir, cons
             comparison.writeData(out.staging());
         }
         out.commit();
-        return comparison.json().dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+        return jsonFileText(comparison.json());
     };
     if (name == "normal" || name == "slow") {
         Comparison c(name, scenariosDir, overridesOf(sets));

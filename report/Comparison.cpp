@@ -196,8 +196,7 @@ std::string Comparison::table() const {
 void Comparison::writeData(const fs::path& dir) const {
     for (const auto& r : runs_)
         if (r.result) writeSummary(dir / r.controller, *r.result);
-    writeTextFile(dir / "compare.json",
-                  json().dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+    writeTextFile(dir / "compare.json", jsonFileText(json()));
 }
 
 Comparison::PlotsWritten Comparison::writePlots(const fs::path& dir) const {

@@ -157,9 +157,12 @@ void writeTextFile(const std::filesystem::path& path, const std::string& content
     if (!f) throw OutputError("cannot write " + path.string() + ": " + std::strerror(errno));
 }
 
+std::string jsonFileText(const nlohmann::ordered_json& j) {
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
 void writeSummary(const std::filesystem::path& dir, const RunResult& r) {
-    writeTextFile(dir / "summary.json",
-                  summaryJson(r).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+    writeTextFile(dir / "summary.json", jsonFileText(summaryJson(r)));
 }
 
 } // namespace hydrosim

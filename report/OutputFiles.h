@@ -44,6 +44,9 @@ public:
 
 // Writes content into path (created or truncated); throws OutputError naming the path.
 void writeTextFile(const std::filesystem::path& path, const std::string& content);
+// The text of every JSON file hydrosim writes: indented by 2, non-UTF-8 text (a name, a path) with
+// U+FFFD in its place, a newline at the end.
+std::string jsonFileText(const nlohmann::ordered_json& j);
 // DIR/summary.json; non-UTF-8 text (a name, a path) is written with U+FFFD in its place.
 void writeSummary(const std::filesystem::path& dir, const RunResult& r);
 

@@ -2,6 +2,7 @@
 #include <hydrosim/suite/Expectations.h>
 
 #include <hydrosim/input/Units.h>
+#include <hydrosim/report/OutputFiles.h>
 
 #include <cmath>
 #include <cstdio>
@@ -119,7 +120,7 @@ std::string baselineText(const std::string& scenario, const nlohmann::ordered_js
     nlohmann::ordered_json j;
     j["scenario"] = scenario;
     j["indexes"] = summaryIndexes(summary);
-    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+    return jsonFileText(j);
 }
 
 } // namespace hydrosim

@@ -15,9 +15,7 @@ namespace hydrosim {
 namespace fs = std::filesystem;
 using namespace sweep_internal;
 
-std::string sweep_internal::dumped(const Json& j) {
-    return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
-}
+std::string sweep_internal::dumped(const Json& j) { return jsonFileText(j); }
 
 // Written whole or not at all: into a temporary file, then renamed.
 void sweep_internal::replaceFile(const fs::path& path, const std::string& content) {
