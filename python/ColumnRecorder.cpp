@@ -22,7 +22,13 @@ void ColumnRecorder::begin(const std::vector<std::string>& signalNames, double, 
     reserve();
 }
 
+bool ColumnRecorder::goOn() {
+    if (keepGoing_ && ++count_ % kAskEvery == 0 && !keepGoing_()) interrupted_ = true;
+    return !interrupted_;
+}
+
 bool ColumnRecorder::row(const SampleRecord& r, const double* signals) {
+    if (!goOn()) return false;
     timeseriesValues(r, scratch_.data());
     rowMajor_.insert(rowMajor_.end(), scratch_.begin(), scratch_.end());
     rowMajor_.insert(rowMajor_.end(), signals, signals + (names_.size() - kTimeseriesPlantColumns));
@@ -35,6 +41,7 @@ void ColumnRecorder::begin(const MechanismSystem&, const std::vector<std::string
 }
 
 bool ColumnRecorder::row(const MechanismSystem&, const SimTK::State&, const double* values) {
+    if (!goOn()) return false;
     rowMajor_.insert(rowMajor_.end(), values, values + names_.size());
     return true;
 }

@@ -40,9 +40,20 @@ HydraulicDesignModel LoadedScenario::designModel(std::size_t i) const {
     return built.designModel(i);
 }
 
-RunOutput LoadedScenario::run(const ControllerMaker& maker, const std::vector<std::string>& labels) const {
+RunOutput LoadedScenario::run(const ControllerMaker& maker, const std::vector<std::string>& labels,
+                              const std::function<bool()>& keepGoing) const {
     const SimulationSpec& sim = mechanism_.simulation;
-    ColumnRecorder recorder(static_cast<std::size_t>(std::ceil(sim.duration_s / sim.outputInterval_s)) + 2);
+    ColumnRecorder recorder(static_cast<std::size_t>(std::ceil(sim.duration_s / sim.outputInterval_s)) + 2, keepGoing);
+    try {
+        return runWith(recorder, maker, labels);
+    } catch (const SimulationFailure& e) {
+        if (recorder.interrupted()) throw RunInterrupted("interrupted at " + std::to_string(e.time_s()) + " s");
+        throw;
+    }
+}
+
+RunOutput LoadedScenario::runWith(ColumnRecorder& recorder, const ControllerMaker& maker,
+                                  const std::vector<std::string>& labels) const {
     RunOptions options;
     options.makeController = maker;
     RunOutput out;

@@ -10,12 +10,20 @@
 #include <hydrosim/run/ControllerMaker.h>
 #include <hydrosim/run/MechanismSpec.h>
 
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace hydrosim::python {
+
+// A run stopped because its caller asked (LoadedScenario::run's keepGoing).
+class RunInterrupted : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 struct RunOutput {
     bool mechanism = false;
@@ -41,11 +49,16 @@ public:
     HydraulicDesignModel designModel(std::size_t i) const;
 
     // One run. maker may put other controllers in place of the file's (run/ControllerMaker.h);
-    // labels[i], where given and not empty, names actuator i's controller in the outputs.
-    // Throws SimulationFailure as `hydrosim run` stops (nothing returned).
-    RunOutput run(const ControllerMaker& maker = {}, const std::vector<std::string>& labels = {}) const;
+    // labels[i], where given and not empty, names actuator i's controller in the outputs;
+    // keepGoing, if set, is asked now and then whether to go on (ColumnRecorder). Throws
+    // SimulationFailure as `hydrosim run` stops, RunInterrupted where keepGoing said no.
+    RunOutput run(const ControllerMaker& maker = {}, const std::vector<std::string>& labels = {},
+                  const std::function<bool()>& keepGoing = {}) const;
 
 private:
+    RunOutput runWith(ColumnRecorder& recorder, const ControllerMaker& maker,
+                      const std::vector<std::string>& labels) const;
+
     std::optional<ScenarioSpec> bench_; // a bench scenario's spec (mechanism_ is then its one slider)
     MechanismSpec mechanism_;
 };

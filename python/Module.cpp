@@ -108,8 +108,19 @@ std::shared_ptr<RunOutput> runLoaded(const LoadedScenario& scenario, const std::
                                             python::formatPythonError(e));
             }
         };
-    py::gil_scoped_release release;
-    return std::make_shared<RunOutput>(scenario.run(maker, labels));
+    // Ctrl-C stops a run as it stops Python code: asked every few hundred rows (with the GIL, which
+    // only the main thread's signals need), the KeyboardInterrupt then raised here.
+    const auto keepGoing = [] {
+        py::gil_scoped_acquire gil;
+        return PyErr_CheckSignals() == 0;
+    };
+    try {
+        py::gil_scoped_release release;
+        return std::make_shared<RunOutput>(scenario.run(maker, labels, keepGoing));
+    } catch (const python::RunInterrupted&) {
+        if (PyErr_Occurred()) throw py::error_already_set();
+        throw;
+    }
 }
 
 // A column of a run as a read-only numpy array over the run's memory, which it keeps alive.

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Runs from Python against the hydrosim command: the same summaries, the same timeseries, the same
 # errors; a Python controller's run; results that outlive their scenario.
+import _thread
 import concurrent.futures
 import gc
 import json
@@ -213,6 +214,17 @@ def test_four_threads_give_the_same_results_as_one_after_the_other():
         assert a.columns == b.columns, s
         for c in a.columns:
             assert np.array_equal(a[c], b[c]), (s, c)
+
+
+def test_ctrl_c_stops_a_run_as_it_stops_python_code():
+    s = hydrosim.load(SCENARIOS / "normal_ofalugre.xml")  # 50 s simulated: about a second of wall time
+    timer = threading.Timer(0.1, _thread.interrupt_main)  # what Ctrl-C does, from another thread
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        s.run()
+    timer.join()
+    whole = s.run()  # and the next run is whole: a row every 1 ms over the 50 s
+    assert whole.rows == 50000 and whole["t"][-1] == pytest.approx(49.999, abs=1e-9)
 
 
 def test_the_gil_is_released_while_cpp_integrates():
