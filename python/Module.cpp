@@ -120,6 +120,10 @@ std::shared_ptr<RunOutput> runLoaded(const LoadedScenario& scenario, const std::
     } catch (const python::RunInterrupted&) {
         if (PyErr_Occurred()) throw py::error_already_set();
         throw;
+    } catch (const SimulationFailure&) {
+        // A KeyboardInterrupt a Python controller met is still pending (PythonController::update).
+        if (PyErr_Occurred()) throw py::error_already_set();
+        throw;
     }
 }
 

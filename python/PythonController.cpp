@@ -49,6 +49,10 @@ double PythonController::update(const ControllerInput& in) {
         const py::object u = object_.get().attr("update")(in.t_s, in);
         return u.cast<double>();
     } catch (py::error_already_set& e) {
+        if (e.matches(PyExc_KeyboardInterrupt)) { // Ctrl-C while its Python ran: raised again after the run
+            e.restore();
+            throw SimulationFailure(in.t_s, "interrupted (KeyboardInterrupt in the Python controller '" + name_ + "')");
+        }
         throw SimulationFailure(in.t_s,
                                 "the Python controller '" + name_ + "' raised in update():\n" + formatPythonError(e));
     } catch (const py::cast_error&) {

@@ -227,6 +227,20 @@ def test_ctrl_c_stops_a_run_as_it_stops_python_code():
     assert whole.rows == 50000 and whole["t"][-1] == pytest.approx(49.999, abs=1e-9)
 
 
+class Interrupted:
+    def update(self, t, m):
+        if t >= 0.1:
+            raise KeyboardInterrupt  # as Ctrl-C arrives while the controller's Python runs
+        return 0.0
+
+
+def test_ctrl_c_inside_a_python_controller_is_a_keyboard_interrupt_too():
+    s = hydrosim.load(SCENARIOS / "normal_pi.xml", set={"simulation.duration": "2.1 s"})
+    with pytest.raises(KeyboardInterrupt):
+        s.run(controller=Interrupted())
+    assert s.run().rows == 2100
+
+
 def test_the_gil_is_released_while_cpp_integrates():
     s = hydrosim.load(SCENARIOS / "normal_ofalugre.xml", set={"simulation.duration": "4.1 s"})
     counted = 0
