@@ -152,7 +152,7 @@ void writeSlurmScripts(const SlurmPlan& p) {
     j["hydrosim"] = p.hydrosim;
     j["sbatch_options"] = p.sbatchOptions;
     j["submissions"] = old.is_object() && old.contains("submissions") ? old["submissions"] : Json::array();
-    replaceFile(p.dir / "slurm.json", dumped(j));
+    replaceFile(p.dir / "slurm.json", jsonFileText(j));
     const std::string n = std::to_string(p.shares), dir = p.dir.string();
     replaceFile(p.dir / "array.sbatch",
                 "#!/bin/sh\n"
@@ -303,7 +303,7 @@ std::pair<std::string, std::string> submitSlurm(const SlurmPlan& p, const std::v
         } catch (const std::runtime_error&) {}
     }
     j["submissions"].push_back({{"array_job", arrayId}, {"merge_job", mergeId}, {"shares", shares}});
-    replaceFile(p.dir / "slurm.json", dumped(j));
+    replaceFile(p.dir / "slurm.json", jsonFileText(j));
     return {arrayId, mergeId};
 }
 

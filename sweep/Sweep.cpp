@@ -59,7 +59,7 @@ void openSweepFolder(const fs::path& dir, const Sweep& sweep) {
                              sweep.spec().file + " gives " + sweep.fingerprint() +
                              "): use another --out, or remove the folder");
     } else {
-        replaceFile(dir / "sweep_plan.json", dumped(sweep.plan()));
+        replaceFile(dir / "sweep_plan.json", jsonFileText(sweep.plan()));
     }
 }
 
@@ -293,7 +293,7 @@ Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, in
             if (r.controller + 1 != perSample) return;
             const std::size_t i = r.sample;
             const Json j = sampleJson(*this, i, results, t + 1 - perSample, o.runsDiverged);
-            replaceFile(sampleFile(dir, i), dumped(j));
+            replaceFile(sampleFile(dir, i), jsonFileText(j));
             ++o.ran;
             if (onSample) onSample(i, j);
         });

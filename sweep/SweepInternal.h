@@ -18,7 +18,6 @@ namespace hydrosim::sweep_internal {
 
 using Json = nlohmann::ordered_json;
 
-std::string dumped(const Json& j);
 // Written whole or not at all: into a temporary file, then renamed.
 void replaceFile(const std::filesystem::path& path, const std::string& content);
 bool readJson(const std::filesystem::path& path, Json& j);

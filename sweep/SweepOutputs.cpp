@@ -15,8 +15,6 @@ namespace hydrosim {
 namespace fs = std::filesystem;
 using namespace sweep_internal;
 
-std::string sweep_internal::dumped(const Json& j) { return jsonFileText(j); }
-
 // Written whole or not at all: into a temporary file, then renamed.
 void sweep_internal::replaceFile(const fs::path& path, const std::string& content) {
     const fs::path tmp = path.string() + ".tmp";
@@ -282,7 +280,7 @@ SweepTotals writeSweepOutputs(const fs::path& dir) {
     t.samples = l.samples;
     t.samplesPresent = l.results.size();
     replaceFile(dir / "sweep.csv", csvText(l));
-    replaceFile(dir / "sweep.json", dumped(summaryOf(l, t.runsDiverged)));
+    replaceFile(dir / "sweep.json", jsonFileText(summaryOf(l, t.runsDiverged)));
     t.plots = drawSweepPlots(dir, l);
     return t;
 }
@@ -303,10 +301,10 @@ SweepTotals mergeSweeps(const std::vector<std::string>& folders, const fs::path&
     if (fs::exists(out / "sweep_plan.json") &&
         (!readJson(out / "sweep_plan.json", old) || old.value("fingerprint", "") != fp))
         throw InputError(out.string() + ": holds another sweep: use another --out, or remove the folder");
-    replaceFile(out / "sweep_plan.json", dumped(parts.front().plan));
+    replaceFile(out / "sweep_plan.json", jsonFileText(parts.front().plan));
     for (std::size_t k = 0; k < parts.size(); ++k)
         for (const auto& [i, j] : parts[k].results)
-            if (!fs::exists(sampleFile(out, i))) replaceFile(sampleFile(out, i), dumped(j));
+            if (!fs::exists(sampleFile(out, i))) replaceFile(sampleFile(out, i), jsonFileText(j));
     return writeSweepOutputs(out);
 }
 
