@@ -39,16 +39,19 @@
 #include <hydrosim/run/PoseAssembly.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/run/OutputColumns.h>
+#include <hydrosim/run/RunObserver.h>
 #include <hydrosim/run/ScenarioParts.h>
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/run/StaticForces.h>
 #include <hydrosim/run/UrdfMechanism.h>
 
+#include <hydrosim/report/MechanismFrameRecorder.h>
 #include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/RunSummary.h>
 
 #if HYDROSIM_HAS_MECHANISM
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/mechanism/UrdfFile.h>
 
 #include <hydrosim/suite/Expectations.h>

@@ -15,11 +15,11 @@
 #include <hydrosim/mechanism/MechanismComparison.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/report/Comparison.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/OutputSet.h>
 #include <hydrosim/report/Plots.h>
-#include <hydrosim/report/RunEnvelopes.h>
+#include <hydrosim/report/RunPictures.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/input/PlantParameter.h>
 #include <hydrosim/input/ScenarioLoader.h>
@@ -73,68 +73,31 @@ void drawOrCommitData(hydrosim::OutputSet& out, const std::function<void()>& dra
     out.commit();
 }
 
-// A mechanism scenario (mechanism/MechanismLoader.h): its data, summary and pictures.
-int runMechanismCommand(const std::string& scenarioFile, const std::string& text, std::string outDir,
-                        const std::vector<std::string>& sets, double maxWall_s) {
-    using namespace hydrosim;
-    const MechanismSpec spec = parseMechanismScenario(text, scenarioFile, parseOverrides(sets));
-    if (outDir.empty()) outDir = "out/" + spec.name;
-    OutputSet out(outDir,
-                  {{"timeseries.csv", "summary.json", "animation.gif", "animation.gp", "pose.png", "pose.gp"}, {}, {}});
-    MechanismTimeseriesWriter csv(out.staging() / "timeseries.csv");
-    MechanismFrameRecorder frames;
-
-    RunOptions options;
-    options.showProgress = ::isatty(STDERR_FILENO);
-    options.maxWall_s = maxWall_s;
-    options.wallStart = gProcessStart;
-    std::printf("hydrosim: running %s (%s, %zu actuator%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(),
-                spec.actuators.size(), spec.actuators.size() == 1 ? "" : "s", spec.simulation.duration_s);
-    std::fflush(stdout);
-    MechanismRunResult result;
-    try {
-        result = runMechanism(spec, options, {&csv, &frames});
-    } catch (const SimulationFailure&) {
-        if (!csv.error().empty()) throw OutputError(csv.error());
-        throw;
-    }
-    csv.close();
-    writeMechanismSummary(out.staging(), result);
-    std::printf("%s  outputs       %s/{timeseries.csv,summary.json}\n", mechanismSummaryTable(result).c_str(),
-                outDir.c_str());
-    std::fflush(stdout);
-    drawOrCommitData(out,
-                     [&] { writeMechanismPictures(out.staging(), frames.pictureSpec(spec.name), frames.frames()); });
-    std::printf("  pictures      %s/{animation.gif,pose.png}\n", outDir.c_str());
-    return 0;
-}
-
+// Any scenario, the bench's or a mechanism's: its data, summary and pictures (report/RunPictures.h).
 int runCommand(const std::string& scenarioFile, std::string outDir, const std::vector<std::string>& sets,
                double maxWall_s) {
     using namespace hydrosim;
-    std::string text, why;
-    if (!readInputFile(scenarioFile, text, why))
-        throw InputError(scenarioFile + ": cannot read the scenario file: " + why);
-    if (isMechanismScenario(text)) return runMechanismCommand(scenarioFile, text, outDir, sets, maxWall_s);
-    const ScenarioSpec spec = parseScenario(text, scenarioFile, parseOverrides(sets));
+    const MechanismSpec spec = loadAnyScenario(scenarioFile, parseOverrides(sets));
     if (outDir.empty()) outDir = "out/" + spec.name;
     // Before the simulation, which a bad --out would waste. Until commit() everything goes into a
     // staging folder, which a failure removes: the folder keeps its previous complete set.
-    OutputSet out(outDir, {{"timeseries.csv", "summary.json", "run.png", "run.gp"}, {}, {}});
+    RunPictures pictures(spec);
+    std::vector<std::string> files{"timeseries.csv", "summary.json"};
+    for (const std::string& f : pictures.files()) files.push_back(f);
+    OutputSet out(outDir, {files, {}, {}});
     TimeseriesWriter csv(out.staging() / "timeseries.csv");
-    RunEnvelopes plotData(kPlotWidth_px);
 
     RunOptions options;
     options.showProgress = ::isatty(STDERR_FILENO);
     options.maxWall_s = maxWall_s;
     options.wallStart = gProcessStart;
-    options.rowSinks = {&csv, &plotData};
-    std::printf("hydrosim: running %s (%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(),
-                spec.simulation.duration_s);
+    const std::size_t n = spec.actuators.size();
+    std::printf("hydrosim: running %s (%s, %zu actuator%s, %.1f s)\n", spec.name.c_str(), scenarioFile.c_str(), n,
+                n == 1 ? "" : "s", spec.simulation.duration_s);
     std::fflush(stdout);
-    RunResult result;
+    MechanismRunResult result;
     try {
-        result = runScenario(spec, options);
+        result = runMechanism(spec, options, {&csv, &pictures.observer()});
     } catch (const SimulationFailure&) {
         if (!csv.error().empty()) throw OutputError(csv.error());
         throw;
@@ -143,11 +106,8 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
     writeSummary(out.staging(), result);
     std::printf("%s  outputs       %s/{timeseries.csv,summary.json}\n", summaryTable(result).c_str(), outDir.c_str());
     std::fflush(stdout);
-    drawOrCommitData(out, [&] {
-        renderPlot(out.staging(), "run",
-                   runPlotScript(spec.name + ": tracking error and command", {spec.name, "timeseries.csv", plotData}));
-    });
-    std::printf("  plot          %s/run.png\n", outDir.c_str());
+    drawOrCommitData(out, [&] { pictures.draw(out.staging()); });
+    std::printf("  pictures      %s/%s\n", outDir.c_str(), pictures.listed().c_str());
     return 0;
 }
 

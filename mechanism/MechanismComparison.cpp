@@ -2,7 +2,8 @@
 #include <hydrosim/mechanism/MechanismComparison.h>
 
 #include <hydrosim/input/InputError.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
+#include <hydrosim/report/RunSummary.h>
+#include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/report/DivergedRun.h>
 #include <hydrosim/report/Gnuplot.h>
 #include <hydrosim/report/OutputFiles.h>
@@ -29,10 +30,10 @@ std::string fileOf(const fs::path& dir, const std::string& mechanism, const std:
 std::string joinOrder(const std::vector<std::string>& names) { return joinNames(names, " < "); }
 
 // Each actuator's peak |e| per bin of the run's time, from the rows as the run goes.
-class PeakErrors : public MechanismObserver {
+class PeakErrors : public RunObserver {
 public:
     PeakErrors(std::size_t bins, double duration_s) : bins_(bins), duration_s_(duration_s) {}
-    void begin(const MechanismSystem& m, const std::vector<std::string>& columns) override {
+    void begin(const MechanismSystem& m, const std::vector<std::string>& columns, double, double) override {
         for (std::size_t i = 0; i < m.actuatorCount(); ++i) {
             const std::string name = m.spec().actuators[i].name + ".e";
             const auto it = std::find(columns.begin(), columns.end(), name);
@@ -105,7 +106,7 @@ void MechanismComparison::run(unsigned jobs, const fs::path& dir,
         [&](std::size_t i) {
             ComparedMechanismRun& r = runs_[i];
             const fs::path csv = dir / r.controller / "timeseries.csv";
-            MechanismTimeseriesWriter writer(csv);
+            TimeseriesWriter writer(csv);
             PeakErrors peaks(kPlotWidth_px, r.spec.simulation.duration_s);
             RunOptions options;
             options.maxWall_s = maxWall_s;
@@ -144,7 +145,7 @@ nlohmann::ordered_json MechanismComparison::json() const {
         nlohmann::ordered_json c;
         if (r.result) {
             // From the run's own summary.json, so that the two files agree to the last digit.
-            const nlohmann::ordered_json s = mechanismSummaryJson(*r.result);
+            const nlohmann::ordered_json s = summaryJson(*r.result);
             c["status"] = "ok";
             c["scenario_file"] = r.spec.sourceFile;
             for (const std::string& a : actuators_) {
@@ -241,7 +242,7 @@ std::string MechanismComparison::table() const {
 
 void MechanismComparison::writeData(const fs::path& dir) const {
     for (const auto& r : runs_)
-        if (r.result) writeMechanismSummary(dir / r.controller, *r.result);
+        if (r.result) writeSummary(dir / r.controller, *r.result);
     writeTextFile(dir / "compare.json", jsonFileText(json()));
 }
 

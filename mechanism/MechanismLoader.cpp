@@ -2,6 +2,7 @@
 #include <hydrosim/mechanism/MechanismLoader.h>
 
 #include <hydrosim/mechanism/UrdfFile.h>
+#include <hydrosim/run/BenchMechanism.h>
 #include <hydrosim/run/PoseAssembly.h>
 #include <hydrosim/input/ScenarioElements.h>
 #include <hydrosim/input/Units.h>
@@ -637,6 +638,18 @@ MechanismSpec loadMechanismScenario(const std::string& file, const std::vector<O
     std::string text, why;
     if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
     return parseMechanismScenario(text, file, overrides);
+}
+
+MechanismSpec parseAnyScenario(const std::string& xmlText, const std::string& fileNameForMessages,
+                               const std::vector<Override>& overrides) {
+    if (isMechanismScenario(xmlText)) return parseMechanismScenario(xmlText, fileNameForMessages, overrides);
+    return benchAsMechanism(parseScenario(xmlText, fileNameForMessages, overrides));
+}
+
+MechanismSpec loadAnyScenario(const std::string& file, const std::vector<Override>& overrides) {
+    std::string text, why;
+    if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
+    return parseAnyScenario(text, file, overrides);
 }
 
 } // namespace hydrosim

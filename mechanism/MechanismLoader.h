@@ -24,4 +24,12 @@ MechanismSpec loadMechanismScenario(const std::string& file, const std::vector<O
 MechanismSpec parseMechanismScenario(const std::string& xmlText, const std::string& fileNameForMessages,
                                      const std::vector<Override>& overrides = {});
 
+// Any scenario file, a mechanism's or the bench's, as the MechanismSpec every command runs: a
+// bench scenario (input/ScenarioLoader.h) as its one-slider mechanism (run/BenchMechanism.h,
+// spec.bench then its ScenarioSpec). Throws InputError as the two loaders do, "FILE: cannot read
+// the scenario file: ..." for a file that cannot be read.
+MechanismSpec loadAnyScenario(const std::string& file, const std::vector<Override>& overrides = {});
+MechanismSpec parseAnyScenario(const std::string& xmlText, const std::string& fileNameForMessages,
+                               const std::vector<Override>& overrides = {});
+
 } // namespace hydrosim

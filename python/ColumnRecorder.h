@@ -1,11 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// A run's output rows kept in memory as columns, for Python's numpy arrays (python/Module.cpp):
-// the bench's rows (as a RowSink: timeseries.csv's columns, t, x1d, y, ..., then the controller's
-// signals) or a mechanism's (as a MechanismObserver: its columns). The names and values are
-// timeseries.csv's, unrounded.
-#include <hydrosim/run/MechanismSimulation.h>
-#include <hydrosim/run/RowSink.h>
+// A run's output rows kept in memory as columns, for Python's numpy arrays (python/Module.cpp), as
+// a RunObserver: the names and values are timeseries.csv's (run/OutputColumns.h), unrounded.
+#include <hydrosim/run/RunObserver.h>
 
 #include <cstddef>
 #include <functional>
@@ -22,7 +19,7 @@ struct ColumnTable {
     const double* column(std::size_t k) const { return data.data() + k * rows; }
 };
 
-class ColumnRecorder : public RowSink, public MechanismObserver {
+class ColumnRecorder : public RunObserver {
 public:
     // expectedRows: the run's row count, if known, so that the rows are never moved as they come.
     // keepGoing, if set, is asked every kAskEvery rows whether the run goes on (Python's Ctrl-C);
@@ -30,9 +27,8 @@ public:
     explicit ColumnRecorder(std::size_t expectedRows = 0, std::function<bool()> keepGoing = {})
         : expectedRows_(expectedRows), keepGoing_(std::move(keepGoing)) {}
     static constexpr std::size_t kAskEvery = 250; // 0.25 s of simulated time at 1 ms rows
-    void begin(const std::vector<std::string>& signalNames, double firstRow_s, double lastRow_s) override;
-    bool row(const SampleRecord& r, const double* signals) override;
-    void begin(const MechanismSystem& m, const std::vector<std::string>& columns) override;
+    void begin(const MechanismSystem& m, const std::vector<std::string>& columns, double firstRow_s,
+               double lastRow_s) override;
     bool row(const MechanismSystem& m, const SimTK::State& s, const double* values) override;
     // After the run: the rows as columns (one transposition, not a copy per value from Python).
     ColumnTable take();
@@ -47,7 +43,7 @@ private:
     std::size_t count_ = 0;
     bool interrupted_ = false;
     std::vector<std::string> names_;
-    std::vector<double> rowMajor_, scratch_;
+    std::vector<double> rowMajor_;
 };
 
 } // namespace hydrosim::python

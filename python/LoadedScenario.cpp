@@ -1,31 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "LoadedScenario.h"
 
-#include <hydrosim/input/InputError.h>
-#include <hydrosim/input/ScenarioLoader.h>
-#include <hydrosim/input/XmlFile.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/report/OutputFiles.h>
-#include <hydrosim/run/BenchMechanism.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
-#include <hydrosim/run/Simulation.h>
 
 #include <cmath>
 
 namespace hydrosim::python {
 
 LoadedScenario::LoadedScenario(const std::string& file, const std::vector<std::string>& sets) {
-    std::string text, why;
-    if (!readInputFile(file, text, why)) throw InputError(file + ": cannot read the scenario file: " + why);
     std::vector<Override> overrides;
     for (const std::string& s : sets) overrides.push_back(parseOverride(s));
-    if (isMechanismScenario(text)) mechanism_ = parseMechanismScenario(text, file, overrides);
-    else {
-        bench_ = parseScenario(text, file, overrides);
-        mechanism_ = benchAsMechanism(*bench_);
-    }
+    mechanism_ = loadAnyScenario(file, overrides);
 }
 
 std::vector<std::string> LoadedScenario::actuatorNames() const {
@@ -57,22 +46,13 @@ RunOutput LoadedScenario::runWith(ColumnRecorder& recorder, const ControllerMake
     RunOptions options;
     options.makeController = maker;
     RunOutput out;
-    if (bench_) {
-        ScenarioSpec spec = *bench_;
-        if (!labels.empty() && !labels.front().empty()) spec.controller.composition.name = labels.front();
-        options.rowSinks = {&recorder};
-        const RunResult r = runScenario(spec, options);
-        out.summaryJson = jsonFileText(summaryJson(r));
-        out.table = summaryTable(r);
-    } else {
-        MechanismSpec spec = mechanism_;
-        for (std::size_t i = 0; i < labels.size() && i < spec.actuators.size(); ++i)
-            if (!labels[i].empty()) spec.actuators[i].controller.composition.name = labels[i];
-        const MechanismRunResult r = runMechanism(spec, options, {&recorder});
-        out.mechanism = true;
-        out.summaryJson = jsonFileText(mechanismSummaryJson(r));
-        out.table = mechanismSummaryTable(r);
-    }
+    MechanismSpec spec = mechanism_;
+    for (std::size_t i = 0; i < labels.size() && i < spec.actuators.size(); ++i)
+        if (!labels[i].empty()) spec.actuators[i].controller.composition.name = labels[i];
+    const MechanismRunResult r = runMechanism(spec, options, {&recorder});
+    out.mechanism = isMechanism();
+    out.summaryJson = jsonFileText(summaryJson(r));
+    out.table = summaryTable(r);
     out.columns = recorder.take();
     return out;
 }

@@ -6,14 +6,12 @@
 // writes them. No Python here: the module adapts it.
 #include "ColumnRecorder.h"
 
-#include <hydrosim/input/ScenarioSpec.h>
 #include <hydrosim/run/ControllerMaker.h>
 #include <hydrosim/run/MechanismSpec.h>
 
 #include <functional>
 #include <memory>
 #include <stdexcept>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,7 +35,7 @@ public:
     // sets: "PATH=VALUE" as --set takes them.
     LoadedScenario(const std::string& file, const std::vector<std::string>& sets);
 
-    bool isMechanism() const { return !bench_.has_value(); }
+    bool isMechanism() const { return !mechanism_.bench; }
     const std::string& name() const { return mechanism_.name; }
     const std::string& sourceFile() const { return mechanism_.sourceFile; }
     double duration_s() const { return mechanism_.simulation.duration_s; }
@@ -59,8 +57,7 @@ private:
     RunOutput runWith(ColumnRecorder& recorder, const ControllerMaker& maker,
                       const std::vector<std::string>& labels) const;
 
-    std::optional<ScenarioSpec> bench_; // a bench scenario's spec (mechanism_ is then its one slider)
-    MechanismSpec mechanism_;
+    MechanismSpec mechanism_; // a bench's is its one slider (MechanismSpec::bench)
 };
 
 } // namespace hydrosim::python

@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-# Outputs of runs: files, plots, the four-controller comparison and the paper's tables.
+# Outputs of runs, the bench's and any mechanism's: files, summaries, plots and pictures, the
+# bench's four-controller comparison and the paper's tables.
 hydrosim_layer(report
   SOURCES
     OutputFiles.cpp
+    RunSummary.cpp
     CsvWriter.cpp
     TimeseriesWriter.cpp
     OutputSet.cpp
@@ -12,5 +14,7 @@ hydrosim_layer(report
     Gnuplot.cpp
     Plots.cpp
     MechanismPictures.cpp
+    MechanismFrameRecorder.cpp
+    RunPictures.cpp
     Comparison.cpp
   PUBLIC hydrosim::run hydrosim::input nlohmann_json::nlohmann_json)

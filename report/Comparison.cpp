@@ -3,6 +3,7 @@
 
 #include <hydrosim/report/DivergedRun.h>
 #include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/report/Plots.h>
 #include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/run/ParallelRuns.h>
@@ -78,11 +79,11 @@ void Comparison::run(unsigned jobs, const fs::path& dir, const std::function<voi
             TimeseriesWriter writer(csv);
             RunEnvelopes envelopes(kPlotWidth_px);
             RunOptions options;
-            options.rowSinks = {&writer, &envelopes};
             options.maxWall_s = maxWall_s;
             options.wallStart = start;
-            if (runKeepingOnlyFinished(csv, writer, r.failure, r.failureTime_s,
-                                       [&] { r.result = runScenario(r.spec, options); }))
+            if (runKeepingOnlyFinished(csv, writer, r.failure, r.failureTime_s, [&] {
+                    r.result = runScenario(r.spec, options, {&writer, &envelopes});
+                }))
                 r.plotData = std::move(envelopes);
         },
         [&](std::size_t i) {

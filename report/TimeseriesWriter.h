@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// The bench's timeseries.csv written as the run goes (a RowSink): the header at the first row,
-// then each row in the format of timeseriesCsv (report/OutputFiles.h), byte for byte, through a
-// CsvWriter (its writer thread formats and writes, memory stays two batches).
+// timeseries.csv written as the run goes (a RunObserver): the header of the run's columns
+// (run/OutputColumns.h; the bench's or a mechanism's) at the start, then a row per output
+// interval, every number as appendCsvNumber writes it, through a CsvWriter (its writer thread
+// formats and writes, memory stays two batches).
 #include <hydrosim/report/CsvWriter.h>
-#include <hydrosim/run/RowSink.h>
+#include <hydrosim/run/RunObserver.h>
 
 #include <filesystem>
 #include <string>
@@ -12,14 +13,15 @@
 
 namespace hydrosim {
 
-class TimeseriesWriter : public RowSink {
+class TimeseriesWriter : public RunObserver {
 public:
     // Creates (or truncates) file; throws OutputError if it cannot.
     explicit TimeseriesWriter(std::filesystem::path file) : csv_(std::move(file)) {}
 
-    void begin(const std::vector<std::string>& signalNames, double firstRow_s, double lastRow_s) override;
+    void begin(const MechanismSystem& m, const std::vector<std::string>& columns, double firstRow_s,
+               double lastRow_s) override;
     // False once a write has failed (error() says why); the run then stops.
-    bool row(const SampleRecord& r, const double* signals) override;
+    bool row(const MechanismSystem& m, const SimTK::State& s, const double* values) override;
     // Writes what is left and closes the file; throws OutputError if any write failed.
     void close() { csv_.close(); }
     // Why a write failed; empty if none did. Valid after close() or once row() has returned false.
@@ -27,7 +29,6 @@ public:
 
 private:
     CsvWriter csv_;
-    std::vector<double> values_; // one row
     bool begun_ = false;
 };
 

@@ -59,7 +59,7 @@ MechanismSpec benchAsMechanism(const ScenarioSpec& bench) {
     m.referenceWhere = bench.sourceFile;
     m.simulation = bench.simulation;
     m.expect = bench.expect;
-    m.bench = true;
+    m.bench = std::make_shared<const ScenarioSpec>(bench);
     return m;
 }
 

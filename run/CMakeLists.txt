@@ -20,6 +20,7 @@ hydrosim_layer(run
     StrokeReference.cpp
     MechanismSystem.cpp
     MechanismSimulation.cpp
+    OutputColumns.cpp
     MechanismLoadModel.cpp
     BenchMechanism.cpp
     EnergyLedger.cpp

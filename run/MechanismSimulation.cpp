@@ -18,42 +18,23 @@ namespace hydrosim {
 
 namespace {
 
-// The last output row an actuator's recorder gave: what the output handler reads.
-class LatestRow : public RowSink {
-public:
-    void begin(const std::vector<std::string>&, double, double) override {}
-    bool row(const SampleRecord& r, const double*) override {
-        last = r;
-        return true;
-    }
-    SampleRecord last;
-};
-
 // One output row every outputEvery samples, after every controller has sampled.
 class OutputRows {
 public:
-    OutputRows(const MechanismSystem& m, long outputEvery, const std::vector<LatestRow>& latest,
-               const std::vector<MechanismObserver*>& observers, std::size_t columns)
-        : m_(m), every_(outputEvery), latest_(latest), observers_(observers), values_(columns) {}
+    OutputRows(const MechanismSystem& m, long outputEvery, const std::vector<std::shared_ptr<RunRecorder>>& recorders,
+               const std::vector<RunObserver*>& observers, std::size_t columns)
+        : m_(m), every_(outputEvery), observers_(observers), values_(columns) {
+        for (const auto& r : recorders) latest_.push_back(&r->lastRowSample());
+    }
 
     bool operator()(const State& s, long sample) {
         if (sample % every_ != 0) return true;
         m_.system().realize(s, Stage::Position);
-        const double t = s.getTime();
-        double* v = values_.data();
-        *v++ = t;
-        for (const LatestRow& a : latest_) {
-            const SampleRecord& r = a.last;
-            for (double x :
-                 {r.y_m, r.ref.x_m, r.error_m, r.command_V, r.plant.P1_Pa, r.plant.P2_Pa, r.plant.frictionForce_N})
-                *v++ = x;
-        }
-        m_.jointValues(s, v);
-        m_.circuitValues(s, v + m_.jointColumns().size());
-        for (MechanismObserver* o : observers_)
+        outputValues(m_, s, latest_, values_.data());
+        for (RunObserver* o : observers_)
             if (!o->row(m_, s, values_.data())) {
                 failed = true;
-                failedAt_s = t;
+                failedAt_s = s.getTime();
                 return false;
             }
         return true;
@@ -65,8 +46,8 @@ public:
 private:
     const MechanismSystem& m_;
     long every_;
-    const std::vector<LatestRow>& latest_;
-    const std::vector<MechanismObserver*>& observers_;
+    std::vector<const SampleRecord*> latest_;
+    const std::vector<RunObserver*>& observers_;
     std::vector<double> values_;
 };
 
@@ -87,32 +68,27 @@ TrackingIndexes worstOf(const std::vector<ActuatorRunResult>& actuators) {
 
 namespace {
 
-// What a run leaves: its result, each actuator's recorder and the first controller's last signals.
+// What a run leaves: its result and each actuator's recorder.
 struct Finished {
     MechanismRunResult result;
     std::vector<std::shared_ptr<RunRecorder>> recorders;
-    std::vector<double> finalSignals;
 };
 
-// bench: the scenario a bench mechanism (benchAsMechanism) was made from. Its one recorder then
-// sees it whole and keeps its rows unless options.rowSinks take them, as the bench's always has,
-// and its failures are not labelled with the actuator's name.
-Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::vector<MechanismObserver*>& observers,
-               const ScenarioSpec* bench) {
+// A bench mechanism's (spec.bench) one recorder sees the bench's scenario whole, as the bench's
+// always has, and its failures are not labelled with the actuator's name; keepRows: its recorder
+// keeps the rows for runScenario's result.
+Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::vector<RunObserver*>& observers,
+               bool keepRows) {
     const auto wall0 = std::chrono::steady_clock::now();
     const std::size_t n = spec.actuators.size();
-    if (n != 1 && !options.rowSinks.empty())
-        throw std::invalid_argument("runMechanism: RunOptions::rowSinks are for a one-actuator mechanism's rows");
-    if (bench && (n != 1 || !observers.empty()))
-        throw std::invalid_argument("runScenario: one actuator and no observers for the bench");
+    if (spec.bench && n != 1) throw std::invalid_argument("runMechanism: a bench has one actuator");
     // Each actuator as the bench's recorder sees it: its cylinder, controller, sensor and the run.
     std::vector<ScenarioSpec> views(n);
-    std::vector<LatestRow> latest(n);
     std::vector<std::shared_ptr<RunRecorder>> recorders;
     std::vector<std::shared_ptr<SampleSink>> sinks;
     std::vector<RunRecorder*> watched;
     std::vector<std::string> labels;
-    if (!bench) {
+    if (!spec.bench) {
         // Every actuator's recorder reserves as much (the window and the sample clock are the run's).
         ScenarioSpec first;
         first.controller = spec.actuators.front().controller;
@@ -120,36 +96,36 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
         checkMemoryFits("the actuators' recorders of the index window", n,
                         RunRecorder::reservedBytes(first, spec.period_s(), false), spec.sourceFile);
     }
-    if (bench) {
-        recorders.push_back(std::make_shared<RunRecorder>(*bench, options.showProgress, options.rowSinks));
-        sinks.push_back(recorders.back());
-        watched.push_back(recorders.back().get());
-        labels.push_back("");
-    }
-    for (std::size_t i = 0; !bench && i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
         const MechanismActuatorSpec& a = spec.actuators[i];
         ScenarioSpec& v = views[i];
-        v.name = spec.name;
-        v.sourceFile = spec.sourceFile;
-        v.plant = a.plant;
-        v.controller = a.controller;
-        v.sensor = a.sensor;
-        v.simulation = spec.simulation;
-        std::vector<RowSink*> rowSinks{&latest[i]};
-        rowSinks.insert(rowSinks.end(), options.rowSinks.begin(), options.rowSinks.end());
-        recorders.push_back(
-            std::make_shared<RunRecorder>(v, spec.period_s(), options.showProgress && i == 0, rowSinks));
+        if (spec.bench) {
+            // The bench's own, with the controller the mechanism spec gives (a caller may rename it).
+            v = *spec.bench;
+            v.controller = a.controller;
+            recorders.push_back(std::make_shared<RunRecorder>(v, options.showProgress, keepRows));
+            labels.push_back("");
+        } else {
+            v.name = spec.name;
+            v.sourceFile = spec.sourceFile;
+            v.plant = a.plant;
+            v.controller = a.controller;
+            v.sensor = a.sensor;
+            v.simulation = spec.simulation;
+            recorders.push_back(
+                std::make_shared<RunRecorder>(v, spec.period_s(), options.showProgress && i == 0, false));
+            labels.push_back("actuator '" + a.name + "': ");
+        }
         sinks.push_back(recorders.back());
         watched.push_back(recorders.back().get());
-        labels.push_back("actuator '" + a.name + "': ");
     }
     MechanismSystem mechanism(spec, sinks, options.makeController);
-    const std::vector<std::string> columns = mechanismColumns(mechanism);
-    for (MechanismObserver* o : observers) o->begin(mechanism, columns);
+    const std::vector<std::string> columns = outputColumns(mechanism);
+    for (RunObserver* o : observers) o->begin(mechanism, columns, 0.0, recorders.front()->lastRow_s());
     const long outputEvery =
         std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.actuators.front().controller.samplePeriod_s));
-    auto output = std::make_shared<OutputRows>(mechanism, outputEvery, latest, observers, columns.size());
-    if (!bench) mechanism.onSample([output](const State& s, long sample) { return (*output)(s, sample); });
+    auto output = std::make_shared<OutputRows>(mechanism, outputEvery, recorders, observers, columns.size());
+    mechanism.onSample([output](const State& s, long sample) { return (*output)(s, sample); });
     const State initial = mechanism.makeInitialState();
     Integration run;
     try {
@@ -177,8 +153,12 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
         a.midLength_m = spec.actuators[i].midLength_m;
         if (spec.actuators[i].plant.actuator.airFraction > 0)
             a.minChamberPressureAbsolute_Pa = recorders[i]->minChamberPressure_Pa() + kAtmosphere_Pa;
-        for (const auto& [name, value] : mechanism.controller(i).signals())
-            if (name == "payload_hat_kg") a.payloadEstimate_kg = value;
+        const Controller& c = mechanism.controller(i);
+        a.signalNames = c.signalNames();
+        a.finalSignals.resize(a.signalNames.size());
+        c.signalValues(a.finalSignals.data());
+        for (std::size_t k = 0; k < a.signalNames.size(); ++k)
+            if (a.signalNames[k] == "payload_hat_kg") a.payloadEstimate_kg = a.finalSignals[k];
         r.actuators.push_back(a);
     }
     r.worst = worstOf(r.actuators);
@@ -186,30 +166,19 @@ Finished runOn(const MechanismSpec& spec, const RunOptions& options, const std::
     r.simTime_s = run.simTime_s;
     r.stats = run.stats;
     r.stats.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    f.finalSignals.resize(mechanism.controller(0).signalNames().size());
-    mechanism.controller(0).signalValues(f.finalSignals.data());
     f.recorders = std::move(recorders);
     return f;
 }
 
 } // namespace
 
-std::vector<std::string> mechanismColumns(const MechanismSystem& m) {
-    std::vector<std::string> columns{"t"};
-    for (const MechanismActuatorSpec& a : m.spec().actuators)
-        for (const char* c : kActuatorColumns) columns.push_back(a.name + "." + c);
-    for (const std::string& j : m.jointColumns()) columns.push_back(j);
-    for (const std::string& c : m.circuitColumns()) columns.push_back(c);
-    return columns;
-}
-
 MechanismRunResult runMechanism(const MechanismSpec& spec, const RunOptions& options,
-                                const std::vector<MechanismObserver*>& observers) {
-    return runOn(spec, options, observers, nullptr).result;
+                                const std::vector<RunObserver*>& observers) {
+    return runOn(spec, options, observers, false).result;
 }
 
-RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
-    Finished f = runOn(benchAsMechanism(spec), options, {}, &spec);
+RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options, const std::vector<RunObserver*>& observers) {
+    Finished f = runOn(benchAsMechanism(spec), options, observers, observers.empty());
     RunRecorder& recorder = *f.recorders.front();
     const ActuatorRunResult& a = f.result.actuators.front();
     RunResult r;
@@ -218,9 +187,9 @@ RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     r.indexes = a.indexes;
     r.uMaxRun_V = a.uMaxRun_V;
     r.rows = std::move(recorder.rows());
-    r.signalNames = std::move(recorder.signalNames());
-    if (options.rowSinks.empty()) r.signalValues = std::move(recorder.signalValues());
-    r.finalSignals = std::move(f.finalSignals);
+    r.signalNames = a.signalNames;
+    r.signalValues = std::move(recorder.signalValues());
+    r.finalSignals = a.finalSignals;
     r.stats = f.result.stats;
     return r;
 }

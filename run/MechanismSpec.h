@@ -88,10 +88,12 @@ struct MechanismSpec {
     std::string referenceWhere; // "FILE:LINE" of <reference> (or <scenario>), for messages
     SimulationSpec simulation;
     ExpectSpec expect; // what `hydrosim test` checks; absent = nothing
-    // Made by benchAsMechanism: the bench's conventions hold. Its trajectory may run into the end
-    // stops, which the bench models, so it is not checked against the stroke; it starts at rest
-    // pressures (P1 A1 = P2 A2), not at the static ones, whatever its external load.
-    bool bench = false;
+    // Made by benchAsMechanism: the bench scenario it was made from, whose conventions hold. Its
+    // trajectory may run into the end stops, which the bench models, so it is not checked against
+    // the stroke; it starts at rest pressures (P1 A1 = P2 A2), not at the static ones, whatever its
+    // external load; its run's recorder sees that scenario, and its rows have the bench's columns
+    // (run/OutputColumns.h). Null for a mechanism.
+    std::shared_ptr<const ScenarioSpec> bench;
 
     // The tracking indexes' window [s]: the longest period of the references, the coordinates'
     // and the actuators' strokes' (a constant's is the last second, TrajectorySpec::period_s).

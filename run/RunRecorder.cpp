@@ -15,8 +15,8 @@ constexpr double kCavitationMargin_Pa = 1e5; // one atmosphere
 constexpr double kVapourFloor_Pa = 1e3;
 } // namespace
 
-RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks)
-    : RunRecorder(spec, spec.trajectory.period_s(), showProgress, std::move(rowSinks)) {}
+RunRecorder::RunRecorder(const ScenarioSpec& spec, bool showProgress, bool keepRows)
+    : RunRecorder(spec, spec.trajectory.period_s(), showProgress, keepRows) {}
 
 namespace {
 
@@ -33,10 +33,10 @@ double RunRecorder::reservedBytes(const ScenarioSpec& spec, double period, bool 
     return double(windowSamples(spec, period)) * sizeof(ErrorSample) + rows * sizeof(SampleRecord);
 }
 
-RunRecorder::RunRecorder(const ScenarioSpec& spec, double period, bool showProgress, std::vector<RowSink*> rowSinks)
+RunRecorder::RunRecorder(const ScenarioSpec& spec, double period, bool showProgress, bool keepRows)
     : spec_(spec), progress_(showProgress),
       outputEvery_(std::max(1L, std::lround(spec.simulation.outputInterval_s / spec.controller.samplePeriod_s))),
-      rowSinks_(std::move(rowSinks)) {
+      keepRows_(keepRows) {
     const double Ts = spec.controller.samplePeriod_s;
     // Samples come at k Ts for k = 0 .. lastSample, before the end of the run.
     const long lastSample = std::max(0L, long(std::ceil(spec.simulation.duration_s / Ts * (1 - 1e-12))) - 1);
@@ -45,7 +45,7 @@ RunRecorder::RunRecorder(const ScenarioSpec& spec, double period, bool showProgr
     // window's first sample to computeIndexes, and memory follows the period, not the duration.
     keepErrorsFrom_s_ = double(lastSample) * Ts - period - 4 * Ts;
     errors_.reserve(windowSamples(spec, period));
-    if (rowSinks_.empty()) rows_.reserve(std::size_t(lastSample / outputEvery_) + 2);
+    if (keepRows_) rows_.reserve(std::size_t(lastSample / outputEvery_) + 2);
 }
 
 std::string RunRecorder::tooStiff(const ScenarioSpec& spec) {
@@ -89,23 +89,16 @@ bool RunRecorder::record(const SampleRecord& r, const Controller& c) {
     }
     if (r.t_s >= keepErrorsFrom_s_) errors_.push_back({r.t_s, r.error_m, r.command_V, r.saturated});
     uMax_ = std::max(uMax_, std::abs(r.command_V));
-    if (count_ % outputEvery_ == 0) {
+    if (count_ % outputEvery_ == 0) last_ = r;
+    if (keepRows_ && count_ % outputEvery_ == 0) {
         if (count_ == 0) {
             signalNames_ = c.signalNames();
-            if (rowSinks_.empty()) signalValues_.reserve(rows_.capacity() * signalNames_.size());
-            else signalValues_.resize(signalNames_.size());
-            for (RowSink* sink : rowSinks_) sink->begin(signalNames_, r.t_s, lastRow_s_);
+            signalValues_.reserve(rows_.capacity() * signalNames_.size());
         }
-        if (rowSinks_.empty()) {
-            rows_.push_back(r);
-            const std::size_t at = signalValues_.size();
-            signalValues_.resize(at + signalNames_.size());
-            c.signalValues(signalValues_.data() + at);
-        } else {
-            c.signalValues(signalValues_.data());
-            for (RowSink* sink : rowSinks_)
-                if (!sink->row(r, signalValues_.data())) return fail(r.t_s, "an output file cannot take more rows");
-        }
+        rows_.push_back(r);
+        const std::size_t at = signalValues_.size();
+        signalValues_.resize(at + signalNames_.size());
+        c.signalValues(signalValues_.data() + at);
     }
     ++count_;
     if (progress_ && count_ % 2000 == 0) {

@@ -2,14 +2,13 @@
 #pragma once
 // The sink of a scenario run's controller samples: keeps the error and command of the samples the
 // indexes are taken over (the last reference period), one full record (plant readout and the
-// controller's signals) per output interval for timeseries.csv (or hands it to RowSinks as the run
-// goes, keeping nothing), checks each sample against the model's range of validity (finite values,
+// controller's signals) per output interval if asked (a run whose rows are kept in memory; else
+// its output rows go to observers, run/RunObserver.h, and it keeps only the last sample), checks each sample against the model's range of validity (finite values,
 // pressures in [Pr - 1 bar, 3 Ps], chambers with positive volume) and the integrator's work
 // against a budget, stops the run at the first violation, and shows progress on stderr. Storage is reserved for the whole run up front, so
 // recording allocates nothing per sample.
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
-#include <hydrosim/run/RowSink.h>
 #include <hydrosim/input/ScenarioSpec.h>
 
 #include <chrono>
@@ -21,11 +20,11 @@ namespace hydrosim {
 
 class RunRecorder : public SampleSink {
 public:
-    // With rowSinks, output rows go there and rows() stays empty.
-    RunRecorder(const ScenarioSpec& spec, bool showProgress, std::vector<RowSink*> rowSinks = {});
+    // keepRows: keep a row per output interval in rows() and signalValues().
+    RunRecorder(const ScenarioSpec& spec, bool showProgress, bool keepRows = true);
 
     // indexPeriod_s: the window the indexes are taken over; by default the trajectory's period.
-    RunRecorder(const ScenarioSpec& spec, double indexPeriod_s, bool showProgress, std::vector<RowSink*> rowSinks);
+    RunRecorder(const ScenarioSpec& spec, double indexPeriod_s, bool showProgress, bool keepRows);
 
     const ScenarioSpec& spec() const { return spec_; }
     bool record(const SampleRecord& r, const Controller& c) override;
@@ -52,6 +51,11 @@ public:
     const std::string& failure() const { return failure_; }
     double failureTime_s() const { return failureTime_; }
 
+    // The last sample at an output interval (what the output row at its instant shows).
+    const SampleRecord& lastRowSample() const { return last_; }
+    // The time [s] of the last output row of a complete run (a row every output interval from t = 0).
+    double lastRow_s() const { return lastRow_s_; }
+
     std::vector<ErrorSample>& errors() { return errors_; }
     std::vector<SampleRecord>& rows() { return rows_; }
     std::vector<std::string>& signalNames() { return signalNames_; }
@@ -68,7 +72,8 @@ private:
     const ScenarioSpec& spec_;
     bool progress_;
     long outputEvery_;
-    std::vector<RowSink*> rowSinks_;
+    bool keepRows_;
+    SampleRecord last_;
     double keepErrorsFrom_s_, lastRow_s_;
     long count_ = 0;
     double uMax_ = 0;

@@ -5,7 +5,7 @@
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/ControllerMaker.h>
 #include <hydrosim/run/Metrics.h>
-#include <hydrosim/run/RowSink.h>
+#include <hydrosim/run/RunObserver.h>
 #include <hydrosim/input/ScenarioSpec.h>
 
 #include <chrono>
@@ -43,9 +43,6 @@ struct RunOptions {
     // Where that wall time counts from (a command that runs several, like compare, gives its own
     // start); by default the run's start.
     std::optional<std::chrono::steady_clock::time_point> wallStart;
-    // If not empty, every output row goes to each of these as the run goes, and RunResult::rows
-    // and signalValues stay empty (a sink that refuses a row stops the run: SimulationFailure).
-    std::vector<RowSink*> rowSinks;
     // If set, it may make each actuator's controller in place of the scenario's (run/ControllerMaker.h).
     ControllerMaker makeController;
 };
@@ -57,7 +54,7 @@ struct RunStatistics {
 
 struct RunResult {
     ScenarioSpec spec;
-    std::vector<SampleRecord> rows; // one per output interval (none with RunOptions::rowSinks)
+    std::vector<SampleRecord> rows; // one per output interval (none when observers took them)
     std::vector<std::string> signalNames; // the controller's logged signals
     std::vector<double> signalValues; // row-major, signalNames.size() per row of rows
     std::vector<double> finalSignals; // the signals at the run's last sample (any sinks)
@@ -69,8 +66,11 @@ struct RunResult {
 };
 
 // A bench scenario's run: its bench as the mechanism with one slider (run/BenchMechanism) on the
-// mechanisms' system and run (run/MechanismSimulation.cpp), with the bench's rows and messages.
-RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options = {});
+// mechanisms' system and run (runMechanism, run/MechanismSimulation.h), with the bench's result.
+// Its rows go to the observers as the run goes (run/RunObserver.h; one that refuses a row stops
+// the run: SimulationFailure) or, without any, are kept in RunResult::rows and signalValues.
+RunResult runScenario(const ScenarioSpec& spec, const RunOptions& options = {},
+                      const std::vector<RunObserver*>& observers = {});
 
 class RunRecorder;
 

@@ -2,9 +2,9 @@
 #include <hydrosim/suite/ScenarioSuite.h>
 
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/run/ParallelRuns.h>
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/input/ScenarioLoader.h>
@@ -63,17 +63,9 @@ void checkBaselineIndexes(const SuiteCase& c, const std::vector<std::string>& qu
 void addCase(const std::string& file, const std::string& text, bool updateBaselines, std::vector<SuiteCase>& out) {
     SuiteCase c;
     c.file = file;
-    if (isMechanismScenario(text)) {
-        auto m = std::make_shared<MechanismSpec>(parseMechanismScenario(text, file));
-        c.name = m->name;
-        c.expect = m->expect;
-        c.mechanism = m;
-    } else {
-        auto b = std::make_shared<ScenarioSpec>(parseScenario(text, file));
-        c.name = b->name;
-        c.expect = b->expect;
-        c.bench = b;
-    }
+    c.scenario = std::make_shared<const MechanismSpec>(parseAnyScenario(text, file));
+    c.name = c.scenario->name;
+    c.expect = c.scenario->expect;
     if (!c.expect.present) throw InputError(file + ": no <expect> in the scenario: nothing for hydrosim test to check");
     if (!c.expect.baselineFile.empty() && !updateBaselines) {
         std::string json, why;
@@ -87,9 +79,7 @@ void addCase(const std::string& file, const std::string& text, bool updateBaseli
                              "--update-baselines), referred to by <expect> at " +
                              c.expect.where);
         std::vector<std::string> qualifiers{"worst"};
-        if (c.mechanism)
-            for (const MechanismActuatorSpec& a : c.mechanism->actuators) qualifiers.push_back(a.name);
-        else qualifiers.push_back(kBenchActuatorName);
+        for (const MechanismActuatorSpec& a : c.scenario->actuators) qualifiers.push_back(a.name);
         checkBaselineIndexes(c, qualifiers);
     }
     out.push_back(std::move(c));
@@ -98,15 +88,9 @@ void addCase(const std::string& file, const std::string& text, bool updateBaseli
 CaseResult runCase(const SuiteCase& c) {
     CaseResult r;
     try {
-        if (c.bench) {
-            const RunResult run = runScenario(*c.bench);
-            r.summary = summaryJson(run);
-            r.simulated_s = run.simTime_s;
-        } else {
-            const MechanismRunResult run = runMechanism(*c.mechanism);
-            r.summary = mechanismSummaryJson(run);
-            r.simulated_s = run.simTime_s;
-        }
+        const MechanismRunResult run = runMechanism(*c.scenario);
+        r.summary = summaryJson(run);
+        r.simulated_s = run.simTime_s;
     } catch (const SimulationFailure& e) {
         r.runError = e.what();
     } catch (const InputError& e) {

@@ -20,8 +20,7 @@ namespace hydrosim {
 
 struct SuiteCase {
     std::string file, name;
-    std::shared_ptr<const ScenarioSpec> bench; // one of the two
-    std::shared_ptr<const MechanismSpec> mechanism;
+    std::shared_ptr<const MechanismSpec> scenario; // a mechanism's, or a bench's (MechanismSpec::bench)
     ExpectSpec expect;
     nlohmann::ordered_json baseline; // null without one (or when updating)
 };

@@ -6,11 +6,11 @@
 
 #include <hydrosim/mechanism/MechanismComparison.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
 #include <hydrosim/report/Comparison.h>
 #include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/RunSummary.h>
+#include <hydrosim/run/BenchMechanism.h>
 #include <hydrosim/run/ParallelRuns.h>
-#include <hydrosim/run/RowSink.h>
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/input/XmlFile.h>
@@ -25,12 +25,6 @@ namespace fs = std::filesystem;
 using namespace sweep_internal;
 
 namespace {
-
-class NullSink : public RowSink {
-public:
-    void begin(const std::vector<std::string>&, double, double) override {}
-    bool row(const SampleRecord&, const double*) override { return true; }
-};
 
 // FNV-1a, 64 bits, of each part followed by a NUL.
 struct Fnv {
@@ -85,46 +79,39 @@ std::vector<std::size_t> runsToDo(const fs::path& dir, const Sweep& sweep, int s
     return todoRuns;
 }
 
-void addMechanismResults(Json& j, const MechanismSpec& mechanism, const RunOptions& options) {
-    // The worst actuator's indexes stand for the run (as in `compare excavator`), each
-    // actuator's beside them, and the payload against the controllers' estimates.
-    const Json summary = mechanismSummaryJson(runMechanism(mechanism, options));
+void addResults(Json& j, const MechanismSpec& scenario, const RunOptions& options) {
+    // The worst actuator's indexes stand for the run (as in `compare excavator`; a bench's are
+    // its one actuator's), a mechanism's actuators' beside them, and the payload against the
+    // controllers' estimates.
+    const Json summary = summaryJson(runMechanism(scenario, options));
     j["status"] = "ok";
     for (const char* k : kIndexKeys) j[k] = summary.at("worst").at(k);
-    for (const auto& [name, a] : summary.at("actuators").items()) {
-        for (const char* k : kIndexKeys) j["actuators"][name][k] = a.at(k);
-        if (a.contains("payload_estimate_kg"))
-            j["actuators"][name]["payload_estimate_kg"] = a.at("payload_estimate_kg");
-    }
+    if (!scenario.bench)
+        for (const auto& [name, a] : summary.at("actuators").items()) {
+            for (const char* k : kIndexKeys) j["actuators"][name][k] = a.at(k);
+            if (a.contains("payload_estimate_kg"))
+                j["actuators"][name]["payload_estimate_kg"] = a.at("payload_estimate_kg");
+        }
     if (summary.contains("payload")) j["payload_kg"] = summary.at("payload").at("mass_kg");
-}
-
-void addBenchResults(Json& j, const ScenarioSpec& spec, RunOptions& options, NullSink& sink) {
-    options.rowSinks = {&sink};
-    const Json summary = summaryJson(runScenario(spec, options));
-    j["status"] = "ok";
-    for (const char* k : kIndexKeys) j[k] = summary.at(k);
-    // An adaptive controller's theta_hat at the end, to set against the sample's plant.
+    // A bench's adaptive controller's theta_hat at the end, to set against the sample's plant.
     if (summary.contains("estimates_end"))
         for (const auto& [name, value] : summary.at("estimates_end").items())
             if (name.rfind("theta", 0) == 0) j["estimates_end"][name] = value;
     if (j.contains("estimates_end")) {
         // The plant's true theta in the grouping of docs/design/controllers.md: [sigma0, sigma1, sigma2]/M,
         // M the controller's design mass (theta is friction per unit of it).
-        const LuGreParameters& f = spec.plant.actuator.lugre;
-        const double M = spec.designPlant.mass_kg;
+        const LuGreParameters& f = scenario.bench->plant.actuator.lugre;
+        const double M = scenario.bench->designPlant.mass_kg;
         j["theta_true"] = {f.sigma0_N_per_m / M, f.sigma1_Ns_per_m / M, f.sigma2_Ns_per_m / M};
     }
 }
 
 // One run of a sample: its controller and indexes, or how it diverged.
-Json runJson(const SweepRunSpec& r, const std::string& controller, NullSink& sink) {
+Json runJson(const SweepRunSpec& r, const std::string& controller) {
     Json j;
     j["controller"] = controller;
     try {
-        RunOptions options;
-        if (r.mechanism) addMechanismResults(j, *r.mechanism, options);
-        else addBenchResults(j, r.spec, options, sink);
+        addResults(j, *r.scenario, {});
     } catch (const SimulationFailure& e) {
         j["status"] = "diverged";
         j["time_s"] = e.time_s();
@@ -132,7 +119,7 @@ Json runJson(const SweepRunSpec& r, const std::string& controller, NullSink& sin
     } catch (const InputError& e) {
         // What only a mechanism's system can tell, as `hydrosim test` counts it: its cylinders
         // cannot hold the initial pose with this sample's plant.
-        if (!r.mechanism) throw;
+        if (r.scenario->bench) throw;
         j["status"] = "diverged";
         j["time_s"] = 0.0;
         j["reason"] = e.what();
@@ -194,40 +181,27 @@ Sweep::Sweep(const std::string& file) : spec_(loadSweep(file)), samples_(generat
             fp.add(samples_[i].texts[k]);
         }
         std::vector<std::pair<std::string, SweepRunSpec>> loaded;
-        auto bench = [](ScenarioSpec s) {
+        auto scenario = [](MechanismSpec m) {
             SweepRunSpec r;
-            r.spec = std::move(s);
-            return r;
-        };
-        auto mechanism = [](MechanismSpec m) {
-            SweepRunSpec r;
-            r.mechanism = std::make_shared<const MechanismSpec>(std::move(m));
+            r.scenario = std::make_shared<const MechanismSpec>(std::move(m));
             return r;
         };
         try {
             if (spec_.compare && !spec_.mechanism.empty()) {
                 const MechanismComparison c(spec_.mechanism, spec_.scenariosDir, overrides);
-                for (const ComparedMechanismRun& r : c.runs()) loaded.push_back({r.controller, mechanism(r.spec)});
+                for (const ComparedMechanismRun& r : c.runs()) loaded.push_back({r.controller, scenario(r.spec)});
             } else if (spec_.compare) {
                 const Comparison c(spec_.trajectory, spec_.scenariosDir, overrides);
-                for (const ComparedRun& r : c.runs()) loaded.push_back({r.controller, bench(r.spec)});
+                for (const ComparedRun& r : c.runs())
+                    loaded.push_back({r.controller, scenario(benchAsMechanism(r.spec))});
             } else {
-                std::string text, why;
-                if (!readInputFile(spec_.scenarioFile, text, why))
-                    throw InputError(spec_.scenarioFile + ": cannot read the scenario file: " + why);
-                if (isMechanismScenario(text)) {
-                    MechanismSpec m = parseMechanismScenario(text, spec_.scenarioFile, overrides);
-                    // A mechanism's controllers by their names, one name when all are alike.
-                    std::string name;
-                    for (const MechanismActuatorSpec& a : m.actuators)
-                        if (name.find(a.controller.name()) == std::string::npos)
-                            name += (name.empty() ? "" : "+") + a.controller.name();
-                    loaded.push_back({name, mechanism(std::move(m))});
-                } else {
-                    ScenarioSpec s = parseScenario(text, spec_.scenarioFile, overrides);
-                    const std::string name = s.controller.name();
-                    loaded.push_back({name, bench(std::move(s))});
-                }
+                MechanismSpec m = loadAnyScenario(spec_.scenarioFile, overrides);
+                // Its controllers by their names, one name when all are alike.
+                std::string name;
+                for (const MechanismActuatorSpec& a : m.actuators)
+                    if (name.find(a.controller.name()) == std::string::npos)
+                        name += (name.empty() ? "" : "+") + a.controller.name();
+                loaded.push_back({name, scenario(std::move(m))});
             }
         } catch (const InputError& e) {
             const std::string what = e.what();
@@ -281,12 +255,11 @@ Sweep::Outcome Sweep::run(const fs::path& dir, unsigned jobs, int shardIndex, in
     const std::vector<std::size_t> todoRuns = runsToDo(dir, *this, shardIndex, shardCount, o.skipped);
     const std::size_t perSample = controllers_.size();
     std::vector<Json> results(todoRuns.size());
-    NullSink sink;
     runInOrder(
         todoRuns.size(), jobs,
         [&](std::size_t t) {
             const SweepRunSpec& r = runs_[todoRuns[t]];
-            results[t] = runJson(r, controllers_[r.controller], sink);
+            results[t] = runJson(r, controllers_[r.controller]);
         },
         [&](std::size_t t) {
             const SweepRunSpec& r = runs_[todoRuns[t]];

@@ -29,9 +29,8 @@ namespace hydrosim {
 struct SweepRunSpec {
     std::size_t sample = 0;
     std::size_t controller = 0; // index into Sweep::controllers()
-    ScenarioSpec spec; // the bench's
-    std::shared_ptr<const MechanismSpec> mechanism; // a mechanism's instead (spec unused)
-    const std::string& sourceFile() const { return mechanism ? mechanism->sourceFile : spec.sourceFile; }
+    std::shared_ptr<const MechanismSpec> scenario; // a mechanism's, or a bench's (MechanismSpec::bench)
+    const std::string& sourceFile() const { return scenario->sourceFile; }
 };
 
 class Sweep {

@@ -9,6 +9,7 @@
 
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/model/BenchSystem.h>
+#include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/TimeseriesWriter.h>
 #include <hydrosim/run/RunRecorder.h>
 #include <hydrosim/run/ScenarioParts.h>
@@ -40,10 +41,9 @@ std::vector<std::string> benchScenarios() {
     return out;
 }
 
-// The scenario on model/BenchSystem, its rows into file; the indexes.
+// The scenario on model/BenchSystem, its rows kept and then written into file; the indexes.
 TrackingIndexes onBenchSystem(const ScenarioSpec& spec, const fs::path& file) {
-    TimeseriesWriter csv(file);
-    const auto recorder = std::make_shared<RunRecorder>(spec, false, std::vector<RowSink*>{&csv});
+    const auto recorder = std::make_shared<RunRecorder>(spec, false, true);
     BenchParameters p;
     p.mass_kg = spec.plant.mass_kg;
     p.initialStroke_m = spec.plant.initialStroke_m;
@@ -54,16 +54,20 @@ TrackingIndexes onBenchSystem(const ScenarioSpec& spec, const fs::path& file) {
                       recorder);
     integrate(bench.system(), bench.makeInitialState(), spec.simulation, {recorder.get()}, {""}, {},
               std::chrono::steady_clock::now());
-    csv.close();
+    RunResult kept;
+    kept.rows = recorder->rows();
+    kept.signalNames = recorder->signalNames();
+    kept.signalValues = recorder->signalValues();
+    writeTextFile(file, timeseriesCsv(kept));
     return computeIndexes(recorder->errors(), spec.trajectory.period_s());
 }
 
-// The scenario as hydrosim runs it, its rows into file.
+// The scenario as hydrosim runs it, its rows streamed into file.
 RunResult asRun(const ScenarioSpec& spec, const fs::path& file) {
     TimeseriesWriter csv(file);
-    RunOptions o;
-    o.rowSinks.push_back(&csv); // not = {&csv}: g++ 12 warns (-Wnonnull) on that
-    RunResult r = runScenario(spec, o);
+    std::vector<RunObserver*> observers;
+    observers.push_back(&csv); // not = {&csv}: g++ 12 warns (-Wnonnull) on that
+    RunResult r = runScenario(spec, {}, observers);
     csv.close();
     return r;
 }

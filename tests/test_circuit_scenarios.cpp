@@ -8,7 +8,8 @@
 //     the valve's rating), the three add up to the pump's flow, and each cylinder moves as what its
 //     valve passes, less its leakage and its oil's compression, fills its chamber.
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
+#include <hydrosim/report/MechanismFrameRecorder.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
 
@@ -47,9 +48,9 @@ std::vector<fs::path> circuitScenarios() {
 }
 
 // Each row's state as the test needs it: per actuator its readout, and the pump's flow.
-class Rows : public MechanismObserver {
+class Rows : public RunObserver {
 public:
-    void begin(const MechanismSystem&, const std::vector<std::string>&) override {}
+    void begin(const MechanismSystem&, const std::vector<std::string>&, double, double) override {}
     bool row(const MechanismSystem& m, const SimTK::State& s, const double*) override {
         m.system().realize(s, SimTK::Stage::Velocity);
         Row r;
@@ -79,7 +80,7 @@ TEST(CircuitScenarios, EveryShippedCircuitsEnergyBalanceCloses) {
         SCOPED_TRACE(f.filename().string());
         const MechanismRunResult r = runMechanism(loadMechanismScenario(f.string()));
         ASSERT_TRUE(r.energy);
-        const nlohmann::ordered_json e = mechanismSummaryJson(r)["energy"];
+        const nlohmann::ordered_json e = summaryJson(r)["energy"];
         const double pump = e["pump_work_J"].get<double>();
         EXPECT_GT(pump, 1e3);
         EXPECT_LT(std::abs(e["residual_J"].get<double>()), 1e-3 * pump);

@@ -13,7 +13,8 @@
 #include "HexapodGeometry.h"
 
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
+#include <hydrosim/report/MechanismFrameRecorder.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
 
@@ -413,7 +414,7 @@ TEST(MechanismScenarios, BoomEffectiveMassIsThePivotInertiaOverTheArmSquared) {
 
 // Each leg alone: (J_i M^-1 J_i^T)^-1 with J_i = (n_i, r_i x n_i) (translation then rotation,
 // Ground's axes, r_i from the centre of mass) and M = diag(300, 300, 300, 12, 12, 24), all at
-// home. The same run's output columns (MechanismObserver's order: t, each leg's seven, then the
+// home. The same run's output columns (RunObserver's order: t, each leg's seven, then the
 // floating joint's x .. yaw) and its first row (home, every stroke 0) are checked as well, and
 // static_force_N against m g / (6 n_z) (every leg alike at home), and a later row against the
 // hand kinematics of its pose columns and of the reference pose.
@@ -1080,12 +1081,12 @@ TEST(MechanismScenarios, SummaryReportsThePayloadBesideTheControllersEstimate) {
                                                          {a + "max", "10 kg"},
                                                          {a + "initial", "2.5 kg"},
                                                          {a + "gamma", "0"}});
-    const nlohmann::ordered_json s = mechanismSummaryJson(runMechanism(m));
+    const nlohmann::ordered_json s = summaryJson(runMechanism(m));
     EXPECT_EQ(s["payload"]["link"], "boom");
     EXPECT_EQ(s["payload"]["mass_kg"], 3.0);
     EXPECT_NEAR(s["actuators"]["boom"]["payload_estimate_kg"].get<double>(), 2.5, 1e-12);
 
-    const nlohmann::ordered_json plain = mechanismSummaryJson(runMechanism(loadMechanismScenario(file)));
+    const nlohmann::ordered_json plain = summaryJson(runMechanism(loadMechanismScenario(file)));
     EXPECT_FALSE(plain.contains("payload"));
     EXPECT_FALSE(plain["actuators"]["boom"].contains("payload_estimate_kg"));
 }

@@ -12,6 +12,9 @@
 #include <hydrosim/report/RunEnvelopes.h>
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/report/TimeseriesWriter.h>
+#include <hydrosim/run/BenchMechanism.h>
+#include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/run/OutputColumns.h>
 
 #include <gtest/gtest.h>
 
@@ -27,6 +30,16 @@ namespace {
 
 const std::string kSource = HYDROSIM_SOURCE_DIR;
 const std::string kNormal = kSource + "/scenarios/normal_pi.xml";
+
+// A bench's system and state, what an observer is handed beside its row (a writer reads only the row).
+struct ABench {
+    ABench()
+        : spec(hydrosim::benchAsMechanism(hydrosim::loadScenario(kNormal))),
+          system(spec, std::vector<std::shared_ptr<hydrosim::SampleSink>>(1)), state(system.makeInitialState()) {}
+    hydrosim::MechanismSpec spec;
+    hydrosim::MechanismSystem system;
+    SimTK::State state;
+};
 
 fs::path scratch(const std::string& name) { return hydrosim::testing::scratch("outputset", name); }
 
@@ -205,12 +218,12 @@ TEST(OutputSet, PeakMemoryDoesNotGrowWithTheDuration) {
 // told to stop (row() returns false), and close() throws with the reason, instead of a truncated
 // timeseries.csv that looks complete.
 TEST(OutputSet, AFullDiskStopsTheTimeseriesWithItsReason) {
+    const ABench bench;
     hydrosim::TimeseriesWriter w("/dev/full");
-    w.begin({"sig"}, 0, 1);
-    hydrosim::SampleRecord r;
-    const double signal = 1;
+    w.begin(bench.system, {"t", "sig"}, 0, 1);
+    const double row[] = {0, 1};
     bool refused = false;
-    for (int i = 0; i < 100000 && !refused; ++i) refused = !w.row(r, &signal);
+    for (int i = 0; i < 100000 && !refused; ++i) refused = !w.row(bench.system, bench.state, row);
     EXPECT_TRUE(refused) << "100000 rows accepted by a full disk";
     try {
         w.close();
@@ -234,14 +247,15 @@ TEST(OutputSet, AFileSizeLimitMidRunStopsTheTimeseriesWithItsReason) {
     std::string what;
     bool refused = false;
     {
+        const ABench bench;
         hydrosim::TimeseriesWriter w(d / "timeseries.csv");
-        w.begin({"sig"}, 0, 1);
-        hydrosim::SampleRecord r;
-        r.plant.P1_Pa = 1.234567891e6;
-        const double signal = 0.1234567891;
+        w.begin(bench.system, hydrosim::benchColumns({"sig"}), 0, 1);
+        double row[hydrosim::kBenchPlantColumns + 1] = {};
+        row[7] = 1.234567891e6; // P1 [Pa]
+        row[hydrosim::kBenchPlantColumns] = 0.1234567891;
         for (int i = 0; i < 200000 && !refused; ++i) {
-            r.t_s = i * 1e-3;
-            refused = !w.row(r, &signal);
+            row[0] = i * 1e-3;
+            refused = !w.row(bench.system, bench.state, row);
         }
         try {
             w.close();
@@ -267,9 +281,7 @@ TEST(OutputSet, StreamedAndInMemoryRunsGiveTheSameFileAndEnvelopes) {
 
     hydrosim::TimeseriesWriter csv(d / "timeseries.csv");
     hydrosim::RunEnvelopes streamed(hydrosim::kPlotWidth_px);
-    hydrosim::RunOptions options;
-    options.rowSinks = {&csv, &streamed};
-    const hydrosim::RunResult r = hydrosim::runScenario(spec, options);
+    const hydrosim::RunResult r = hydrosim::runScenario(spec, {}, {&csv, &streamed});
     csv.close();
     EXPECT_TRUE(r.rows.empty());
     EXPECT_EQ(slurp(d / "timeseries.csv"), hydrosim::timeseriesCsv(kept));

@@ -17,7 +17,8 @@
 #include <hydrosim/input/InputError.h>
 #include <hydrosim/input/ScenarioLoader.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
-#include <hydrosim/mechanism/MechanismOutputs.h>
+#include <hydrosim/report/MechanismFrameRecorder.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Simulation.h>
@@ -105,10 +106,10 @@ fs::path writeScenario(const std::string& name, const std::string& scenario) {
 }
 
 // One column of every output row of a mechanism run.
-class ColumnRecorder : public MechanismObserver {
+class ColumnRecorder : public RunObserver {
 public:
     explicit ColumnRecorder(std::string column) : column_(std::move(column)) {}
-    void begin(const MechanismSystem&, const std::vector<std::string>& columns) override {
+    void begin(const MechanismSystem&, const std::vector<std::string>& columns, double, double) override {
         const auto at = std::find(columns.begin(), columns.end(), column_);
         ASSERT_NE(at, columns.end()) << column_;
         index_ = std::size_t(at - columns.begin());
@@ -349,13 +350,13 @@ TEST(JointActuators, ABalancedInertiaIsReportedInTheSummaryAndTheTable) {
     std::ofstream(file) << scenario;
     const MechanismRunResult r =
         runMechanism(loadMechanismScenario(file.string(), {parseOverride("simulation.duration=2.1 s")}));
-    const auto j = mechanismSummaryJson(r);
+    const auto j = summaryJson(r);
     ASSERT_EQ(j["inertia_balanced"].size(), 1u) << j.dump();
     EXPECT_EQ(j["inertia_balanced"][0]["link"], "carriage");
     EXPECT_NEAR(j["inertia_balanced"][0]["balanced_kg_m2"].get<double>(), 7.0 / 3, 1e-12);
-    EXPECT_NE(mechanismSummaryTable(r).find("inertia       link 'carriage' balanced (balance_inertia): principal "
-                                            "moments 1, 1, 5 kg m^2 -> 2.333 each"),
+    EXPECT_NE(summaryTable(r).find("inertia       link 'carriage' balanced (balance_inertia): principal "
+                                   "moments 1, 1, 5 kg m^2 -> 2.333 each"),
               std::string::npos)
-        << mechanismSummaryTable(r);
+        << summaryTable(r);
     EXPECT_NEAR(r.actuators.at(0).staticForce_N, 200 * 9.81, 1e-9 * 200 * 9.81); // the weight, as before
 }
