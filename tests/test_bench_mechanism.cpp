@@ -8,9 +8,12 @@
 #include "CliHarness.h"
 
 #include <hydrosim/input/ScenarioLoader.h>
+#include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/model/BenchSystem.h>
 #include <hydrosim/report/OutputFiles.h>
+#include <hydrosim/report/RunSummary.h>
 #include <hydrosim/report/TimeseriesWriter.h>
+#include <hydrosim/run/MechanismSimulation.h>
 #include <hydrosim/run/RunRecorder.h>
 #include <hydrosim/run/ScenarioParts.h>
 #include <hydrosim/run/Simulation.h>
@@ -118,4 +121,38 @@ TEST(BenchMechanism, TheBenchsOtherConventionsGiveTheBenchSystemsTimeseriesByteF
         if (cases[i].empty()) spec.trajectory.amplitude_m = 0.050;
         expectTheSame(spec, d, "case" + std::to_string(i));
     }
+}
+
+// A bench file as every command now loads and runs it (loadAnyScenario, runMechanism with the
+// one timeseries writer, the one summary) against the bench's own run with its rows kept in
+// memory (runScenario, timeseriesCsv, the bench's summary): the same bytes, and the same
+// summary.json but for the wall time, with the bench's fields (estimates_end: the adaptation's
+// end) and the mechanisms' shape (actuators.cylinder, worst).
+TEST(BenchMechanism, ABenchFileRunAsAnyScenarioIsTheBenchsRunAndSummary) {
+    const fs::path d = hydrosim::testing::scratch("bench_mechanism", "any");
+    const std::string file = kScenarios + "normal_ofalugre.xml";
+    const std::vector<Override> sets = {parseOverride("simulation.duration=2.1 s")}; // one period and a bit
+    const RunResult kept = runScenario(loadScenario(file, sets));
+
+    const MechanismSpec any = loadAnyScenario(file, sets);
+    ASSERT_TRUE(any.bench);
+    TimeseriesWriter csv(d / "timeseries.csv");
+    std::vector<RunObserver*> observers;
+    observers.push_back(&csv);
+    const MechanismRunResult run = runMechanism(any, {}, observers);
+    csv.close();
+    EXPECT_EQ(hydrosim::testing::slurp((d / "timeseries.csv").string()), timeseriesCsv(kept));
+
+    nlohmann::ordered_json a = summaryJson(kept), b = summaryJson(run);
+    ASSERT_TRUE(a.contains("wall_time_s") && b.contains("wall_time_s"));
+    a.erase("wall_time_s");
+    b.erase("wall_time_s");
+    EXPECT_EQ(a.dump(2), b.dump(2));
+    EXPECT_EQ(b["controller"], "OFALuGre");
+    EXPECT_TRUE(b["estimates_end"].contains("theta1_hat_per_s2")) << b["estimates_end"].dump();
+    EXPECT_EQ(b["actuators"]["cylinder"]["Me_mm"], b["Me_mm"]);
+    EXPECT_EQ(b["worst"]["Me_mm"], b["Me_mm"]);
+    // The table too, but for its last line (the wall time).
+    const std::string ta = summaryTable(kept), tb = summaryTable(run);
+    EXPECT_EQ(ta.substr(0, ta.find("  time ")), tb.substr(0, tb.find("  time "))) << tb;
 }
