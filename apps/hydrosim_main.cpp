@@ -2,6 +2,7 @@
 // hydrosim: runs scenario files.
 //   hydrosim run SCENARIO.xml [--out DIR] [--set PATH=VALUE ...]
 //   hydrosim compare normal|slow|boom|excavator|hexapod [--out DIR] [--set PATH=VALUE ...] [--scenarios DIR] [--jobs N]
+//   hydrosim compare A.xml B.xml ... [--out DIR] [--set PATH=VALUE ...] [--jobs N]
 //   hydrosim test PATH... [--jobs N] [--junit FILE] [--update-baselines]
 //   hydrosim sweep SPEC.xml [--out DIR] [--jobs N] [--shard I/N|slurm:N]
 //   hydrosim sweep SPEC.xml --slurm DIR [--tasks N] [--sbatch "OPTIONS"] [--submit | --resubmit]
@@ -173,9 +174,32 @@ int compareMechanismCommand(const std::string& mechanism, std::string outDir, co
     return runComparison(comparison, out, outDir, jobs, maxWall_s);
 }
 
-int compareCommand(const std::string& trajectory, std::string outDir, const std::vector<std::string>& sets,
+// `compare A.xml B.xml ...`: any scenario files side by side (mechanism/MechanismComparison).
+int compareFilesCommand(const std::vector<std::string>& files, std::string outDir, const std::vector<std::string>& sets,
+                        unsigned jobs, double maxWall_s) {
+    using namespace hydrosim;
+    MechanismComparison comparison(files, parseOverrides(sets));
+    if (outDir.empty()) outDir = "out/compare";
+    OutputSet out(outDir, comparison.outputNames());
+    jobs = defaultJobs(jobs);
+    const std::size_t n = comparison.actuators().size();
+    std::printf("hydrosim: comparing %zu scenario files (%zu actuator%s, %.1f s) with %u parallel run%s\n",
+                files.size(), n, n == 1 ? "" : "s", comparison.runs().front().spec.simulation.duration_s, jobs,
+                jobs == 1 ? "" : "s");
+    std::fflush(stdout);
+    return runComparison(comparison, out, outDir, jobs, maxWall_s);
+}
+
+bool isScenarioFileName(const std::string& arg) {
+    return arg.size() > 4 && arg.compare(arg.size() - 4, 4, ".xml") == 0;
+}
+
+int compareCommand(const std::vector<std::string>& args, std::string outDir, const std::vector<std::string>& sets,
                    const std::string& scenariosDir, unsigned jobs, double maxWall_s) {
     using namespace hydrosim;
+    if (args.size() > 1 || isScenarioFileName(args.front()))
+        return compareFilesCommand(args, outDir, sets, jobs, maxWall_s);
+    const std::string& trajectory = args.front();
     if (trajectory != "normal" && trajectory != "slow")
         return compareMechanismCommand(trajectory, outDir, sets, scenariosDir, jobs, maxWall_s);
     // Every file is loaded and checked before anything runs, so bad input writes nothing.
@@ -395,8 +419,8 @@ const CLI::Validator kWallRange(
 // Every command's options, as the command line sets them.
 struct Options {
     bool verbose = false;
-    std::string scenarioFile, outDir, trajectory, scenariosDir = HYDROSIM_SOURCE_DIR "/scenarios", junit, shard;
-    std::vector<std::string> sets, testPaths, sweepArgs;
+    std::string scenarioFile, outDir, scenariosDir = HYDROSIM_SOURCE_DIR "/scenarios", junit, shard;
+    std::vector<std::string> sets, testPaths, sweepArgs, compareArgs;
     SlurmOptions slurm;
     double maxWall_s = INFINITY;
     unsigned jobs = 0;
@@ -420,11 +444,14 @@ CLI::App* addCompare(CLI::App& app, Options& o) {
     CLI::App* compare = app.add_subcommand(
         "compare",
         "run the four controllers' scenario files of one trajectory (and compare them with the paper) or of "
-        "one mechanism");
-    compare->add_option("trajectory", o.trajectory, "normal or slow (the bench), or boom, excavator, hexapod")
+        "one mechanism, or any scenario files side by side");
+    compare
+        ->add_option("what", o.compareArgs,
+                     "normal or slow (the bench), boom, excavator, hexapod; or two or more scenario files (.xml)")
         ->required();
-    compare->add_option("--out", o.outDir, "output directory (default out/compare_<trajectory or mechanism>)");
-    compare->add_option("--set", o.sets, "override a field in all four scenario files, e.g. controller.Ts=2e-4")
+    compare->add_option("--out", o.outDir,
+                        "output directory (default out/compare_<trajectory or mechanism>; files: out/compare)");
+    compare->add_option("--set", o.sets, "override a field in every compared scenario file, e.g. controller.Ts=2e-4")
         ->type_name("PATH=VALUE");
     compare
         ->add_option("--scenarios", o.scenariosDir,
@@ -492,7 +519,7 @@ int runChosen(const Options& o, CLI::App& run, CLI::App& compare, CLI::App& test
             return 0;
         }
         if (run) return runCommand(o.scenarioFile, o.outDir, o.sets, o.maxWall_s);
-        if (compare) return compareCommand(o.trajectory, o.outDir, o.sets, o.scenariosDir, o.jobs, o.maxWall_s);
+        if (compare) return compareCommand(o.compareArgs, o.outDir, o.sets, o.scenariosDir, o.jobs, o.maxWall_s);
         if (test) return testCommand(o.testPaths, o.jobs, o.junit, o.updateBaselines);
         if (sweep) return sweepCommand(o.sweepArgs, o.outDir, o.jobs, o.shard, o.slurm);
     } catch (const hydrosim::InputError& e) {

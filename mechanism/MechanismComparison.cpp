@@ -8,11 +8,13 @@
 #include <hydrosim/report/Gnuplot.h>
 #include <hydrosim/report/OutputFiles.h>
 #include <hydrosim/report/Plots.h>
+#include <hydrosim/run/OutputColumns.h>
 #include <hydrosim/run/ParallelRuns.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 namespace hydrosim {
 
@@ -35,8 +37,9 @@ public:
     PeakErrors(std::size_t bins, double duration_s) : bins_(bins), duration_s_(duration_s) {}
     void begin(const MechanismSystem& m, const std::vector<std::string>& columns, double, double) override {
         for (std::size_t i = 0; i < m.actuatorCount(); ++i) {
-            const std::string name = m.spec().actuators[i].name + ".e";
+            const std::string name = actuatorColumn(m.spec(), i, "e");
             const auto it = std::find(columns.begin(), columns.end(), name);
+            if (it == columns.end()) throw std::logic_error("compare: the run has no column " + name);
             column_.push_back(std::size_t(it - columns.begin()));
         }
         peaks.assign(m.actuatorCount(), std::vector<double>(bins_, -1.0));
@@ -75,26 +78,47 @@ fs::path MechanismComparison::folderOf(const std::string& mechanism, const fs::p
 
 MechanismComparison::MechanismComparison(const std::string& mechanism, const fs::path& dir,
                                          const std::vector<Override>& overrides)
-    : mechanism_(mechanism) {
-    for (const char* controller : kControllers) {
-        const std::string file = fileOf(dir, mechanism, controller);
-        ComparedMechanismRun r;
-        r.controller = controller;
-        try {
-            r.spec = loadMechanismScenario(file, overrides);
-        } catch (const InputError& e) {
-            const std::string what = e.what();
-            if (what.find(file) != std::string::npos) throw;
-            throw InputError(file + ": " + what);
-        }
-        std::vector<std::string> names;
-        for (const MechanismActuatorSpec& a : r.spec.actuators) names.push_back(a.name);
-        if (runs_.empty()) actuators_ = names;
-        else if (names != actuators_)
-            throw InputError(file + ": expected the actuators of " + runs_.front().spec.sourceFile + " (" +
-                             joinNames(actuators_, ", ") + ", in that order), got " + joinNames(names, ", "));
-        runs_.push_back(std::move(r));
+    : mechanism_(mechanism), expected_(std::begin(kControllers), std::end(kControllers)) {
+    for (const char* controller : kControllers) add(controller, fileOf(dir, mechanism, controller), overrides);
+}
+
+MechanismComparison::MechanismComparison(const std::vector<std::string>& files,
+                                         const std::vector<Override>& overrides) {
+    if (files.size() < 2)
+        throw InputError("compare: expected two or more scenario files to run side by side, got " +
+                         std::to_string(files.size()));
+    for (const std::string& file : files) {
+        add("", file, overrides);
+        const std::string& name = runs_.back().spec.name;
+        for (std::size_t i = 0; i + 1 < runs_.size(); ++i)
+            if (runs_[i].controller == name)
+                throw InputError(file +
+                                 ": expected a scenario name of its own (each run's outputs go into a folder of "
+                                 "its name), got '" +
+                                 name + "', the name of " + runs_[i].spec.sourceFile + " too");
+        runs_.back().controller = name;
     }
+    mechanism_ = "compare";
+}
+
+void MechanismComparison::add(const std::string& label, const std::string& file,
+                              const std::vector<Override>& overrides) {
+    ComparedMechanismRun r;
+    r.controller = label;
+    try {
+        r.spec = loadAnyScenario(file, overrides);
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        if (what.find(file) != std::string::npos) throw;
+        throw InputError(file + ": " + what);
+    }
+    std::vector<std::string> names;
+    for (const MechanismActuatorSpec& a : r.spec.actuators) names.push_back(a.name);
+    if (runs_.empty()) actuators_ = names;
+    else if (names != actuators_)
+        throw InputError(file + ": expected the actuators of " + runs_.front().spec.sourceFile + " (" +
+                         joinNames(actuators_, ", ") + ", in that order), got " + joinNames(names, ", "));
+    runs_.push_back(std::move(r));
 }
 
 void MechanismComparison::run(unsigned jobs, const fs::path& dir,
@@ -138,7 +162,11 @@ OutputNames MechanismComparison::outputNames() const {
 
 nlohmann::ordered_json MechanismComparison::json() const {
     nlohmann::ordered_json j;
-    j["mechanism"] = mechanism_;
+    if (expected_.empty()) {
+        for (const auto& r : runs_) j["files"].push_back(r.spec.sourceFile);
+    } else {
+        j["mechanism"] = mechanism_;
+    }
     j["actuators"] = actuators_;
     nlohmann::ordered_json& controllers = j["controllers"];
     for (const auto& r : runs_) {
@@ -165,7 +193,8 @@ nlohmann::ordered_json MechanismComparison::json() const {
     }
     // The order by each index, per actuator and for the worst (null when a run diverged).
     nlohmann::ordered_json& ranking = j["ranking"];
-    ranking["expected"] = std::vector<std::string>(std::begin(kControllers), std::end(kControllers));
+    // Only the four shipped controllers have an expected order (the paper's); files have none.
+    ranking["expected"] = expected_.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(expected_);
     const bool all = divergedControllers().empty();
     std::vector<std::string> rows = actuators_;
     rows.push_back("worst");
@@ -192,18 +221,21 @@ std::string MechanismComparison::table() const {
     const nlohmann::ordered_json j = json();
     std::string out;
     char line[512];
+    // The runs' labels in a column as wide as the longest (a scenario's name may be long).
+    int width = 10;
+    for (const auto& r : runs_) width = std::max(width, int(r.controller.size()));
     std::snprintf(line, sizeof line,
                   "%s: tracking indexes over the last reference period, per actuator\n"
-                  "%-10s  %-10s%9s%9s%9s%10s%11s\n%-10s  %-10s%9s%9s%9s%10s%11s\n",
-                  mechanism_.c_str(), "actuator", "controller", "Me", "mu", "sigma", "peak |u|", "saturated", "", "",
-                  "mm", "mm", "mm", "V", "%");
+                  "%-10s  %-*s%9s%9s%9s%10s%11s\n%-10s  %-*s%9s%9s%9s%10s%11s\n",
+                  mechanism_.c_str(), "actuator", width, expected_.empty() ? "scenario" : "controller", "Me", "mu",
+                  "sigma", "peak |u|", "saturated", "", width, "", "mm", "mm", "mm", "V", "%");
     out += line;
     std::vector<std::string> rows = actuators_;
     if (actuators_.size() > 1) rows.push_back("worst");
     for (const std::string& a : rows) {
         bool first = true;
         for (const auto& r : runs_) {
-            std::snprintf(line, sizeof line, "%-10s  %-10s", first ? a.c_str() : "", r.controller.c_str());
+            std::snprintf(line, sizeof line, "%-10s  %-*s", first ? a.c_str() : "", width, r.controller.c_str());
             out += line;
             first = false;
             if (r.result) {
@@ -220,8 +252,8 @@ std::string MechanismComparison::table() const {
             out += line;
         }
     }
-    const std::vector<std::string> expected(std::begin(kControllers), std::end(kControllers));
-    out += "ranking " + joinOrder(expected) + ":\n";
+    const std::vector<std::string>& expected = expected_;
+    out += expected.empty() ? "ranking (lowest first):\n" : "ranking " + joinOrder(expected) + ":\n";
     const std::vector<std::string> diverged = divergedControllers();
     for (const std::string& a : rows) {
         std::snprintf(line, sizeof line, "  %-10s", a.c_str());
@@ -232,8 +264,10 @@ std::string MechanismComparison::table() const {
         }
         for (const char* k : {"Me_mm", "mu_mm"}) {
             const auto order = j["ranking"][a][k].get<std::vector<std::string>>();
-            out += std::string(k[1] == 'e' ? "by Me: " : "; by mu: ") +
-                   (order == expected ? "yes" : "no, " + joinOrder(order));
+            out +=
+                std::string(k[1] == 'e' ? "by Me: " : "; by mu: ") + (expected.empty()    ? joinOrder(order)
+                                                                      : order == expected ? "yes"
+                                                                                          : "no, " + joinOrder(order));
         }
         out += "\n";
     }
@@ -271,7 +305,8 @@ Comparison::PlotsWritten MechanismComparison::writePlots(const fs::path& dir) co
             "set output outfile\nset datafile separator \",\"\nset grid\nset key outside right top\nset logscale y\n"
             "set format y \"%g\"\nset multiplot layout " +
             std::to_string(n) + ",1 title " +
-            gnuplotQuoted(mechanism_ + ": tracking error of each controller, peak |e| per pixel column (log axis)") +
+            gnuplotQuoted(mechanism_ + ": tracking error of each " + (expected_.empty() ? "scenario" : "controller") +
+                          ", peak |e| per pixel column (log axis)") +
             "\nset lmargin 12\n";
     for (std::size_t a = 0; a < n; ++a) {
         std::string plot;

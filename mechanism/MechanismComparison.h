@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `hydrosim compare boom|excavator|hexapod`: the four controllers on one mechanism, as `compare
-// normal` is for the bench. Each from its own scenario file <dir>/<mechanism>_<controller in lower
+// normal` is for the bench; and `hydrosim compare A.xml B.xml ...`, any scenario files side by side. Each from its own scenario file <dir>/<mechanism>_<controller in lower
 // case>.xml (OFALuGre, OFAC, ESOC, PI), the four with the same actuators in the same order, run in
 // parallel (each its own Simbody system). A run that diverges is part of the result.
 //
@@ -50,6 +50,10 @@ public:
     // InputError naming the file, or the one whose actuators differ from the first's.
     MechanismComparison(const std::string& mechanism, const std::filesystem::path& dir,
                         const std::vector<Override>& overrides);
+    // `compare A.xml B.xml ...`: any two or more scenario files (the bench's or a mechanism's, with
+    // the same actuators in the same order), each labelled and foldered by its scenario's name
+    // (which must differ), ranked with no expected order. The same checks and InputErrors.
+    MechanismComparison(const std::vector<std::string>& files, const std::vector<Override>& overrides);
 
     // As Comparison::run: each run streams dir/<Controller>/timeseries.csv (a folder that must
     // exist; removed for a diverged run); maxWall_s bounds the whole comparison's wall time.
@@ -72,7 +76,10 @@ public:
     Comparison::PlotsWritten writePlots(const std::filesystem::path& dir) const;
 
 private:
-    std::string mechanism_;
+    void add(const std::string& label, const std::string& file, const std::vector<Override>& overrides);
+
+    std::string mechanism_; // the mechanism's name; "compare" for files
+    std::vector<std::string> expected_; // the paper's ranking for the four shipped controllers; none for files
     std::vector<std::string> actuators_;
     std::vector<ComparedMechanismRun> runs_;
 };

@@ -135,26 +135,36 @@ py::array columnArray(const std::shared_ptr<RunOutput>& run, std::size_t k) {
     return a;
 }
 
+// A comparison's runs and data files in outDir, without its pictures; compare.json's text.
+template <class Compared> std::string compareDataInto(Compared& comparison, const std::string& outDir, unsigned jobs) {
+    OutputSet out(outDir, comparison.outputNames());
+    {
+        py::gil_scoped_release release;
+        comparison.run(std::max(1u, jobs), out.staging());
+        comparison.writeData(out.staging());
+    }
+    out.commit();
+    return jsonFileText(comparison.json());
+}
+
 // compare's data files (compare.json, each run's timeseries.csv and summary.json) in outDir, as
 // `hydrosim compare NAME --out DIR` writes them, without its pictures; compare.json's text.
 std::string compareInto(const std::string& name, const std::string& outDir, const std::vector<std::string>& sets,
                         const std::string& scenariosDir, unsigned jobs) {
-    auto run = [&](auto& comparison) {
-        OutputSet out(outDir, comparison.outputNames());
-        {
-            py::gil_scoped_release release;
-            comparison.run(std::max(1u, jobs), out.staging());
-            comparison.writeData(out.staging());
-        }
-        out.commit();
-        return jsonFileText(comparison.json());
-    };
+    auto run = [&](auto& comparison) { return compareDataInto(comparison, outDir, jobs); };
     if (name == "normal" || name == "slow") {
         Comparison c(name, scenariosDir, overridesOf(sets));
         return run(c);
     }
     MechanismComparison c(name, MechanismComparison::folderOf(name, scenariosDir), overridesOf(sets));
     return run(c);
+}
+
+// As `hydrosim compare A.xml B.xml ... --out DIR`, without its pictures; compare.json's text.
+std::string compareFilesInto(const std::vector<std::string>& files, const std::string& outDir,
+                             const std::vector<std::string>& sets, unsigned jobs) {
+    MechanismComparison c(files, overridesOf(sets));
+    return compareDataInto(c, outDir, jobs);
 }
 
 // The sweep's samples run into outDir (the command's out/sweep_NAME if empty), resuming what is
@@ -312,6 +322,8 @@ PYBIND11_MODULE(_hydrosim, m) {
              })
         .def("run", &runLoaded, py::arg("controllers"));
 
+    m.def("compare_files_into", &compareFilesInto, py::arg("files"), py::arg("out_dir"), py::arg("sets"),
+          py::arg("jobs"));
     m.def("compare_into", &compareInto, py::arg("name"), py::arg("out_dir"), py::arg("sets"), py::arg("scenarios_dir"),
           py::arg("jobs"));
     m.def("sweep_into", &sweepInto, py::arg("file"), py::arg("out_dir"), py::arg("jobs"));

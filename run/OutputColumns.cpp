@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/run/OutputColumns.h>
 
+#include <hydrosim/run/MechanismSpec.h>
 #include <hydrosim/run/MechanismSystem.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace hydrosim {
 
@@ -32,6 +34,13 @@ std::vector<std::string> benchColumns(const std::vector<std::string>& signalName
     std::vector<std::string> columns(std::begin(kBenchColumns), std::end(kBenchColumns));
     columns.insert(columns.end(), signalNames.begin(), signalNames.end());
     return columns;
+}
+
+std::string actuatorColumn(const MechanismSpec& spec, std::size_t i, const std::string& quantity) {
+    if (std::find(std::begin(kActuatorColumns), std::end(kActuatorColumns), quantity) == std::end(kActuatorColumns))
+        throw std::invalid_argument("actuatorColumn: no actuator column '" + quantity + "'");
+    if (!spec.bench) return spec.actuators.at(i).name + "." + quantity;
+    return quantity == "s" ? "y" : quantity == "s_ref" ? "x1d" : quantity;
 }
 
 std::vector<std::string> outputColumns(const MechanismSystem& m) {

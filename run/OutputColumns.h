@@ -17,6 +17,7 @@
 namespace hydrosim {
 
 class MechanismSystem;
+struct MechanismSpec;
 
 inline constexpr const char* kBenchColumns[] = {"t",  "x1d", "y",  "y_meas", "e",    "u",  "xv", "P1",
                                                 "P2", "z",   "Ff", "u_raw",  "ydot", "Q1", "Q2", "F_stop"};
@@ -28,6 +29,11 @@ inline constexpr std::size_t kActuatorColumnCount = sizeof kActuatorColumns / si
 void benchRowValues(const SampleRecord& r, double* out);
 // The bench's column names with these signals after them.
 std::vector<std::string> benchColumns(const std::vector<std::string>& signalNames);
+
+// The column of actuator i's quantity, one of kActuatorColumns ("e" say): "<actuator>.e" on a
+// mechanism, the bench's own name for it on a bench (s is y, s_ref is x1d; e, u, P1, P2, Ff as they
+// are). Throws std::invalid_argument for another quantity.
+std::string actuatorColumn(const MechanismSpec& spec, std::size_t i, const std::string& quantity);
 
 // m's columns: the bench's (with its controller's signals) or the mechanism's.
 std::vector<std::string> outputColumns(const MechanismSystem& m);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // `hydrosim compare boom`: the four shipped boom files (8 s each, about 0.2 s of wall time), their
 // per-actuator table, compare.json against each run's own summary.json, the log-axis error plot,
-// and the refusals (an unknown name, four files whose actuators differ).
+// and the refusals (an unknown name, four files whose actuators differ); and `compare A.xml B.xml`,
+// any scenario files side by side.
 #include "CliHarness.h"
 
 #include <gtest/gtest.h>
@@ -148,6 +149,111 @@ TEST(CompareMechanisms, FilesWithOtherActuatorsAreBadInputNamingTheFile) {
               std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
+    fs::remove_all(dir);
+}
+
+// `compare A.xml B.xml ...`: any scenario files side by side, a mechanism's or the bench's. Two
+// boom files and two bench files (the bench's normal ESOC, as shipped and retuned, 2.1 s: one
+// period and a bit): each run in a folder of its scenario's name, its indexes in compare.json as
+// its own summary.json has them, the ranking the order of the worst Me with no expected order,
+// and errors.png's peaks those of each run's error column (the bench's is "e").
+TEST(CompareFiles, AnyScenarioFilesRunSideBySideEachUnderItsName) {
+    const fs::path dir = scratch("files");
+    const fs::path scenarios = kMechanisms.parent_path();
+    struct Case {
+        std::vector<fs::path> files;
+        std::vector<std::string> names;
+        std::string actuator, errorColumn, sets;
+    };
+    const Case cases[] = {
+        {{kMechanisms / "boom_pi.xml", kMechanisms / "boom_ofalugre.xml"},
+         {"boom_pi", "boom_ofalugre"},
+         "boom",
+         "boom.e",
+         ""},
+        {{scenarios / "normal_esoc.xml", scenarios / "retuned" / "normal_esoc.xml"},
+         {"normal_esoc", "normal_esoc_retuned"},
+         "cylinder",
+         "e",
+         " --set simulation.duration=2.1"},
+    };
+    for (const Case& c : cases) {
+        const fs::path out = dir / c.names.front();
+        const Result r = runHydrosim(
+            "compare " + c.files[0].string() + " " + c.files[1].string() + " --out " + out.string() + c.sets, dir);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const ordered_json j = ordered_json::parse(slurp(out / "compare.json"));
+        EXPECT_FALSE(j.contains("mechanism"));
+        EXPECT_EQ(j["files"], ordered_json::array({c.files[0].string(), c.files[1].string()}));
+        EXPECT_EQ(j["actuators"], ordered_json::array({c.actuator}));
+        EXPECT_TRUE(j["ranking"]["expected"].is_null());
+        std::vector<std::pair<double, std::string>> byMe;
+        for (const std::string& name : c.names) {
+            const ordered_json s = ordered_json::parse(slurp(out / name / "summary.json"));
+            EXPECT_EQ(s["scenario"], name);
+            const ordered_json& x = j["controllers"][name];
+            ASSERT_EQ(x["status"], "ok") << name;
+            for (const char* k : {"Me_mm", "mu_mm", "sigma_mm", "u_max_V", "saturated_fraction"}) {
+                EXPECT_EQ(x["actuators"][c.actuator][k], s["actuators"][c.actuator][k]) << name << " " << k;
+                EXPECT_EQ(x["worst"][k], s["worst"][k]) << name << " " << k;
+            }
+            byMe.emplace_back(s["worst"]["Me_mm"].get<double>(), name);
+        }
+        std::sort(byMe.begin(), byMe.end());
+        EXPECT_EQ(j["ranking"]["worst"]["Me_mm"], ordered_json::array({byMe[0].second, byMe[1].second}));
+        EXPECT_NE(r.out.find("ranking (lowest first):"), std::string::npos) << r.out;
+
+        // The second run's block of errors.gp: its largest peak is the largest |error column|.
+        const std::string script = slurp(out / "errors.gp");
+        const std::string block = script.substr(script.find("$e_2_1 << EOD\n") + 14);
+        double peak = 0;
+        std::istringstream in(block.substr(0, block.find("EOD")));
+        for (std::string line; std::getline(in, line);)
+            peak = std::max(peak, std::stod(line.substr(line.find(',') + 1)));
+        std::istringstream csv(slurp(out / c.names[1] / "timeseries.csv"));
+        std::string header, line;
+        std::getline(csv, header);
+        std::size_t column = 0;
+        for (std::size_t at = 0, next; (next = header.find(',', at)) != std::string::npos || at < header.size();
+             at = next + 1, ++column) {
+            if (header.substr(at, next - at) == c.errorColumn) break;
+            ASSERT_NE(next, std::string::npos) << "no column " << c.errorColumn << " in " << header;
+        }
+        double csvPeak = 0;
+        while (std::getline(csv, line)) {
+            std::size_t at = 0;
+            for (std::size_t k = 0; k < column; ++k) at = line.find(',', at) + 1;
+            csvPeak = std::max(csvPeak, std::abs(std::stod(line.substr(at, line.find(',', at) - at))));
+        }
+        EXPECT_GT(csvPeak, 1e-7) << c.names[1];
+        EXPECT_DOUBLE_EQ(peak, std::max(csvPeak, 1e-9)) << c.names[1];
+    }
+    fs::remove_all(dir);
+}
+
+// Refused before anything runs: one file alone, two of one scenario name (their folders would
+// collide), and files whose actuators differ (a boom beside a bench).
+TEST(CompareFiles, OneFileTwoOfOneNameAndOtherActuatorsAreBadInput) {
+    const fs::path dir = scratch("files_bad");
+    const std::string boom = (kMechanisms / "boom_pi.xml").string();
+    const std::string bench = (kMechanisms.parent_path() / "normal_pi.xml").string();
+    const struct {
+        std::string args, message;
+    } cases[] = {
+        {boom, "compare: expected two or more scenario files to run side by side, got 1"},
+        {boom + " " + boom,
+         boom +
+             ": expected a scenario name of its own (each run's outputs go into a folder of its name), got "
+             "'boom_pi', the name of " +
+             boom + " too"},
+        {boom + " " + bench, bench + ": expected the actuators of " + boom + " (boom, in that order), got cylinder"},
+    };
+    for (const auto& c : cases) {
+        const Result r = runHydrosim("compare " + c.args + " --out " + (dir / "out").string(), dir);
+        EXPECT_EQ(r.exitCode, 2) << c.args;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "out"));
+    }
     fs::remove_all(dir);
 }
 

@@ -245,10 +245,17 @@ def compare(name, out=None, set=None, scenarios=None, jobs=None):
     """`hydrosim compare NAME` (normal, slow, boom, excavator, hexapod): the four controllers'
     files run side by side, their data written into out (default out/compare_NAME) as the
     command writes them, without the pictures. Returns the table, one row per controller and
-    actuator (and each controller's worst), with compare.json's indexes."""
+    actuator (and each controller's worst), with compare.json's indexes. NAME may instead be a
+    list of two or more scenario files, as `hydrosim compare A.xml B.xml` takes them (default out
+    out/compare; each run's row under its scenario's name)."""
+    jobs = jobs or min(4, _os.cpu_count() or 1)
+    if isinstance(name, (list, tuple)):
+        out = _os.fspath(out) if out is not None else _os.path.join("out", "compare")
+        text = _core.compare_files_into([_os.fspath(f) for f in name], out, _set_lines(set), jobs)
+        return _table(_compare_rows(_json.loads(text)))
     out = _os.fspath(out) if out is not None else _os.path.join("out", f"compare_{name}")
     scenarios = _os.fspath(scenarios) if scenarios is not None else SCENARIOS_DIR
-    text = _core.compare_into(name, out, _set_lines(set), scenarios, jobs or min(4, _os.cpu_count() or 1))
+    text = _core.compare_into(name, out, _set_lines(set), scenarios, jobs)
     return _table(_compare_rows(_json.loads(text)))
 
 

@@ -141,6 +141,17 @@ def test_compare_returns_compare_json_as_a_table(hydrosim_exe, tmp_path):
         assert rows["Me_mm"][k] == expected["Me_mm"] and rows["mu_mm"][k] == expected["mu_mm"]
 
 
+def test_compare_of_files_writes_the_commands_compare_json(hydrosim_exe, tmp_path):
+    files = [f"{SCENARIOS}/normal_esoc.xml", f"{SCENARIOS}/retuned/normal_esoc.xml"]
+    table = hydrosim.compare(files, out=tmp_path / "py", set=SHORT, jobs=2)
+    code, _, err = run_cli(hydrosim_exe, "compare", *files, "--out", tmp_path / "cli", "--set",
+                           "simulation.duration=4.1 s", "--jobs", "2")
+    assert code == 0, err
+    assert (tmp_path / "py" / "compare.json").read_bytes() == (tmp_path / "cli" / "compare.json").read_bytes()
+    rows = table if isinstance(table, dict) else {k: table[k].to_numpy() for k in table.columns}
+    assert list(rows["controller"]) == ["normal_esoc"] * 2 + ["normal_esoc_retuned"] * 2
+
+
 def test_sweep_writes_the_commands_files_and_returns_sweep_csv(hydrosim_exe, tmp_path):
     spec = tmp_path / "two.xml"
     spec.write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
