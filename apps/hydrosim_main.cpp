@@ -115,8 +115,9 @@ int runCommand(const std::string& scenarioFile, std::string outDir, const std::v
 // The part of `compare` the bench's and a mechanism's share: the runs (progress on a terminal), the
 // data, the table, the plots and the exit code. Compared: report/Comparison or
 // mechanism/MechanismComparison.
+// runs: what each run's folder is named by, as the outputs line says it.
 template <class Compared> int runComparison(Compared& comparison, hydrosim::OutputSet& out, const std::string& outDir,
-                                            unsigned jobs, double maxWall_s) {
+                                            unsigned jobs, double maxWall_s, const char* runs = "<controller>") {
     using namespace hydrosim;
     const bool progress = ::isatty(STDERR_FILENO);
     comparison.run(
@@ -130,8 +131,8 @@ template <class Compared> int runComparison(Compared& comparison, hydrosim::Outp
         maxWall_s);
     comparison.writeData(out.staging());
     std::printf("%s", comparison.table().c_str());
-    std::printf("outputs: %s/compare.json, %s/<controller>/{timeseries.csv,summary.json}\n", outDir.c_str(),
-                outDir.c_str());
+    std::printf("outputs: %s/compare.json, %s/%s/{timeseries.csv,summary.json}\n", outDir.c_str(), outDir.c_str(),
+                runs);
     std::fflush(stdout);
 
     const std::size_t diverged = comparison.divergedControllers().size();
@@ -187,7 +188,7 @@ int compareFilesCommand(const std::vector<std::string>& files, std::string outDi
                 files.size(), n, n == 1 ? "" : "s", comparison.runs().front().spec.simulation.duration_s, jobs,
                 jobs == 1 ? "" : "s");
     std::fflush(stdout);
-    return runComparison(comparison, out, outDir, jobs, maxWall_s);
+    return runComparison(comparison, out, outDir, jobs, maxWall_s, "<scenario>");
 }
 
 bool isScenarioFileName(const std::string& arg) {
