@@ -72,7 +72,8 @@ fs::path MechanismComparison::folderOf(const std::string& mechanism, const fs::p
     if (!available(mechanism, dir))
         throw InputError("compare: expected normal, slow or a mechanism with its four files " + mechanism +
                          "_{ofalugre,ofac,esoc,pi}.xml in " + scenariosDir.string() + " or " + dir.string() +
-                         ", got '" + mechanism + "' (no " + fileOf(dir, mechanism, kControllers[0]) + ")");
+                         " (or two or more scenario files, A.xml B.xml), got '" + mechanism + "' (no " +
+                         fileOf(dir, mechanism, kControllers[0]) + ")");
     return dir;
 }
 

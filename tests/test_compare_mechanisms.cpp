@@ -125,6 +125,7 @@ TEST(CompareMechanisms, AnUnknownNameIsBadInputNamingWhatWasExpected) {
     EXPECT_NE(r.err.find("expected normal, slow or a mechanism with its four files crane_{ofalugre,ofac,esoc,pi}.xml"),
               std::string::npos)
         << r.err;
+    EXPECT_NE(r.err.find("(or two or more scenario files, A.xml B.xml), got 'crane'"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
     fs::remove_all(dir);
 }
