@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The sink of a scenario run's controller samples: keeps the error and command of the samples the
-// indexes are taken over (the last reference period), one full record (plant readout and the
-// controller's signals) per output interval if asked (a run whose rows are kept in memory; else
-// its output rows go to observers, run/RunObserver.h, and it keeps only the last sample), checks each sample against the model's range of validity (finite values,
-// pressures in [Pr - 1 bar, 3 Ps], chambers with positive volume) and the integrator's work
-// against a budget, stops the run at the first violation, and shows progress on stderr. Storage is reserved for the whole run up front, so
-// recording allocates nothing per sample.
+// indexes are taken over (the last reference period); keeps one full record (plant readout and
+// the controller's signals) per output interval if asked, for a run whose rows stay in memory
+// (else the output rows go to observers, run/RunObserver.h, and it keeps only the last one's
+// sample); checks each sample against the model's range of validity (finite values, pressures in
+// [Pr - 1 bar, 3 Ps], chambers with positive volume) and the integrator's work against a budget;
+// stops the run at the first violation; and shows progress on stderr. Storage is reserved for the
+// whole run up front, so recording allocates nothing per sample.
 #include <hydrosim/model/ControllerEventHandler.h>
 #include <hydrosim/run/Metrics.h>
 #include <hydrosim/input/ScenarioSpec.h>

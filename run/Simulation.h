@@ -57,7 +57,7 @@ struct RunResult {
     std::vector<SampleRecord> rows; // one per output interval (none when observers took them)
     std::vector<std::string> signalNames; // the controller's logged signals
     std::vector<double> signalValues; // row-major, signalNames.size() per row of rows
-    std::vector<double> finalSignals; // the signals at the run's last sample (any sinks)
+    std::vector<double> finalSignals; // the signals at the run's last sample (with or without observers)
     const double* signalRow(std::size_t row) const { return signalValues.data() + row * signalNames.size(); }
     TrackingIndexes indexes; // last reference period
     double uMaxRun_V = 0; // peak |u| over the whole run
