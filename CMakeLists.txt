@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
-project(hydrosim VERSION 0.2.0 LANGUAGES CXX)
+project(hydrosim VERSION 0.3.0 LANGUAGES CXX)
 
 # As a subproject (add_subdirectory, FetchContent) hydrosim builds only the libraries that are
 # linked, finds only their dependencies, and sets none of the parent's cache variables or flags.
