@@ -106,13 +106,7 @@ void MechanismComparison::add(const std::string& label, const std::string& file,
                               const std::vector<Override>& overrides) {
     ComparedMechanismRun r;
     r.controller = label;
-    try {
-        r.spec = loadAnyScenario(file, overrides);
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        if (what.find(file) != std::string::npos) throw;
-        throw InputError(file + ": " + what);
-    }
+    r.spec = loadNamingFile(file, [&] { return loadAnyScenario(file, overrides); });
     std::vector<std::string> names;
     for (const MechanismActuatorSpec& a : r.spec.actuators) names.push_back(a.name);
     if (runs_.empty()) actuators_ = names;

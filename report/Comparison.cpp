@@ -55,14 +55,7 @@ Comparison::Comparison(const std::string& trajectory, const fs::path& scenariosD
             (scenariosDir / (trajectory + "_" + controllerFileStem(p.controller) + ".xml")).string();
         ComparedRun r;
         r.controller = p.controller;
-        try {
-            r.spec = loadScenario(file, overrides);
-        } catch (const InputError& e) {
-            // An override's message names the override but not the file it failed to apply to.
-            const std::string what = e.what();
-            if (what.find(file) != std::string::npos) throw;
-            throw InputError(file + ": " + what);
-        }
+        r.spec = loadNamingFile(file, [&] { return loadScenario(file, overrides); });
         runs_.push_back(std::move(r));
     }
 }
