@@ -36,12 +36,8 @@ class PeakErrors : public RunObserver {
 public:
     PeakErrors(std::size_t bins, double duration_s) : bins_(bins), duration_s_(duration_s) {}
     void begin(const MechanismSystem& m, const std::vector<std::string>& columns, double, double) override {
-        for (std::size_t i = 0; i < m.actuatorCount(); ++i) {
-            const std::string name = actuatorColumn(m.spec(), i, "e");
-            const auto it = std::find(columns.begin(), columns.end(), name);
-            if (it == columns.end()) throw std::logic_error("compare: the run has no column " + name);
-            column_.push_back(std::size_t(it - columns.begin()));
-        }
+        for (std::size_t i = 0; i < m.actuatorCount(); ++i)
+            column_.push_back(columnOf(columns, actuatorColumn(m.spec(), i, "e")));
         peaks.assign(m.actuatorCount(), std::vector<double>(bins_, -1.0));
     }
     bool row(const MechanismSystem&, const SimTK::State&, const double* values) override {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <hydrosim/report/MechanismFrameRecorder.h>
 
+#include <hydrosim/run/OutputColumns.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -67,7 +69,11 @@ std::vector<LinkDrawing> drawingsOf(const MechanismSystem& m) {
 
 } // namespace
 
-void MechanismFrameRecorder::begin(const MechanismSystem& m, const std::vector<std::string>&, double, double) {
+void MechanismFrameRecorder::begin(const MechanismSystem& m, const std::vector<std::string>& columns, double, double) {
+    pressureColumns_.clear();
+    for (std::size_t i = 0; i < m.actuatorCount(); ++i)
+        pressureColumns_.push_back({columnOf(columns, actuatorColumn(m.spec(), i, "P1")),
+                                    columnOf(columns, actuatorColumn(m.spec(), i, "P2"))});
     const double interval = m.spec().simulation.outputInterval_s;
     every_ = std::max(1L, std::lround(1.0 / (fps_ * interval)));
     count_ = 0;
@@ -103,7 +109,7 @@ bool MechanismFrameRecorder::row(const MechanismSystem& m, const SimTK::State& s
         for (const Station* st : {&a.barrel, &a.rod})
             if (st->link == urdf.rootLink() && urdf.rootIsGround()) f.groundPoints_m.push_back(point(st->point));
         const ActuatorParameters& p = a.plant.actuator;
-        const double P1 = values[1 + 7 * i + 4], P2 = values[1 + 7 * i + 5];
+        const double P1 = values[pressureColumns_[i].first], P2 = values[pressureColumns_[i].second];
         // The barrel holds the retracted length; the rod shows what is out.
         const double barrel = std::max(a.midLength_m - p.halfStroke_m(), 0.5 * a.midLength_m);
         f.cylinders.push_back({a.name, inGround(a.barrel.link, a.barrel.point), inGround(a.rod.link, a.rod.point),

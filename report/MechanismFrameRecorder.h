@@ -41,6 +41,7 @@ private:
     double fps_;
     long every_ = 1, count_ = 0;
     std::vector<LinkDrawing> drawings_;
+    std::vector<std::pair<std::size_t, std::size_t>> pressureColumns_; // each actuator's P1, P2 in the rows
     bool planar_ = true;
     double pressureRange_Pa_ = 0;
     std::vector<PictureFrame> frames_;

@@ -45,8 +45,7 @@ std::string timeseriesCsv(const RunResult& r) {
     out.reserve(r.rows.size() * 200);
     std::vector<double> row(kBenchPlantColumns + r.signalNames.size());
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
-        benchRowValues(r.rows[i], row.data());
-        std::copy(r.signalRow(i), r.signalRow(i) + r.signalNames.size(), row.begin() + kBenchPlantColumns);
+        benchRowValues(r, i, row.data());
         appendCsvRow(out, row.data(), row.size());
     }
     return out;

@@ -15,8 +15,7 @@ RunEnvelopes RunEnvelopes::of(const RunResult& r, std::size_t bins) {
     e.start(benchColumns(r.signalNames), r.rows.front().t_s, r.rows.back().t_s);
     std::vector<double> row(kBenchPlantColumns + r.signalNames.size());
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
-        benchRowValues(r.rows[i], row.data());
-        std::copy(r.signalRow(i), r.signalRow(i) + r.signalNames.size(), row.begin() + kBenchPlantColumns);
+        benchRowValues(r, i, row.data());
         e.add(row.data());
     }
     return e;

@@ -3,6 +3,7 @@
 
 #include <hydrosim/run/MechanismSpec.h>
 #include <hydrosim/run/MechanismSystem.h>
+#include <hydrosim/run/Simulation.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -30,6 +31,11 @@ void benchRowValues(const SampleRecord& r, double* out) {
     std::copy(v, v + kBenchPlantColumns, out);
 }
 
+void benchRowValues(const RunResult& r, std::size_t i, double* out) {
+    benchRowValues(r.rows[i], out);
+    std::copy(r.signalRow(i), r.signalRow(i) + r.signalNames.size(), out + kBenchPlantColumns);
+}
+
 std::vector<std::string> benchColumns(const std::vector<std::string>& signalNames) {
     std::vector<std::string> columns(std::begin(kBenchColumns), std::end(kBenchColumns));
     columns.insert(columns.end(), signalNames.begin(), signalNames.end());
@@ -41,6 +47,12 @@ std::string actuatorColumn(const MechanismSpec& spec, std::size_t i, const std::
         throw std::invalid_argument("actuatorColumn: no actuator column '" + quantity + "'");
     if (!spec.bench) return spec.actuators.at(i).name + "." + quantity;
     return quantity == "s" ? "y" : quantity == "s_ref" ? "x1d" : quantity;
+}
+
+std::size_t columnOf(const std::vector<std::string>& columns, const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) throw std::logic_error("the run's rows have no column " + name);
+    return std::size_t(it - columns.begin());
 }
 
 std::vector<std::string> outputColumns(const MechanismSystem& m) {

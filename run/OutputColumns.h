@@ -18,6 +18,7 @@ namespace hydrosim {
 
 class MechanismSystem;
 struct MechanismSpec;
+struct RunResult;
 
 inline constexpr const char* kBenchColumns[] = {"t",  "x1d", "y",  "y_meas", "e",    "u",  "xv", "P1",
                                                 "P2", "z",   "Ff", "u_raw",  "ydot", "Q1", "Q2", "F_stop"};
@@ -27,6 +28,8 @@ inline constexpr std::size_t kActuatorColumnCount = sizeof kActuatorColumns / si
 
 // The bench's columns before the controller's signals, of one sample, into out[0 .. kBenchPlantColumns).
 void benchRowValues(const SampleRecord& r, double* out);
+// Row i of a bench's rows kept in memory (runScenario without observers), in benchColumns(r.signalNames).
+void benchRowValues(const RunResult& r, std::size_t i, double* out);
 // The bench's column names with these signals after them.
 std::vector<std::string> benchColumns(const std::vector<std::string>& signalNames);
 
@@ -34,6 +37,9 @@ std::vector<std::string> benchColumns(const std::vector<std::string>& signalName
 // mechanism, the bench's own name for it on a bench (s is y, s_ref is x1d; e, u, P1, P2, Ff as they
 // are). Throws std::invalid_argument for another quantity.
 std::string actuatorColumn(const MechanismSpec& spec, std::size_t i, const std::string& quantity);
+
+// Where name is among columns; std::logic_error if it is not (a layout the caller does not know).
+std::size_t columnOf(const std::vector<std::string>& columns, const std::string& name);
 
 // m's columns: the bench's (with its controller's signals) or the mechanism's.
 std::vector<std::string> outputColumns(const MechanismSystem& m);
