@@ -11,6 +11,7 @@ hydrosim_layer(control
     estimators/PaperStateEstimator.cpp
     estimators/ESOStateEstimator.cpp
     estimators/PressureChannelIdentifier.cpp
+    estimators/PayloadWeigher.cpp
     friction/LuGreCompensation.cpp
     friction/NominalFriction.cpp
     friction/ViscousCompensation.cpp

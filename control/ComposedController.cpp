@@ -17,10 +17,10 @@ ComposedController::ComposedController(std::string name, std::unique_ptr<StateEs
                                        std::unique_ptr<FrictionCompensation> friction,
                                        std::unique_ptr<Adaptation> adaptation, std::optional<BandLimit> bandLimit,
                                        Law law, const HydraulicDesignModel& model, double Ts,
-                                       std::optional<ValveLead> valveLead)
+                                       std::optional<ValveLead> valveLead, bool weighsPayload)
     : name_(std::move(name)), estimator_(std::move(estimator)), friction_(std::move(friction)),
       adaptation_(std::move(adaptation)), bandLimit_(std::move(bandLimit)), law_(law), valveLead_(std::move(valveLead)),
-      model_(model), Ts_(Ts) {
+      model_(model), Ts_(Ts), weighsPayload_(weighsPayload) {
     if (!(Ts > 0)) throw std::invalid_argument("ComposedController: sample period must be > 0 s");
     if (!estimator_ || !friction_)
         throw std::invalid_argument("ComposedController: needs an estimator and a friction block");
@@ -33,10 +33,10 @@ ComposedController::ComposedController(std::string name, std::unique_ptr<StateEs
 ComposedController::ComposedController(const ComposedController& o)
     : name_(o.name_), estimator_(o.estimator_->clone()), friction_(o.friction_->clone()),
       adaptation_(o.adaptation_ ? o.adaptation_->clone() : nullptr), bandLimit_(o.bandLimit_), law_(o.law_),
-      valveLead_(o.valveLead_), model_(o.model_), Ts_(o.Ts_), started_(o.started_), thetaRate_(o.thetaRate_),
+      valveLead_(o.valveLead_), model_(o.model_), Ts_(o.Ts_), weighsPayload_(o.weighsPayload_), started_(o.started_), thetaRate_(o.thetaRate_),
       x2_(o.x2_), vd_(o.vd_), e2_(o.e2_), friction_m_per_s2_(o.friction_m_per_s2_),
       observerFriction_(o.observerFriction_), a2_(o.a2_), a2dot_(o.a2dot_), load_m_per_s2_(o.load_m_per_s2_),
-      at_(o.at_), dir_(o.dir_) {}
+      at_(o.at_), dir_(o.dir_), weighed_kg_(o.weighed_kg_) {}
 
 const Theta& ComposedController::theta() const { return adaptation_ ? adaptation_->theta() : kNoTheta; }
 
@@ -50,6 +50,8 @@ void ComposedController::reset() {
     thetaRate_ = {};
     x2_ = vd_ = e2_ = friction_m_per_s2_ = observerFriction_ = a2_ = a2dot_ = load_m_per_s2_ = 0;
     at_ = dir_ = Point{};
+    weighed_kg_ = 0;
+    if (ARCLaw* arc = std::get_if<ARCLaw>(&law_)) arc->scheduleK2s(1.0);
 }
 
 // Across the sample that just ended, with the values held over it and the command applied.
@@ -93,8 +95,14 @@ double ComposedController::update(const ControllerInput& in) {
     const double M = model_.mass_kg;
     const LoadSample& load = in.load;
     if (started_) advance(in);
-    // The known load per unit design mass (p + m^_p gamma)/M, m^_p as this sample's advance left it.
-    const double L = load.force_N / M + theta()[kPayload] * load.payloadRegressor_N_per_kg;
+    // The known load per unit design mass (p + m^_p gamma)/M, m^_p as this sample's advance left it,
+    // or as the pressure transducers weigh it.
+    const double payload = load.payloadWeighed ? load.payloadEstimate_kg / M : theta()[kPayload];
+    if (load.payloadWeighed) {
+        weighed_kg_ = load.payloadEstimate_kg;
+        if (ARCLaw* arc = std::get_if<ARCLaw>(&law_)) arc->scheduleK2s(load.payloadInertiaRatio);
+    }
+    const double L = load.force_N / M + payload * load.payloadRegressor_N_per_kg;
     if (!started_) estimator_->start(in.y_m, in.t_s, L);
     started_ = true;
 
@@ -118,7 +126,7 @@ double ComposedController::update(const ControllerInput& in) {
            r.v_m_per_s,
            r.a_m_per_s2,
            bandLimit_ ? bandLimit_->value() : 0.0,
-           theta[kPayload],
+           payload,
            load.force_N / M,
            load.payloadRegressor_N_per_kg};
     dir_ = {x2,
@@ -132,7 +140,7 @@ double ComposedController::update(const ControllerInput& in) {
             r.a_m_per_s2,
             r.j_m_per_s3,
             bandLimit_ ? bandLimit_->rate(f.perMass) : 0.0,
-            thetaRate_[kPayload],
+            load.payloadWeighed ? 0.0 : thetaRate_[kPayload],
             load.rate_N_per_s / M,
             load.payloadRegressorRate_N_per_kg_s};
     const DirectionalScalar a2 = alpha2<DirectionalScalar>(at_, dir_, 0.0);
@@ -161,7 +169,7 @@ std::vector<std::string> ComposedController::signalNames() const {
     std::vector<std::string> names{"theta1_hat_per_s2", "theta2_hat_per_s", "theta3_hat_per_s",
                                    "x2_hat_m_per_s",    "x3_hat_m_per_s2",  "z1_hat_m",
                                    "z2_hat_m",          "alpha2_m_per_s2",  "alpha2_rate_m_per_s3"};
-    if (adaptation_ && adaptation_->carriesPayload()) names.push_back("payload_hat_kg");
+    if (weighsPayload_ || (adaptation_ && adaptation_->carriesPayload())) names.push_back("payload_hat_kg");
     if (estimator_->identifier()) names.insert(names.end(), {"leakage_hat_m3_per_s_Pa", "flow_gain_hat"});
     return names;
 }
@@ -172,7 +180,8 @@ void ComposedController::signalValues(double* out) const {
     const std::array<double, 2> z = friction_->states();
     const double v[] = {th[0], th[1], th[2], x2_, estimator_->pressureAcceleration(), z[0], z[1], a2_, a2dot_};
     out = std::copy(std::begin(v), std::end(v), out);
-    if (adaptation_ && adaptation_->carriesPayload()) *out++ = th[kPayload] * model_.mass_kg;
+    if (weighsPayload_) *out++ = weighed_kg_;
+    else if (adaptation_ && adaptation_->carriesPayload()) *out++ = th[kPayload] * model_.mass_kg;
     if (const PressureChannelIdentifier* id = estimator_->identifier()) {
         out[0] = id->leakage();
         out[1] = id->flowGain();

@@ -6,7 +6,8 @@
 //   estimates   x^2, x^3, d from the estimator; e^2 from the law
 //   friction    phi and F/M = theta^T phi (or the fixed model) at x^2 or x1d'
 //   load        L = (p + m^_p gamma)/M, the mechanism's known load p(q) and the payload's
-//               estimate m^_p/M = theta4 on its regressor gamma(q) (ControllerInput::load;
+//               estimate m^_p/M = theta4 (or as weighed: control/estimators/PayloadWeigher, with
+//               k2s scheduled on its inertia) on its regressor gamma(q) (ControllerInput::load;
 //               docs/design/mechanism-control.md), added to the friction wherever the law and the
 //               estimator use it; 0 on the bench
 //   adaptation  theta' = Proj(-Gamma phi e^2), phi4 = gamma
@@ -30,7 +31,8 @@ public:
     ComposedController(std::string name, std::unique_ptr<StateEstimator> estimator,
                        std::unique_ptr<FrictionCompensation> friction, std::unique_ptr<Adaptation> adaptation,
                        std::optional<BandLimit> bandLimit, Law law, const HydraulicDesignModel& model,
-                       double samplePeriod_s, std::optional<ValveLead> valveLead = std::nullopt);
+                       double samplePeriod_s, std::optional<ValveLead> valveLead = std::nullopt,
+                       bool weighsPayload = false);
     ComposedController(const ComposedController& other);
     ComposedController& operator=(const ComposedController&) = delete;
 
@@ -67,6 +69,7 @@ private:
     std::optional<ValveLead> valveLead_;
     HydraulicDesignModel model_;
     double Ts_;
+    bool weighsPayload_; // the load brings a weighed payload (LoadSample::payloadWeighed), logged
 
     bool started_ = false;
     // Held from the last sample for the advance across the next one.
@@ -74,6 +77,7 @@ private:
     double x2_ = 0, vd_ = 0, e2_ = 0, friction_m_per_s2_ = 0, observerFriction_ = 0, a2_ = 0, a2dot_ = 0;
     double load_m_per_s2_ = 0; // L at the last sample
     Point at_{}, dir_{};
+    double weighed_kg_ = 0; // the last sample's weighed payload [kg]
 };
 
 } // namespace hydrosim

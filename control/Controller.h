@@ -25,6 +25,11 @@ struct LoadSample {
     double rate_N_per_s = 0; // dp/dt
     double payloadRegressor_N_per_kg = 0; // gamma(q) = dp/dm_p for a payload of unknown mass m_p
     double payloadRegressorRate_N_per_kg_s = 0; // dgamma/dt
+    // Where the payload is weighed (control/estimators/PayloadWeigher): its estimate m^_p [kg], and
+    // the actuator's effective mass without the payload over that with m^_p at this pose (1: none).
+    bool payloadWeighed = false;
+    double payloadEstimate_kg = 0;
+    double payloadInertiaRatio = 1;
 };
 
 struct ControllerInput {

@@ -46,6 +46,9 @@ struct ControllerComposition {
     std::optional<BandLimitParameters> bandLimit;
     LawChoice law;
     std::optional<ValveLeadParameters> valveLead; // a lead on the law's command (none: u as the law gives it)
+    // A mechanism's <payload_weighing> gives the payload's estimate in each sample's load, in place
+    // of the adaptation's theta4, and the controller logs it (payload_hat_kg).
+    bool weighsPayload = false;
 
     bool isPI() const { return std::holds_alternative<PIGains>(law); }
 };

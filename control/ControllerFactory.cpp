@@ -94,7 +94,7 @@ std::unique_ptr<Controller> makeController(const ControllerComposition& c, const
         c.law);
     return std::make_unique<ComposedController>(
         c.name, std::move(estimator), std::move(friction), std::move(adaptation), std::move(band), law, model, Ts,
-        c.valveLead ? std::optional<ValveLead>(ValveLead(*c.valveLead, Ts)) : std::nullopt);
+        c.valveLead ? std::optional<ValveLead>(ValveLead(*c.valveLead, Ts)) : std::nullopt, c.weighsPayload);
 }
 
 } // namespace hydrosim

@@ -176,6 +176,7 @@ void readLaw(ElementReader& e, LawChoice& slot, const Field& named) {
         int which = p.k3sPhysical ? 1 : 0;
         e.quantityEither("k3s", D::VoltPerAcceleration, D::VoltPerForce, p.k3s_V_s2_per_m, which, nonNegative);
         p.k3sPhysical = which == 1;
+        e.quantity("k2s_mass_exponent", D::Dimensionless, p.k2sMassExponent, nonNegative);
     }
     if (kind == 2) {
         auto& p = parametersOf<ESOCLawParameters>(slot);

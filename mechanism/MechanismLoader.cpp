@@ -216,6 +216,34 @@ void readPayload(ElementReader& e, MechanismSpec& m) {
     });
 }
 
+// <payload_weighing link= x= y= z= min= max= initial= forget_time= rest_weight= frozen=>: the
+// model-based controllers weigh a payload at that point (run/MechanismSpec.h), and each takes the
+// estimate (ControllerComposition::weighsPayload).
+void readPayloadWeighing(ElementReader& r, MechanismSpec& m) {
+    r.child("payload_weighing", [&](ElementReader& e) {
+        PayloadWeighingSpec w;
+        w.where = e.where();
+        w.point = readStation(e, *m.urdf);
+        if (w.point.link == m.urdf->rootLink() && m.urdf->rootIsGround())
+            throw InputError(w.where +
+                             ": <payload_weighing> attribute 'link': expected a link that moves, got 'world' (Ground)");
+        PayloadWeigherParameters& p = w.parameters;
+        const Field min = e.quantity("min", D::Mass, p.min_kg, Range::nonNegative());
+        const Field max = e.quantity("max", D::Mass, p.max_kg, Range::nonNegative());
+        if (!max.present) throw InputError(max.where + ": " + max.name() + " is required: the heaviest payload to expect");
+        p.initial_kg = p.min_kg;
+        const Field initial = e.quantity("initial", D::Mass, p.initial_kg, Range::nonNegative());
+        if (!(p.min_kg <= p.initial_kg && p.initial_kg <= p.max_kg)) failContradiction(initial, {min, max}, "min <= initial <= max");
+        e.quantity("forget_time", D::Time, p.forgetTime_s, Range::nonNegative());
+        e.quantity("rest_weight", D::Time, p.restWeight_s, Range::nonNegative());
+        e.boolean("frozen", p.frozen);
+        m.payloadWeighing = w;
+    });
+    if (!m.payloadWeighing) return;
+    for (MechanismActuatorSpec& a : m.actuators)
+        if (!a.controller.composition.isPI()) a.controller.composition.weighsPayload = true;
+}
+
 // <initial_pose>: each <coordinate>'s value= (held), or its guess= (where constraints couple the
 // coordinates: a start from which the pose is assembled). The guesses' fields, for a mechanism
 // without constraints, which has nothing to assemble.
@@ -557,6 +585,7 @@ MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& 
 
     const std::vector<ActuatorFields> fields = readActuators(r, *map, m, plantOverrides);
     readCircuit(r, m);
+    readPayloadWeighing(r, m);
     const std::optional<Field> firstFrequency = readReferences(r, coordinates, m);
 
     SimulationFields sim;

@@ -41,11 +41,11 @@ using namespace SimTK;
 }
 
 std::vector<double> effectiveActuatorMasses(const SimbodyMatterSubsystem& matter, const State& s,
-                                            const std::vector<ActuatorMount>& mounts) {
+                                            const std::vector<ActuatorMount>& mounts, const PointMass* added) {
     const ::Eigen::MatrixXd J = actuatorLengthJacobian(matter, s, mounts);
     const int nu = s.getNU();
     std::vector<double> masses;
-    if (matter.getNumConstraints() == 0) {
+    if (matter.getNumConstraints() == 0 && !added) {
         Vector row(nu), MinvRow;
         for (::Eigen::Index i = 0; i < J.rows(); ++i) {
             for (int k = 0; k < nu; ++k) row[k] = J(i, k);
@@ -60,12 +60,25 @@ std::vector<double> effectiveActuatorMasses(const SimbodyMatterSubsystem& matter
     // accelerations a force f gives are P f with P = M^-1 - M^-1 G^T (G M^-1 G^T)^+ G M^-1, the
     // pseudo-inverse because a planar linkage's ball closures are redundant.
     ::Eigen::MatrixXd Minv(nu, nu);
-    Vector unit(nu, 0.0), column;
-    for (int k = 0; k < nu; ++k) {
-        unit[k] = 1;
-        matter.multiplyByMInv(s, unit, column);
-        unit[k] = 0;
-        for (int r = 0; r < nu; ++r) Minv(r, k) = column[r];
+    if (added) {
+        Matrix Ms, Js;
+        matter.calcM(s, Ms);
+        matter.calcStationJacobian(s, added->at.body, added->at.point, Js);
+        ::Eigen::MatrixXd M(nu, nu), Jp(3, nu);
+        for (int r = 0; r < nu; ++r)
+            for (int k = 0; k < nu; ++k) M(r, k) = Ms(r, k);
+        for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < nu; ++k) Jp(r, k) = Js(r, k);
+        M.noalias() += added->mass_kg * Jp.transpose() * Jp;
+        Minv = M.ldlt().solve(::Eigen::MatrixXd::Identity(nu, nu));
+    } else {
+        Vector unit(nu, 0.0), column;
+        for (int k = 0; k < nu; ++k) {
+            unit[k] = 1;
+            matter.multiplyByMInv(s, unit, column);
+            unit[k] = 0;
+            for (int r = 0; r < nu; ++r) Minv(r, k) = column[r];
+        }
     }
     ::Eigen::MatrixXd P = Minv;
     const ::Eigen::MatrixXd G = constraintJacobian(matter, s);

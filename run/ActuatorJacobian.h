@@ -35,7 +35,13 @@ Eigen::MatrixXd constraintJacobian(const SimTK::SimbodyMatterSubsystem& matter, 
 // accelerates along its line, the others held by nothing. Infinite for an actuator whose line
 // the mechanism cannot move along. Through the system's constraints where it has any (a <mimic>,
 // a loop closure): J_i P J_i^T with P the constrained mobility.
+// With a point mass added at a station (a payload the model does not carry): M + m Jp^T Jp.
+struct PointMass {
+    BodyStation at;
+    double mass_kg = 0;
+};
 std::vector<double> effectiveActuatorMasses(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
-                                            const std::vector<ActuatorMount>& mounts);
+                                            const std::vector<ActuatorMount>& mounts,
+                                            const PointMass* added = nullptr);
 
 } // namespace hydrosim

@@ -177,6 +177,17 @@ std::vector<LoadSample> MechanismLoadModel::at(const Vector& q) {
     return out;
 }
 
+std::vector<double> MechanismLoadModel::payloadInertiaRatios(double m_kg) {
+    std::vector<double> ratio(mounts_.size(), 1.0);
+    if (!payload_ || !(m_kg > 0)) return ratio;
+    const std::vector<double> bare = effectiveActuatorMasses(matter_, state_, mounts_);
+    const PointMass added{*payload_, m_kg};
+    const std::vector<double> loaded = effectiveActuatorMasses(matter_, state_, mounts_, &added);
+    for (std::size_t i = 0; i < ratio.size(); ++i)
+        if (std::isfinite(bare[i]) && std::isfinite(loaded[i]) && loaded[i] > 0) ratio[i] = bare[i] / loaded[i];
+    return ratio;
+}
+
 std::vector<double> MechanismLoadModel::effectiveMasses_kg(const Vector& q) {
     setPose(q);
     return effectiveActuatorMasses(matter_, state_, mounts_);

@@ -52,6 +52,9 @@ public:
     std::vector<LoadSample> at(const SimTK::Vector& q);
     // The effective mass (J_i M^-1 J_i^T)^-1 of each actuator at Q [kg] (the model's, no payload).
     std::vector<double> effectiveMasses_kg(const SimTK::Vector& q);
+    // At the last update's pose: each actuator's effective mass without the payload over that with
+    // m_kg at the payload point (1 without a payload point).
+    std::vector<double> payloadInertiaRatios(double m_kg);
 
 private:
     void setPose(const SimTK::Vector& q); // state_ at Q, realized to Stage::Position

@@ -6,6 +6,7 @@
 // reference motion in the mechanism's coordinates (KinematicMap's: joint angles, or a floating
 // joint's x, y, z, roll, pitch, yaw) or in an actuator's stroke, given as offsets from the
 // initial pose.
+#include <hydrosim/control/estimators/PayloadWeigher.h>
 #include <hydrosim/physics/SupplyParameters.h>
 #include <hydrosim/run/KinematicMap.h>
 #include <hydrosim/run/UrdfMechanism.h>
@@ -64,6 +65,15 @@ struct PayloadSpec {
     std::string where; // "FILE:LINE" of <payload>, for messages
 };
 
+// <payload_weighing>: the model-based controllers weigh a payload at a point they know from the
+// chambers' pressure transducers, pooled over the actuators (control/estimators/PayloadWeigher),
+// and take its estimate into their load and their scheduled gains.
+struct PayloadWeighingSpec {
+    Station point; // where the controllers expect a payload: the link and the point in its frame [m]
+    PayloadWeigherParameters parameters;
+    std::string where; // "FILE:LINE" of <payload_weighing>, for messages
+};
+
 // A supply circuit several actuators share (<circuit>; docs/plant.md "A shared supply").
 struct CircuitSpec {
     SupplyParameters supply;
@@ -82,6 +92,7 @@ struct MechanismSpec {
     std::vector<MechanismActuatorSpec> actuators;
     std::optional<PayloadSpec> payload; // none: the mechanism carries nothing but its links
     std::optional<CircuitSpec> circuit; // none: every actuator has its own ideal supply
+    std::optional<PayloadWeighingSpec> payloadWeighing; // none: no controller weighs a payload
     // <lock joint=>: joints held at their initial values (urdf has them locked: Welds in Simbody).
     std::vector<std::string> lockedJoints;
     std::vector<CoordinateReferenceSpec> references; // coordinates without one stay at q(0)

@@ -124,9 +124,10 @@ void checkStrokes(const MechanismSpec& spec, const KinematicMap& map, const Coor
 class Sampler : public PeriodicEventHandler {
 public:
     Sampler(double Ts, const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers, MechanismLoadModel* model,
-            EnergyLedger* ledger, const MechanismSystem::SampleCallback& after)
-        : PeriodicEventHandler(Ts), handlers_(handlers), model_(model), ledger_(ledger), after_(after),
-          records_(handlers.size()), strokes_(handlers.size()) {}
+            PayloadWeigher* weigher, EnergyLedger* ledger, const MechanismSystem::SampleCallback& after)
+        : PeriodicEventHandler(Ts), handlers_(handlers), model_(model), weigher_(weigher), ledger_(ledger),
+          after_(after), records_(handlers.size()), strokes_(handlers.size()), forces_(handlers.size()),
+          refs_(handlers.size()) {}
     void handleEvent(State& s, Real, bool& shouldTerminate) const override {
         if (ledger_) ledger_->at(s);
         for (std::size_t i = 0; i < handlers_.size(); ++i) records_[i] = handlers_[i]->sample(s);
@@ -138,6 +139,7 @@ public:
             } catch (const std::runtime_error& e) {
                 throw SimulationFailure(s.getTime(), e.what());
             }
+            if (weigher_) loads = &weigh(*loads);
         }
         for (std::size_t i = 0; i < handlers_.size(); ++i)
             if (!handlers_[i]->command(s, records_[i], loads ? (*loads)[i] : LoadSample{})) shouldTerminate = true;
@@ -146,12 +148,34 @@ public:
     }
 
 private:
+    // The pressure transducers' forces P1 A1 - P2 A2 into the weigher; its estimate, and the
+    // payload's share of each actuator's inertia at this pose, into every controller's load.
+    const std::vector<LoadSample>& weigh(const std::vector<LoadSample>& loads) const {
+        for (std::size_t i = 0; i < handlers_.size(); ++i) {
+            forces_[i] = records_[i].plant.pressureForce_N;
+            refs_[i] = records_[i].ref;
+        }
+        weigher_->update(forces_, loads, refs_);
+        const double m = weigher_->estimate_kg();
+        const std::vector<double> ratios = model_->payloadInertiaRatios(m);
+        weighed_ = loads;
+        for (std::size_t i = 0; i < weighed_.size(); ++i) {
+            weighed_[i].payloadWeighed = true;
+            weighed_[i].payloadEstimate_kg = m;
+            weighed_[i].payloadInertiaRatio = ratios[i];
+        }
+        return weighed_;
+    }
+
     const std::vector<std::unique_ptr<ControllerEventHandler>>& handlers_;
     MechanismLoadModel* model_;
+    PayloadWeigher* weigher_;
     EnergyLedger* ledger_;
     const MechanismSystem::SampleCallback& after_;
     mutable std::vector<SampleRecord> records_;
-    mutable std::vector<double> strokes_;
+    mutable std::vector<double> strokes_, forces_;
+    mutable std::vector<ReferenceSample> refs_;
+    mutable std::vector<LoadSample> weighed_;
 };
 
 } // namespace
@@ -274,7 +298,7 @@ void MechanismSystem::makeLoadModel() {
     designMasses_ = effectiveMasses_;
     // Without gravity and payload the load p(q) and the payload's regressor are zero at every pose:
     // nothing to find the pose for at each sample.
-    const bool loaded = spec_.gravity.normSqr() > 0 || spec_.payload;
+    const bool loaded = spec_.gravity.normSqr() > 0 || spec_.payload || spec_.payloadWeighing;
     if (modelBased && loaded) {
         std::vector<std::pair<Station, Station>> stations;
         std::vector<double> mids;
@@ -282,10 +306,15 @@ void MechanismSystem::makeLoadModel() {
             stations.emplace_back(a.barrel, a.rod);
             mids.push_back(a.midLength_m);
         }
+        // Where the controllers expect a payload: where they weigh one, else the plant's.
         std::optional<Station> payloadPoint;
-        if (spec_.payload) payloadPoint = spec_.payload->point;
+        if (spec_.payloadWeighing) payloadPoint = spec_.payloadWeighing->point;
+        else if (spec_.payload) payloadPoint = spec_.payload->point;
         loadModel_ = std::make_unique<MechanismLoadModel>(*spec_.urdf, spec_.gravity, stations, mids, payloadPoint);
         designMasses_ = loadModel_->effectiveMasses_kg(initialPose_.getQ());
+        if (spec_.payloadWeighing)
+            weigher_ = std::make_unique<PayloadWeigher>(spec_.payloadWeighing->parameters, int(spec_.actuators.size()),
+                                                        spec_.actuators.front().controller.samplePeriod_s);
     }
 }
 
@@ -310,7 +339,7 @@ void MechanismSystem::addControllers(const std::vector<std::shared_ptr<SampleSin
             system_, actuators_[i], reference, controllers_[i], sensors_[i], a.controller.samplePeriod_s, sinks[i]));
     }
     system_.addEventHandler(new Sampler(spec_.actuators.front().controller.samplePeriod_s, handlers_, loadModel_.get(),
-                                        ledger_.get(), onSample_));
+                                        weigher_.get(), ledger_.get(), onSample_));
 }
 
 void MechanismSystem::makeJointColumns() {
@@ -351,6 +380,7 @@ State MechanismSystem::makeInitialState() {
     for (auto& c : controllers_) c->reset();
     for (auto& sensor : sensors_) sensor->reset();
     if (loadModel_) loadModel_->reset(s.getQ());
+    if (weigher_) weigher_->reset();
     if (ledger_) ledger_->reset();
     return s;
 }

@@ -22,6 +22,7 @@
 #include <hydrosim/run/KinematicMap.h>
 #include <hydrosim/run/MechanismLoadModel.h>
 #include <hydrosim/run/MechanismSpec.h>
+#include <hydrosim/control/estimators/PayloadWeigher.h>
 #include <hydrosim/model/ControllerEventHandler.h>
 
 #include <hydrosim/forces/SimbodyAbi.h>
@@ -136,6 +137,7 @@ private:
     SampleCallback onSample_;
     std::vector<double> effectiveMasses_, designMasses_, staticForces_;
     std::unique_ptr<MechanismLoadModel> loadModel_; // null when every controller is PI
+    std::unique_ptr<PayloadWeigher> weigher_; // null unless the controllers weigh a payload
     std::unique_ptr<EnergyLedger> ledger_; // null without a circuit
     std::vector<std::string> jointColumns_;
     SimTK::State initialPose_; // at the initial pose, before any controller was added

@@ -45,7 +45,7 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="6e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="6e-4 V/N" k2s_mass_exponent="1.5"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
       <valve_lead time_constant="0.45 ms"/>
     </controller>
@@ -72,7 +72,7 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="600 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="4e-4 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="4e-4 V/N" k2s_mass_exponent="3"/>
       <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
@@ -96,11 +96,19 @@
         <theta3 min="3000 N*s/m" max="6000 N*s/m" initial="4500 N*s/m" gamma="6e4"/>
       </adaptation>
       <band_limit bandwidth="800 rad/s"/>
-      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N"/>
+      <law type="arc" k1="120 1/s" k2s="80 1/s" k3s="1e-3 V/N" k2s_mass_exponent="1.5"/>
       <design_model bulk_modulus="2.4e8 Pa"/>
       <valve_lead time_constant="0.45 ms"/>
     </controller>
   </actuator>
+
+  <!-- A payload in the bucket, where the sweeps put one (scenarios/sweeps/excavator_payload.xml),
+       weighed from the chambers' pressure transducers, pooled over the three cylinders: at rest
+       at the static start, then refined along the motion (docs/mechanisms.md "A payload the
+       controllers do not know"). Each controller takes the estimate into its load, and its k2s
+       times r^1.5, r the cylinder's effective mass without the payload over that with it. -->
+  <payload_weighing link="bucket" x="0.2 m" y="-0.05 m" z="0 m" min="0 kg" max="25 kg"
+                    forget_time="2 s" rest_weight="4 s"/>
 
   <reference>
     <coordinate name="boom_joint" type="atan_sine" amplitude="10 deg" frequency="1.5708 rad/s" ramp_time_constant="0.5 s"/>
