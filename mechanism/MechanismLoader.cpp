@@ -216,7 +216,7 @@ void readPayload(ElementReader& e, MechanismSpec& m) {
     });
 }
 
-// <payload_weighing link= x= y= z= min= max= initial= forget_time= rest_weight= frozen=>: the
+// <payload_weighing link= x= y= z= min= max= initial= forget_time= rest_weight= resolution= frozen=>: the
 // model-based controllers weigh a payload at that point (run/MechanismSpec.h), and each takes the
 // estimate (ControllerComposition::weighsPayload).
 void readPayloadWeighing(ElementReader& r, MechanismSpec& m) {
@@ -236,6 +236,7 @@ void readPayloadWeighing(ElementReader& r, MechanismSpec& m) {
         if (!(p.min_kg <= p.initial_kg && p.initial_kg <= p.max_kg)) failContradiction(initial, {min, max}, "min <= initial <= max");
         e.quantity("forget_time", D::Time, p.forgetTime_s, Range::nonNegative());
         e.quantity("rest_weight", D::Time, p.restWeight_s, Range::nonNegative());
+        e.quantity("resolution", D::Mass, p.resolution_kg, Range::nonNegative());
         e.boolean("frozen", p.frozen);
         m.payloadWeighing = w;
     });

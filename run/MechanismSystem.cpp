@@ -157,12 +157,17 @@ private:
         }
         weigher_->update(forces_, loads, refs_);
         const double m = weigher_->estimate_kg();
-        const std::vector<double> ratios = model_->payloadInertiaRatios(m);
+        // The ratios follow the estimate, which the weigher moves every few samples; over those
+        // the pose moves by micrometres.
+        if (ratios_.empty() || m != ratiosAt_kg_) {
+            ratios_ = model_->payloadInertiaRatios(m);
+            ratiosAt_kg_ = m;
+        }
         weighed_ = loads;
         for (std::size_t i = 0; i < weighed_.size(); ++i) {
             weighed_[i].payloadWeighed = true;
             weighed_[i].payloadEstimate_kg = m;
-            weighed_[i].payloadInertiaRatio = ratios[i];
+            weighed_[i].payloadInertiaRatio = ratios_[i];
         }
         return weighed_;
     }
@@ -176,6 +181,8 @@ private:
     mutable std::vector<double> strokes_, forces_;
     mutable std::vector<ReferenceSample> refs_;
     mutable std::vector<LoadSample> weighed_;
+    mutable std::vector<double> ratios_; // payloadInertiaRatios at ratiosAt_kg_
+    mutable double ratiosAt_kg_ = 0;
 };
 
 } // namespace

@@ -17,18 +17,22 @@ constexpr double kScale[4] = {10.0, 1.0, 0.01, 0.01};
 // The prior's weight on every unknown, in scaled units (about 1e-11 of one row's): it keeps the
 // nuisance columns solvable while the arm is at rest, and moves no estimate the rows determine.
 constexpr double kPrior = 1e-9;
+// The normal equations are solved this often [s] (and at the rest weighing): the estimate moves
+// over forget_time, seconds, and a solve costs as much as a sample's rows many times over.
+constexpr double kSolvePeriod_s = 0.01;
 
 } // namespace
 
 PayloadWeigher::PayloadWeigher(const PayloadWeigherParameters& p, int actuators, double Ts) : p_(p), n_(actuators) {
     if (!(p.min_kg <= p.initial_kg && p.initial_kg <= p.max_kg))
         throw std::invalid_argument("PayloadWeigher: needs min <= initial <= max");
-    if (!(p.frictionVelocity_m_per_s > 0) || !(p.forgetTime_s >= 0) || !(p.restWeight_s >= 0) || !(Ts > 0) ||
-        actuators < 1)
-        throw std::invalid_argument(
-            "PayloadWeigher: needs v_s > 0, forget_time >= 0, rest_weight >= 0, Ts > 0 and an actuator");
+    if (!(p.frictionVelocity_m_per_s > 0) || !(p.forgetTime_s >= 0) || !(p.restWeight_s >= 0) ||
+        !(p.resolution_kg >= 0) || !(Ts > 0) || actuators < 1)
+        throw std::invalid_argument("PayloadWeigher: needs v_s > 0, forget_time, rest_weight, resolution >= 0, Ts > 0 "
+                                    "and an actuator");
     forget_ = p.forgetTime_s > 0 ? std::exp(-Ts / p.forgetTime_s) : 1.0;
     restRows_ = p.restWeight_s / Ts;
+    solveEvery_ = std::max(1L, std::lround(kSolvePeriod_s / Ts));
     reset();
 }
 
@@ -38,6 +42,7 @@ void PayloadWeigher::reset() {
     b_ = Eigen::VectorXd::Zero(N);
     b_(0) = kPrior * p_.initial_kg * kScale[0];
     started_ = false;
+    rowsSinceSolve_ = 0;
     estimate_kg_ = p_.initial_kg;
 }
 
@@ -70,10 +75,19 @@ void PayloadWeigher::update(const std::vector<double>& forces, const std::vector
             for (int l = 0; l < 4; ++l) A_(c[j], c[l]) += w * row[j] * row[l];
         }
     }
+    if (!atRest && ++rowsSinceSolve_ < solveEvery_) return;
+    rowsSinceSolve_ = 0;
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(A_);
     if (ldlt.info() != Eigen::Success) return; // keep the last estimate
     const double m = ldlt.solve(b_)(0) / kScale[0];
-    if (std::isfinite(m)) estimate_kg_ = std::clamp(m, p_.min_kg, p_.max_kg);
+    if (!std::isfinite(m)) return;
+    // Reported in steps of the resolution, and moved only when the solution leaves the step
+    // reported by more than one (hysteresis): no step chatters between two values, and an arm
+    // with no payload reports 0 exactly, not the rounding of its rest weighing.
+    const double target = std::clamp(m, p_.min_kg, p_.max_kg);
+    if (!(p_.resolution_kg > 0)) estimate_kg_ = target;
+    else if (atRest || std::abs(target - estimate_kg_) > p_.resolution_kg)
+        estimate_kg_ = std::clamp(std::round(target / p_.resolution_kg) * p_.resolution_kg, p_.min_kg, p_.max_kg);
 }
 
 } // namespace hydrosim

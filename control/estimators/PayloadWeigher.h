@@ -22,7 +22,9 @@
 // State: the normal equations A = sum w phi phi^T, b = sum w phi y (forgotten, with a weak prior
 // that keeps the nuisance columns solvable while they are zero), phi = [gamma_i, tanh(v_i/v_s),
 // v_i, a_i] in m_p's and actuator i's columns (1 + 3 n unknowns, scaled to O(1)); whether the
-// first sample has been seen; the estimate m^_p [kg], within [min, max] (initial, if frozen).
+// first sample has been seen and the samples since the last solve (every 10 ms); the estimate
+// m^_p [kg], within [min, max] (initial, if frozen), reported in steps of the resolution as a
+// load-weighing display does.
 #include <hydrosim/control/Controller.h>
 
 #include <Eigen/Core>
@@ -35,6 +37,7 @@ struct PayloadWeigherParameters {
     double min_kg = 0, max_kg = 0, initial_kg = 0; // the estimate's bounds, and its value before a sample
     double forgetTime_s = 2.0; // the rows' memory (exponential forgetting); 0: no forgetting
     double restWeight_s = 4.0; // the rest weighing counts as this many seconds of moving rows; 0: none
+    double resolution_kg = 0.1; // the estimate's step (and hysteresis); 0: continuous
     double frictionVelocity_m_per_s = 1e-3; // v_s, the Coulomb regressor's smoothing
     bool frozen = false; // hold the estimate at initial (the sweep that shows what weighing is worth)
 };
@@ -60,6 +63,7 @@ private:
     Eigen::MatrixXd A_;
     Eigen::VectorXd b_;
     bool started_ = false;
+    long solveEvery_ = 1, rowsSinceSolve_ = 0; // samples between solves of the normal equations
     double estimate_kg_ = 0;
 };
 
