@@ -33,8 +33,8 @@ ComposedController::ComposedController(std::string name, std::unique_ptr<StateEs
 ComposedController::ComposedController(const ComposedController& o)
     : name_(o.name_), estimator_(o.estimator_->clone()), friction_(o.friction_->clone()),
       adaptation_(o.adaptation_ ? o.adaptation_->clone() : nullptr), bandLimit_(o.bandLimit_), law_(o.law_),
-      valveLead_(o.valveLead_), model_(o.model_), Ts_(o.Ts_), weighsPayload_(o.weighsPayload_), started_(o.started_), thetaRate_(o.thetaRate_),
-      x2_(o.x2_), vd_(o.vd_), e2_(o.e2_), friction_m_per_s2_(o.friction_m_per_s2_),
+      valveLead_(o.valveLead_), model_(o.model_), Ts_(o.Ts_), weighsPayload_(o.weighsPayload_), started_(o.started_),
+      thetaRate_(o.thetaRate_), x2_(o.x2_), vd_(o.vd_), e2_(o.e2_), friction_m_per_s2_(o.friction_m_per_s2_),
       observerFriction_(o.observerFriction_), a2_(o.a2_), a2dot_(o.a2dot_), load_m_per_s2_(o.load_m_per_s2_),
       at_(o.at_), dir_(o.dir_), weighed_kg_(o.weighed_kg_) {}
 

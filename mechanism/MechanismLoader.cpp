@@ -230,10 +230,12 @@ void readPayloadWeighing(ElementReader& r, MechanismSpec& m) {
         PayloadWeigherParameters& p = w.parameters;
         const Field min = e.quantity("min", D::Mass, p.min_kg, Range::nonNegative());
         const Field max = e.quantity("max", D::Mass, p.max_kg, Range::nonNegative());
-        if (!max.present) throw InputError(max.where + ": " + max.name() + " is required: the heaviest payload to expect");
+        if (!max.present)
+            throw InputError(max.where + ": " + max.name() + " is required: the heaviest payload to expect");
         p.initial_kg = p.min_kg;
         const Field initial = e.quantity("initial", D::Mass, p.initial_kg, Range::nonNegative());
-        if (!(p.min_kg <= p.initial_kg && p.initial_kg <= p.max_kg)) failContradiction(initial, {min, max}, "min <= initial <= max");
+        if (!(p.min_kg <= p.initial_kg && p.initial_kg <= p.max_kg))
+            failContradiction(initial, {min, max}, "min <= initial <= max");
         e.quantity("forget_time", D::Time, p.forgetTime_s, Range::nonNegative());
         e.quantity("rest_weight", D::Time, p.restWeight_s, Range::nonNegative());
         e.quantity("resolution", D::Mass, p.resolution_kg, Range::nonNegative());

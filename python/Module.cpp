@@ -218,7 +218,10 @@ PYBIND11_MODULE(_hydrosim, m) {
         .def_readwrite("force_N", &LoadSample::force_N)
         .def_readwrite("rate_N_per_s", &LoadSample::rate_N_per_s)
         .def_readwrite("payload_regressor_N_per_kg", &LoadSample::payloadRegressor_N_per_kg)
-        .def_readwrite("payload_regressor_rate_N_per_kg_s", &LoadSample::payloadRegressorRate_N_per_kg_s);
+        .def_readwrite("payload_regressor_rate_N_per_kg_s", &LoadSample::payloadRegressorRate_N_per_kg_s)
+        .def_readwrite("payload_weighed", &LoadSample::payloadWeighed)
+        .def_readwrite("payload_estimate_kg", &LoadSample::payloadEstimate_kg)
+        .def_readwrite("payload_inertia_ratio", &LoadSample::payloadInertiaRatio);
     py::class_<ControllerInput>(m, "Measurements", "what a controller is given at a sample")
         .def(py::init<>())
         .def_readwrite("t_s", &ControllerInput::t_s)

@@ -41,7 +41,6 @@ struct PointMass {
     double mass_kg = 0;
 };
 std::vector<double> effectiveActuatorMasses(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
-                                            const std::vector<ActuatorMount>& mounts,
-                                            const PointMass* added = nullptr);
+                                            const std::vector<ActuatorMount>& mounts, const PointMass* added = nullptr);
 
 } // namespace hydrosim

@@ -88,8 +88,7 @@ PayloadWeigherParameters bounds(double max_kg) {
 }
 
 // The excavator's boom, stick and bucket, roughly as gamma and their friction and inertia are.
-const std::vector<SyntheticActuator> kArm = {
-    {31.6, 100, 4000, 431}, {-5.7, 120, 3000, 389}, {20.1, 80, 5000, 30}};
+const std::vector<SyntheticActuator> kArm = {{31.6, 100, 4000, 431}, {-5.7, 120, 3000, 389}, {20.1, 80, 5000, 30}};
 
 } // namespace
 
@@ -222,8 +221,10 @@ TEST(LoadModel, PayloadInertiaRatioIsThatOfTheExcavatorCarryingThePayload) {
 namespace {
 
 std::vector<Override> kBucketPayload(double kg) {
-    return {{"mechanism.payload.link", "bucket"}, {"mechanism.payload.x", "0.2 m"},
-            {"mechanism.payload.y", "-0.05 m"},   {"mechanism.payload.z", "0 m"},
+    return {{"mechanism.payload.link", "bucket"},
+            {"mechanism.payload.x", "0.2 m"},
+            {"mechanism.payload.y", "-0.05 m"},
+            {"mechanism.payload.z", "0 m"},
             {"mechanism.payload.mass", std::to_string(kg) + " kg"}};
 }
 
@@ -278,7 +279,8 @@ TEST(PayloadWeighing, BadElementsNameTheFileLineAndWhatIsExpected) {
     EXPECT_EQ(message({{"payload_weighing.link", "world"}}),
               file + ":" + std::to_string(line) +
                   ": <payload_weighing> attribute 'link': expected a link that moves, got 'world' (Ground)");
-    EXPECT_NE(message({{"payload_weighing.initial", "30 kg"}}).find("expected min <= initial <= max"), std::string::npos);
+    EXPECT_NE(message({{"payload_weighing.initial", "30 kg"}}).find("expected min <= initial <= max"),
+              std::string::npos);
     EXPECT_EQ(message({{"payload_weighing.forget_time", "-1 s"}}),
               "--set payload_weighing.forget_time=-1 s: expected a time >= 0 s, got '-1 s'");
     EXPECT_NE(message({{"actuator[bucket].controller.law.k2s_mass_exponent", "-1"}}).find("k2s_mass_exponent"),

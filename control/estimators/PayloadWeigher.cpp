@@ -28,8 +28,9 @@ PayloadWeigher::PayloadWeigher(const PayloadWeigherParameters& p, int actuators,
         throw std::invalid_argument("PayloadWeigher: needs min <= initial <= max");
     if (!(p.frictionVelocity_m_per_s > 0) || !(p.forgetTime_s >= 0) || !(p.restWeight_s >= 0) ||
         !(p.resolution_kg >= 0) || !(Ts > 0) || actuators < 1)
-        throw std::invalid_argument("PayloadWeigher: needs v_s > 0, forget_time, rest_weight, resolution >= 0, Ts > 0 "
-                                    "and an actuator");
+        throw std::invalid_argument(
+            "PayloadWeigher: needs v_s > 0, forget_time, rest_weight, resolution >= 0, Ts > 0 "
+            "and an actuator");
     forget_ = p.forgetTime_s > 0 ? std::exp(-Ts / p.forgetTime_s) : 1.0;
     restRows_ = p.restWeight_s / Ts;
     solveEvery_ = std::max(1L, std::lround(kSolvePeriod_s / Ts));
@@ -87,7 +88,7 @@ void PayloadWeigher::update(const std::vector<double>& forces, const std::vector
     const double target = std::clamp(m, p_.min_kg, p_.max_kg);
     if (!(p_.resolution_kg > 0)) estimate_kg_ = target;
     else if (atRest || std::abs(target - estimate_kg_) > p_.resolution_kg)
-        estimate_kg_ = std::clamp(std::round(target / p_.resolution_kg) * p_.resolution_kg, p_.min_kg, p_.max_kg);
+        estimate_kg_ = std::clamp(std::round(target / p_.resolution_kg) / (1 / p_.resolution_kg), p_.min_kg, p_.max_kg);
 }
 
 } // namespace hydrosim

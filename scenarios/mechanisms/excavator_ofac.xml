@@ -80,10 +80,12 @@
   <!-- A payload in the bucket, where the sweeps put one (scenarios/sweeps/excavator_payload.xml),
        weighed from the chambers' pressure transducers, pooled over the three cylinders: at rest
        at the static start, then refined along the motion (docs/mechanisms.md "A payload the
-       controllers do not know"). Each controller takes the estimate into its load, and its k2s
-       times r^1.5, r the cylinder's effective mass without the payload over that with it. -->
+       controllers do not know, weighed"), read in steps of 0.1 kg. Each controller takes the
+       estimate into its load, and its k2s times r^kappa, r the cylinder's effective mass without
+       the payload over that with it: kappa 1.5, and 3 on the stick, which rang on its softest
+       plants with 1.5 (docs/mechanisms.md). -->
   <payload_weighing link="bucket" x="0.2 m" y="-0.05 m" z="0 m" min="0 kg" max="25 kg"
-                    forget_time="2 s" rest_weight="4 s"/>
+                    forget_time="2 s" rest_weight="4 s" resolution="0.1 kg"/>
 
   <reference>
     <coordinate name="boom_joint" type="atan_sine" amplitude="10 deg" frequency="1.5708 rad/s" ramp_time_constant="0.5 s"/>

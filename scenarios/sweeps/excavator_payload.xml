@@ -4,8 +4,9 @@
      unchanged; a point mass in the bucket at (0.2, -0.05, 0) m of its frame, 0 to 20 kg (the arm's
      rated load here: the largest PI still tracks, docs/mechanisms.md), and each cylinder's LuGre
      parameters and bulk modulus +-30 % as in excavator_uncertainty.xml. Ranked on the worst
-     actuator. What it shows (docs/sweeps.md): the model-based files' design masses do not follow
-     the payload's inertia, so above some 13 kg their loops ring or cavitate. -->
+     actuator. What it shows (docs/sweeps.md): the OFALuGre and OFAC files weigh the payload from
+     the pressure transducers (<payload_weighing>) to 0.11 kg in every sample, and with k2s
+     scheduled on its inertia none of their runs diverge; OFALuGre is best in 24 of 32. -->
 <sweep name="excavator_payload" samples="32" seed="1" design="latin_hypercube">
   <compare mechanism="excavator" scenarios="../mechanisms"/>
   <parameter path="mechanism.payload.link" values="bucket"/>
