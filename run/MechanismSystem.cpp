@@ -157,8 +157,9 @@ private:
         }
         weigher_->update(forces_, loads, refs_);
         const double m = weigher_->estimate_kg();
-        // The ratios follow the estimate, which the weigher moves every few samples; over those
-        // the pose moves by micrometres.
+        // The ratios follow the estimate, which moves in its resolution's steps: the gain is
+        // scheduled on the payload, at the pose where it was last weighed, not on the pose (a
+        // mass matrix per sample).
         if (ratios_.empty() || m != ratiosAt_kg_) {
             ratios_ = model_->payloadInertiaRatios(m);
             ratiosAt_kg_ = m;
