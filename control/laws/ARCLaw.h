@@ -42,7 +42,10 @@ public:
         return friction + ad - p_.k1_per_s * (x2 - vd) - k2sScale_ * p_.k2s_per_s * (x2 - x2eq);
     }
     // From now on k2s r^kappa, r the effective mass without the payload over that with it.
+    // (Called at every sample; the ratio changes only with the weighed payload's steps.)
     void scheduleK2s(double massRatio) {
+        if (massRatio == scheduledRatio_) return;
+        scheduledRatio_ = massRatio;
         k2sScale_ = p_.k2sMassExponent == 0 ? 1.0 : std::pow(massRatio, p_.k2sMassExponent);
     }
     // The command [V] (unsaturated).
@@ -53,7 +56,7 @@ public:
 
 private:
     ARCLawParameters p_;
-    double k2sScale_ = 1;
+    double k2sScale_ = 1, scheduledRatio_ = 1; // k2s's factor, and the mass ratio it is for
 };
 
 } // namespace hydrosim
