@@ -148,6 +148,7 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
     }
     a.midLengthWhere = af.midLength.where + ": " + af.midLength.name();
     e.quantity("design_mass", D::Mass, a.designMass_kg, Range::positive());
+    e.quantity("design_mass_exponent", D::Dimensionless, a.designMassExponent, Range::nonNegative());
 
     PlantFields pf;
     std::unique_ptr<XmlDocument> plantDoc;

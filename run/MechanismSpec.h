@@ -37,6 +37,10 @@ struct MechanismActuatorSpec {
     // The design model's mass for model-based controllers [kg]; 0: the actuator's effective mass
     // at the initial pose, (J M^-1 J^T)^-1 for its row J of the length Jacobian.
     double designMass_kg = 0;
+    // design_mass_exponent= beta, where the scenario weighs a payload: the payload weighed at rest
+    // before the run (the static start's pressures) moves the computed design mass to m r^-beta,
+    // r the effective mass without the payload over that with it (0: the mass without it).
+    double designMassExponent = 0;
     // <reference><stroke actuator=NAME>: the stroke this actuator tracks, s_ref(t) = s(0) +
     // offset(t) [m] with s(0) its stroke at the initial pose, in place of the one the coordinates'
     // reference gives it through the linkage. Empty: that one.

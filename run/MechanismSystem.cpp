@@ -320,10 +320,28 @@ void MechanismSystem::makeLoadModel() {
         else if (spec_.payload) payloadPoint = spec_.payload->point;
         loadModel_ = std::make_unique<MechanismLoadModel>(*spec_.urdf, spec_.gravity, stations, mids, payloadPoint);
         designMasses_ = loadModel_->effectiveMasses_kg(initialPose_.getQ());
-        if (spec_.payloadWeighing)
+        if (spec_.payloadWeighing) {
             weigher_ = std::make_unique<PayloadWeigher>(spec_.payloadWeighing->parameters, int(spec_.actuators.size()),
                                                         spec_.actuators.front().controller.samplePeriod_s);
+            weighDesignMasses();
+        }
     }
+}
+
+// The transducers at rest at the static start read the static forces: the rest weighing the first
+// sample will make, made before the controllers are, so that their design masses carry the
+// payload's share of the inertia.
+void MechanismSystem::weighDesignMasses() {
+    bool any = false;
+    for (const MechanismActuatorSpec& a : spec_.actuators) any = any || a.designMassExponent > 0;
+    if (!any || spec_.payloadWeighing->parameters.frozen) return;
+    PayloadWeigher atRest(spec_.payloadWeighing->parameters, int(spec_.actuators.size()),
+                          spec_.actuators.front().controller.samplePeriod_s);
+    atRest.update(staticForces_, loadModel_->at(initialPose_.getQ()),
+                  std::vector<ReferenceSample>(spec_.actuators.size()));
+    const std::vector<double> r = loadModel_->payloadInertiaRatios(atRest.estimate_kg());
+    for (std::size_t i = 0; i < designMasses_.size(); ++i)
+        designMasses_[i] *= std::pow(r[i], -spec_.actuators[i].designMassExponent);
 }
 
 void MechanismSystem::addControllers(const std::vector<std::shared_ptr<SampleSink>>& sinks,

@@ -114,6 +114,7 @@ private:
     void setInitialPose(); // initialPose_, the effective masses and the static forces there
     void checkStaticForces() const; // InputError for a static force beyond its cylinder's
     void makeLoadModel(); // the controllers' load model (if any is model-based) and design masses
+    void weighDesignMasses(); // with a <payload_weighing> and an <actuator design_mass_exponent>
     void addControllers(const std::vector<std::shared_ptr<SampleSink>>& sinks,
                         const ControllerMaker& maker); // and the sampler
     void makeJointColumns();

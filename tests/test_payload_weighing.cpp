@@ -6,7 +6,8 @@
 //   - the payload's share of an actuator's inertia against the boom's pivot inertia (parallel
 //     axes) and against the effective masses of an excavator whose bucket carries the mass;
 //   - the shipped excavator weighs 20 kg in its bucket and tracks with it, where the same file
-//     with the weighing frozen cavitates its stick.
+//     with the weighing frozen cavitates its stick; its bucket's design mass is the geometric mean
+//     of its effective masses with and without the payload.
 #include <hydrosim/control/estimators/PayloadWeigher.h>
 #include <hydrosim/mechanism/MechanismLoader.h>
 #include <hydrosim/mechanism/UrdfFile.h>
@@ -15,6 +16,7 @@
 #include <hydrosim/run/KinematicMap.h>
 #include <hydrosim/run/MechanismLoadModel.h>
 #include <hydrosim/run/MechanismSimulation.h>
+#include <hydrosim/run/MechanismSystem.h>
 #include <hydrosim/run/Simulation.h>
 #include <hydrosim/input/InputError.h>
 
@@ -256,6 +258,23 @@ TEST(PayloadWeighing, TheExcavatorWeighsTwentyKilogramsAndTracksWhereFrozenItCav
         EXPECT_NE(e.reason().find("actuator 'stick'"), std::string::npos) << e.reason();
         EXPECT_NE(e.reason().find("cavitate"), std::string::npos) << e.reason();
     }
+}
+
+// The bucket's design_mass_exponent="0.5": its design mass is the geometric mean of its effective
+// mass without the payload (the file's run with none) and with it (the plant's own, which carries
+// it), the payload weighed at rest before the run; the boom's and the stick's (no exponent) stay.
+TEST(PayloadWeighing, TheBucketsDesignMassCarriesHalfTheWeighedPayloadsInertiaInLogs) {
+    const std::string file = kMechanisms + "excavator_ofalugre.xml";
+    const MechanismSpec bare = loadMechanismScenario(file), loaded = loadMechanismScenario(file, kBucketPayload(20));
+    const MechanismSystem b(bare, std::vector<std::shared_ptr<SampleSink>>(3)),
+        l(loaded, std::vector<std::shared_ptr<SampleSink>>(3));
+    EXPECT_NEAR(l.designMass_kg(2), std::sqrt(b.designMass_kg(2) * l.effectiveMass_kg(2)), 1e-6 * l.designMass_kg(2));
+    EXPECT_GT(l.effectiveMass_kg(2), 2 * b.designMass_kg(2)) << "20 kg more than doubles the bucket's";
+    for (std::size_t i : {0u, 1u}) EXPECT_EQ(l.designMass_kg(i), b.designMass_kg(i)) << "actuator " << i;
+    std::vector<Override> frozen = kBucketPayload(20);
+    frozen.push_back({"payload_weighing.frozen", "true"});
+    const MechanismSystem f(loadMechanismScenario(file, frozen), std::vector<std::shared_ptr<SampleSink>>(3));
+    EXPECT_EQ(f.designMass_kg(2), b.designMass_kg(2)) << "frozen: the design mass without the payload";
 }
 
 TEST(PayloadWeighing, BadElementsNameTheFileLineAndWhatIsExpected) {

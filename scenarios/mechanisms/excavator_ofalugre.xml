@@ -77,7 +77,7 @@
     </controller>
   </actuator>
 
-  <actuator name="bucket" mid_length="initial_pose">
+  <actuator name="bucket" mid_length="initial_pose" design_mass_exponent="0.5">
     <plant>
       <cylinder model="two_chamber" type="single_rod" bore="50 mm" rod="30 mm" stroke="100 mm"
                 dead_volume_cap="5e-5 m3" dead_volume_rod="5e-5 m3"/>
