@@ -83,7 +83,8 @@
        controllers do not know, weighed"), read in steps of 0.1 kg. Each controller takes the
        estimate into its load, and its k2s times r^kappa, r the cylinder's effective mass without
        the payload over that with it: kappa 1.5, and 3 on the stick, which rang on its softest
-       plants with 1.5 (docs/mechanisms.md). -->
+       plants with 1.5 (docs/mechanisms.md); and the bucket's design mass, weighed at rest before
+       the run, m r^-0.5 (its design_mass_exponent): 31 of the payload sweep's 32 samples. -->
   <payload_weighing link="bucket" x="0.2 m" y="-0.05 m" z="0 m" min="0 kg" max="25 kg"
                     forget_time="2 s" rest_weight="4 s" resolution="0.1 kg"/>
 

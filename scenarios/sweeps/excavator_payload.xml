@@ -5,8 +5,9 @@
      rated load here: the largest PI still tracks, docs/mechanisms.md), and each cylinder's LuGre
      parameters and bulk modulus +-30 % as in excavator_uncertainty.xml. Ranked on the worst
      actuator. What it shows (docs/sweeps.md): the OFALuGre and OFAC files weigh the payload from
-     the pressure transducers (<payload_weighing>) to 0.11 kg in every sample, and with k2s
-     scheduled on its inertia none of their runs diverge; OFALuGre is best in 24 of 32. -->
+     the pressure transducers (<payload_weighing>) to 0.15 kg in every sample, schedule k2s on
+     its inertia and give the bucket a design mass with part of it: none of their runs diverge,
+     and OFALuGre is best in 31 of 32. -->
 <sweep name="excavator_payload" samples="32" seed="1" design="latin_hypercube">
   <compare mechanism="excavator" scenarios="../mechanisms"/>
   <parameter path="mechanism.payload.link" values="bucket"/>
