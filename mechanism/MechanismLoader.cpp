@@ -85,7 +85,7 @@ Station readStation(ElementReader& e, const UrdfMechanism& urdf) {
 }
 
 struct ActuatorFields {
-    Field name, midLength, ts, delay;
+    Field name, midLength, ts, delay, designMass, designMassExponent;
 };
 
 // --set overrides of actuator[<name>].plant.* for an actuator whose plant is a file: written into
@@ -147,8 +147,12 @@ MechanismActuatorSpec readActuator(ElementReader& e, const UrdfMechanism& urdf, 
         a.midLengthAtInitialPose = false;
     }
     a.midLengthWhere = af.midLength.where + ": " + af.midLength.name();
-    e.quantity("design_mass", D::Mass, a.designMass_kg, Range::positive());
-    e.quantity("design_mass_exponent", D::Dimensionless, a.designMassExponent, Range::nonNegative());
+    af.designMass = e.quantity("design_mass", D::Mass, a.designMass_kg, Range::positive());
+    af.designMassExponent =
+        e.quantity("design_mass_exponent", D::Dimensionless, a.designMassExponent, Range::nonNegative());
+    if (af.designMass.present && af.designMassExponent.present)
+        failContradiction(af.designMassExponent, {af.designMass},
+                          "design_mass_exponent on a computed design mass, not on a given design_mass");
 
     PlantFields pf;
     std::unique_ptr<XmlDocument> plantDoc;
@@ -590,6 +594,11 @@ MechanismSpec readMechanismScenario(ElementReader& r, const PlantFileOverrides& 
     const std::vector<ActuatorFields> fields = readActuators(r, *map, m, plantOverrides);
     readCircuit(r, m);
     readPayloadWeighing(r, m);
+    for (const ActuatorFields& af : fields)
+        if (af.designMassExponent.present && !m.payloadWeighing)
+            fail(af.designMassExponent,
+                 "a <payload_weighing> in the scenario: the exponent moves the design mass by "
+                 "the weighed payload's share, and nothing weighs one");
     const std::optional<Field> firstFrequency = readReferences(r, coordinates, m);
 
     SimulationFields sim;

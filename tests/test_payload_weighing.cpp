@@ -304,4 +304,17 @@ TEST(PayloadWeighing, BadElementsNameTheFileLineAndWhatIsExpected) {
               "--set payload_weighing.forget_time=-1 s: expected a time >= 0 s, got '-1 s'");
     EXPECT_NE(message({{"actuator[bucket].controller.law.k2s_mass_exponent", "-1"}}).find("k2s_mass_exponent"),
               std::string::npos);
+    EXPECT_NE(message({{"actuator[bucket].design_mass", "40 kg"}})
+                  .find("expected design_mass_exponent on a computed design mass, not on a given design_mass"),
+              std::string::npos);
+    // Where nothing weighs a payload, an exponent would be silently idle.
+    const std::string pi = kMechanisms + "excavator_pi.xml";
+    try {
+        loadMechanismScenario(pi, {{"actuator[bucket].design_mass_exponent", "0.5"}});
+        ADD_FAILURE() << "an exponent without a weighing should be refused";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "--set actuator[bucket].design_mass_exponent=0.5: expected a <payload_weighing> in the scenario: the "
+                  "exponent moves the design mass by the weighed payload's share, and nothing weighs one, got '0.5'");
+    }
 }
