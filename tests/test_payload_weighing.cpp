@@ -279,14 +279,15 @@ TEST(PayloadWeighing, TheBucketsDesignMassCarriesHalfTheWeighedPayloadsInertiaIn
 
 TEST(PayloadWeighing, BadElementsNameTheFileLineAndWhatIsExpected) {
     const std::string file = kMechanisms + "excavator_ofalugre.xml";
-    const auto message = [&](const std::vector<Override>& o) {
+    const auto messageOf = [](const std::string& scenario, const std::vector<Override>& o) {
         try {
-            loadMechanismScenario(file, o);
+            loadMechanismScenario(scenario, o);
         } catch (const InputError& e) {
             return std::string(e.what());
         }
         return std::string("no error");
     };
+    const auto message = [&](const std::vector<Override>& o) { return messageOf(file, o); };
     int line = 0; // the element's line in the shipped file
     {
         std::ifstream in(file);
@@ -308,13 +309,7 @@ TEST(PayloadWeighing, BadElementsNameTheFileLineAndWhatIsExpected) {
                   .find("expected design_mass_exponent on a computed design mass, not on a given design_mass"),
               std::string::npos);
     // Where nothing weighs a payload, an exponent would be silently idle.
-    const std::string pi = kMechanisms + "excavator_pi.xml";
-    try {
-        loadMechanismScenario(pi, {{"actuator[bucket].design_mass_exponent", "0.5"}});
-        ADD_FAILURE() << "an exponent without a weighing should be refused";
-    } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  "--set actuator[bucket].design_mass_exponent=0.5: expected a <payload_weighing> in the scenario: the "
-                  "exponent moves the design mass by the weighed payload's share, and nothing weighs one, got '0.5'");
-    }
+    EXPECT_EQ(messageOf(kMechanisms + "excavator_pi.xml", {{"actuator[bucket].design_mass_exponent", "0.5"}}),
+              "--set actuator[bucket].design_mass_exponent=0.5: expected a <payload_weighing> in the scenario: the "
+              "exponent moves the design mass by the weighed payload's share, and nothing weighs one, got '0.5'");
 }
